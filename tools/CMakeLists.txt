@@ -1,0 +1,12 @@
+add_library(tools_common INTERFACE)
+target_include_directories(tools_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/firmware)
+target_link_libraries(tools_common INTERFACE biped_model)
+
+add_library(urdf_writer STATIC urdf/urdf_writer.cpp)
+target_link_libraries(urdf_writer PUBLIC tools_common PRIVATE project_warnings)
+
+add_executable(export-urdf urdf/export_urdf_main.cpp)
+target_link_libraries(export-urdf PRIVATE urdf_writer project_warnings)
+
+add_executable(model-eval model/model_eval_main.cpp)
+target_link_libraries(model-eval PRIVATE tools_common project_warnings)
