@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "model/dynamics.h"
 #include "model/relabel.h"
@@ -74,7 +75,7 @@ template <typename S> struct ImpactResult {
   Vec7<S> q_post;   // relabelled: the old swing leg is the new stance leg
   Vec7<S> qd_post;  // relabelled
   Vec2<S> impulse;  // ground impulse on the new stance toe (x, z), N s
-  S friction_ratio;  // |impulse_x| / impulse_z
+  S friction_ratio;  // |impulse_x| / impulse_z, negative when the normal impulse would pull
   Vec2<S> old_stance_toe_velocity;  // right after impact, world frame (positive z: lifting off)
   Vec9<S> qd_extended_post;  // before relabelling, for checks
 };

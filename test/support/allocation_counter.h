@@ -1,0 +1,22 @@
+// Counts heap allocations made by this process while a scope is armed. Linking
+// allocation_counter.cpp replaces operator new/delete and malloc/calloc/realloc (through glibc's
+// __libc_* entry points), so both C++ and C allocations (Eigen's aligned_malloc) are seen.
+#pragma once
+
+#include <cstdint>
+
+namespace biped::test {
+
+std::uint64_t allocationCount();
+
+class AllocationScope {
+ public:
+  AllocationScope();
+  ~AllocationScope();
+  std::uint64_t allocations() const;
+
+ private:
+  std::uint64_t start_;
+};
+
+}  // namespace biped::test
