@@ -14,7 +14,7 @@ Mat7<S> distributionMassMatrix(const Eigen::Matrix<double, 7, 7>& K, const Eigen
                                const LinkTrig<S>& t) {
   Mat7<S> x;
   for (int j = 0; j < kNumLinks; ++j) {
-    x(j, j) = K(j, j) + inertia[j];
+    x(j, j) = S(K(j, j) + inertia[j]);
     for (int k = j + 1; k < kNumLinks; ++k) {
       x(j, k) = K(j, k) * (t.cos_phi[j] * t.cos_phi[k] + t.sin_phi[j] * t.sin_phi[k]);
       x(k, j) = x(j, k);

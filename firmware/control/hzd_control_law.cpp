@@ -1,0 +1,53 @@
+#include "control/hzd_control_law.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "control/phase.h"
+#include "model/dynamics.h"
+
+namespace biped {
+
+Vec6<double> torqueLimits() {
+  Vec6<double> l;
+  l << params::kLegTorqueLimit_Nm, params::kLegTorqueLimit_Nm, params::kLegTorqueLimit_Nm, params::kLegTorqueLimit_Nm,
+      params::kArmTorqueLimit_Nm, params::kArmTorqueLimit_Nm;
+  return l;
+}
+
+ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd) {
+  ControlOutput out{};
+  const double theta = stanceLegAngle<double>(q);
+  const double dtheta = stanceLegAngle<double>(qd);
+  out.s = normalizedPhase(gait, theta);
+  const DesiredOutputs d = desiredOutputs(gait, theta);
+
+  // dy/dq = [I 0] - dhd c^T
+  Eigen::Matrix<double, kNumActuated, kNumCoords> Jy = Eigen::Matrix<double, kNumActuated, kNumCoords>::Zero();
+  Jy.leftCols<kNumActuated>().setIdentity();
+  for (int j = 0; j < kNumCoords; ++j) Jy.col(j) -= d.dhd * kThetaCoefficients[j];
+
+  out.y = q.head<kNumActuated>() - d.hd;
+  out.dy = Jy * qd;
+
+  const DynamicsTerms<double> terms = computeDynamicsTerms<double>(q, qd);
+  const double p = gait.nominal_payload_kg;
+  const Eigen::LLT<Mat7<double>> llt(terms.M(p));
+  Eigen::Matrix<double, kNumCoords, kNumActuated + 1> rhs;
+  rhs.leftCols<kNumActuated>() = inputMatrix();
+  rhs.col(kNumActuated) = -terms.h(p);
+  const Eigen::Matrix<double, kNumCoords, kNumActuated + 1> sol = llt.solve(rhs);
+  const Eigen::Matrix<double, 6, 6> decoupling = Jy * sol.leftCols<kNumActuated>();
+  const Vec6<double> lf2 = Jy * sol.col(kNumActuated) - d.ddhd * dtheta * dtheta;
+  const Vec6<double> v = -gait.kp * out.y - gait.kd * out.dy;
+
+  const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(decoupling);
+  out.valid = llt.info() == Eigen::Success && std::abs(lu.determinant()) > 1e-12;
+  out.u_unsaturated = out.valid ? Vec6<double>(lu.solve(v - lf2)) : Vec6<double>::Zero();
+  const Vec6<double> limit = torqueLimits();
+  out.u = out.u_unsaturated.cwiseMax(-limit).cwiseMin(limit);
+  out.saturated = (out.u != out.u_unsaturated);
+  return out;
+}
+
+}  // namespace biped

@@ -1,0 +1,24 @@
+// The HZD controller Gamma_r (paper eq. 5): input-output linearization of the virtual
+// constraints y = q_a - hd(theta), u = (LgLf h)^-1 (v - Lf^2 h), v = -kp y - kd ydot, computed with
+// the model at the controller's nominal payload; torques saturated at the actuator limits.
+#pragma once
+
+#include "control/gait.h"
+
+namespace biped {
+
+struct ControlOutput {
+  Vec6<double> u;           // saturated torques, model order (stance hip, stance knee, ...)
+  Vec6<double> u_unsaturated;
+  Vec6<double> y, dy;       // outputs and their rates
+  double s;                 // normalized phase
+  bool saturated;
+  bool valid;               // false when the decoupling matrix is singular (u is then zero)
+};
+
+ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd);
+
+// Per-joint torque limits, model order.
+Vec6<double> torqueLimits();
+
+}  // namespace biped

@@ -1,0 +1,36 @@
+// What the robot's sensors give the firmware, in physical joint order, and what it commands.
+// The plants produce SensedState; the LCM messages carry the same fields.
+#pragma once
+
+#include <cstdint>
+
+namespace biped {
+
+enum Leg : int { kLeftLeg = 0, kRightLeg = 1 };
+inline Leg otherLeg(Leg l) { return l == kLeftLeg ? kRightLeg : kLeftLeg; }
+
+// Physical joint order, for sensors and motors.
+enum PhysicalJoint : int {
+  kLeftHipJoint = 0,
+  kLeftKneeJoint = 1,
+  kRightHipJoint = 2,
+  kRightKneeJoint = 3,
+  kShoulderJoint = 4,
+  kElbowJoint = 5,
+};
+inline constexpr int kNumPhysicalJoints = 6;
+
+struct SensedState {
+  double time_s = 0.0;
+  double joint_position[kNumPhysicalJoints] = {};  // rad, relative angles as in docs/model.md
+  double joint_velocity[kNumPhysicalJoints] = {};  // rad/s
+  double torso_pitch = 0.0;                         // rad, from vertical (IMU)
+  double torso_pitch_rate = 0.0;                    // rad/s
+  bool foot_contact[2] = {false, false};            // left, right contact switches
+};
+
+struct MotorCommand {
+  double torque[kNumPhysicalJoints] = {};  // N m, physical order
+};
+
+}  // namespace biped
