@@ -123,15 +123,16 @@ DesignResult designGait(const DesignSettings& cfg, const std::vector<double>& x0
   std::vector<double> lambda(num_constraints, 0.0);
   double mu = 10.0;
   double previous_violation = 1e300;
+  double previous_cost = 1e300;
 
   for (int outer = 1; outer <= cfg.max_outer_iterations; ++outer) {
     ceres::Problem::Options problem_options;
     ceres::Problem problem(problem_options);
     auto* functor = new GaitResidual{&cfg, &lambda, mu, n, num_constraints, simpsonWeights(n)};
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<GaitResidual, kStride>(functor);
-    cost->AddParameterBlock(static_cast<int>(result.x.size()));
-    cost->SetNumResiduals(6 * n + num_constraints);
-    problem.AddResidualBlock(cost, nullptr, result.x.data());
+    auto* cost_function = new ceres::DynamicAutoDiffCostFunction<GaitResidual, kStride>(functor);
+    cost_function->AddParameterBlock(static_cast<int>(result.x.size()));
+    cost_function->SetNumResiduals(6 * n + num_constraints);
+    problem.AddResidualBlock(cost_function, nullptr, result.x.data());
     setBounds(problem, result.x.data(), cfg.degree);
 
     ceres::Solver::Options options;
@@ -151,14 +152,15 @@ DesignResult designGait(const DesignSettings& cfg, const std::vector<double>& x0
     for (int i = 0; i < num_constraints; ++i) lambda[i] = std::max(0.0, lambda[i] + mu * result.constraints.g[i]);
     if (progress) {
       *progress << "  outer " << outer << ": mu " << mu << ", cost " << result.orbit.cost_u2 / result.orbit.shape.step_length
-                << " N^2 m s / m, max violation " << result.max_violation << ", multiplier " << result.orbit.multiplier
+                << " N^2 m^2 s / m, max violation " << result.max_violation << ", multiplier " << result.orbit.multiplier
                 << ", speed " << result.orbit.speed << " m/s, " << summary.iterations.size() << " LM iterations ("
                 << ceres::TerminationTypeToString(summary.termination_type) << ")\n";
     }
     if (result.max_violation > 0.25 * previous_violation) mu = std::min(mu * 5.0, 1e6);
-    const bool converged = result.feasible && outer >= 3 && result.max_violation <= cfg.constraint_tolerance &&
-                           summary.iterations.size() <= 3;
+    const double cost = result.orbit.cost_u2 / result.orbit.shape.step_length;
+    const bool converged = result.feasible && outer >= 3 && std::abs(cost - previous_cost) <= 1e-7 * std::abs(cost);
     previous_violation = result.max_violation;
+    previous_cost = cost;
     if (converged) break;
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

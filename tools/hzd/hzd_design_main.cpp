@@ -1,41 +1,106 @@
-// hzd-design: designs one gait of the library (see --help).
-#include <cstdio>
+// hzd-design: designs one gait of the library and writes its gain table (see --help).
+#include <fstream>
 #include <iostream>
 
 #include "common/cli_args.h"
-#include "hzd/closed_loop_check.h"
-#include "hzd/gait_design.h"
+#include "hzd/gait_table.h"
+
+namespace {
+
+int usageError(const std::string& message) {
+  std::cerr << "hzd-design: " << message << "\n";
+  return biped::cli::kExitUsage;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"payload-kg", true, "nominal payload of this controller", "KG"},
-                  {"degree", true, "Bezier degree (default 5)", "M"},
+  cli::Args args({{"payload-kg", true, "nominal payload of this controller (required)", "KG"},
+                  {"out", true, "gain table to write (JSON, required)", "FILE"},
+                  {"warm-start", true, "start from this gain table's design (e.g. the neighbouring mass)", "FILE"},
+                  {"degree", true, "Bezier degree, >= 5 (default 5)", "M"},
+                  {"intervals", true, "Simpson intervals along the step (default 20)", "N"},
+                  {"kp", true, "output PD proportional gain (default 400)", "1/S2"},
+                  {"kd", true, "output PD derivative gain (default 40)", "1/S"},
+                  {"min-speed", true, "average speed band, lower end (default 0.6)", "M/S"},
+                  {"max-speed", true, "average speed band, upper end (default 0.9)", "M/S"},
+                  {"min-normal-force", true, "stance normal force floor (default 100)", "N"},
+                  {"source-revision", true, "recorded in the table (tools/make-gain-library passes git's)", "REV"},
+                  {"quiet", false, "no progress output", ""},
                   {"help", false, "show this help", ""}});
-  if (!args.parse(argc, argv)) {
-    std::cerr << "hzd-design: " << args.error() << "\n";
-    return cli::kExitUsage;
+  const char* summary =
+      "Designs one HZD walking gait with Ceres: Bezier virtual constraints of the normalized phase,\n"
+      "impact-invariant, periodic and exponentially stable, within the contact, clearance, torque,\n"
+      "joint and speed constraints, with minimal integral |u|^2 dt per metre. Then checks the\n"
+      "full-order closed loop on the reference plant and writes the gain table.\n"
+      "Exit codes: 0 designed and verified, 1 infeasible or unstable (table still written), 2 usage.";
+  if (!args.parse(argc, argv)) return usageError(args.error());
+  if (args.has("help")) {
+    std::cout << args.usage("hzd-design", summary);
+    return 0;
   }
   hzd::DesignSettings cfg;
-  double degree = 5;
-  if (!args.number("payload-kg", 0.0, cfg.payload_kg) || !args.number("degree", 5, degree)) {
-    std::cerr << "hzd-design: " << args.error() << "\n";
-    return cli::kExitUsage;
-  }
+  hzd::FeedbackGains gains;
+  double degree = 5, intervals = 20;
+  if (!args.number("payload-kg", 0.0, cfg.payload_kg) || !args.number("degree", 5, degree) ||
+      !args.number("intervals", 20, intervals) || !args.number("kp", gains.kp, gains.kp) ||
+      !args.number("kd", gains.kd, gains.kd) || !args.number("min-speed", cfg.min_speed_mps, cfg.min_speed_mps) ||
+      !args.number("max-speed", cfg.max_speed_mps, cfg.max_speed_mps) ||
+      !args.number("min-normal-force", cfg.min_normal_force_N, cfg.min_normal_force_N))
+    return usageError(args.error());
+  if (!args.has("payload-kg")) return usageError("--payload-kg is required");
+  if (!args.has("out")) return usageError("--out is required");
+  if (cfg.payload_kg < 0.0 || cfg.payload_kg > 2.0) return usageError("--payload-kg must be within [0, 2]");
+  if (degree < 5 || degree > kMaxBezierDegree || degree != static_cast<int>(degree))
+    return usageError("--degree must be an integer in [5, " + std::to_string(kMaxBezierDegree) + "]");
+  if (intervals < 4 || intervals > 200 || intervals != static_cast<int>(intervals))
+    return usageError("--intervals must be an integer in [4, 200]");
+  if (gains.kp <= 0 || gains.kd <= 0) return usageError("--kp and --kd must be positive");
+  if (cfg.min_speed_mps >= cfg.max_speed_mps) return usageError("--min-speed must be below --max-speed");
   cfg.degree = static_cast<int>(degree);
-  const std::vector<double> x0 = hzd::defaultInitialGuess(cfg.degree);
-  const hzd::DesignResult r0 = hzd::evaluateDesign(cfg, x0);
-  std::cerr << "initial: cost " << r0.orbit.cost_u2 << " violation " << r0.max_violation << " mult " << r0.orbit.multiplier
-            << " speed " << r0.orbit.speed << " zeta- " << r0.orbit.zeta_minus << "\n";
-  const hzd::DesignResult r = hzd::designGait(cfg, x0, &std::cerr);
-  std::cerr << "seconds " << r.seconds << " feasible " << r.feasible << "\n";
-  const biped::GaitParameters gait = hzd::makeGaitParameters(r.orbit, cfg.payload_kg, hzd::FeedbackGains{});
-  const hzd::ClosedLoopCheck c = hzd::checkClosedLoop(gait, Eigen::Map<const hzd::PostImpactState>(gait.fixed_point), cfg.payload_kg);
-  std::cerr << "closed loop ok " << c.ok << " " << c.failure << " iters " << c.iterations << " resid " << c.fixed_point_residual
-            << " radius " << c.spectral_radius << " T " << c.step.duration_s << " (design " << r.orbit.duration << ") L "
-            << c.step.length_m << " (design " << r.orbit.shape.step_length << ") E " << c.step.energy_J << "\n";
-  for (auto e : c.eigenvalues) std::cerr << std::abs(e) << " ";
-  std::cerr << "\n";
-  for (double v : r.x) std::printf("%.6f ", v);
-  std::printf("\n");
-  return 0;
+  cfg.intervals = static_cast<int>(intervals);
+  std::ostream* progress = args.has("quiet") ? nullptr : &std::cerr;
+
+  std::vector<double> x0 = hzd::defaultInitialGuess(cfg.degree);
+  std::string warm = "default";
+  if (args.has("warm-start")) {
+    hzd::GaitTable previous;
+    std::string error;
+    if (!hzd::readGaitTable(args.string("warm-start"), previous, error)) {
+      std::cerr << "hzd-design: " << error << "\n";
+      return 1;
+    }
+    x0 = hzd::convertDegree(previous.design_variables, previous.settings.degree, cfg.degree);
+    warm = args.string("warm-start");
+    warm = warm.substr(warm.find_last_of('/') + 1);
+  }
+  if (progress) *progress << "hzd-design: payload " << cfg.payload_kg << " kg, degree " << cfg.degree << ", warm start " << warm << "\n";
+
+  const hzd::DesignResult design = hzd::designGait(cfg, x0, progress);
+  if (progress)
+    *progress << "hzd-design: " << (design.feasible ? "feasible" : "INFEASIBLE") << " after " << design.outer_iterations
+              << " updates, " << design.ceres_iterations << " LM iterations, " << design.seconds << " s; checking closed loop\n";
+  const GaitParameters gait = hzd::makeGaitParameters(design.orbit, cfg.payload_kg, gains);
+  const hzd::ClosedLoopCheck check =
+      hzd::checkClosedLoop(gait, Eigen::Map<const hzd::PostImpactState>(gait.fixed_point), cfg.payload_kg);
+  hzd::GaitTable table = hzd::makeGaitTable(cfg, design, gains, check);
+  table.source_revision = args.string("source-revision", "unknown");
+  table.warm_start = warm;
+
+  std::ofstream out(args.string("out"));
+  if (!out) {
+    std::cerr << "hzd-design: cannot write " << args.string("out") << "\n";
+    return 1;
+  }
+  hzd::writeGaitTable(out, table);
+  out.close();
+  if (progress) {
+    *progress << "hzd-design: step " << table.step_length_m << " m in " << table.step_duration_s << " s (" << table.speed_mps
+              << " m/s), energy " << table.energy_per_step_J << " J/step, restricted multiplier "
+              << table.restricted_multiplier << ", full-order spectral radius " << table.spectral_radius << " ("
+              << (check.ok ? "stable" : "NOT VERIFIED: " + check.failure) << ")\n"
+              << "hzd-design: wrote " << args.string("out") << "\n";
+  }
+  return design.feasible && check.ok ? 0 : 1;
 }
