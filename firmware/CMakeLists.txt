@@ -4,5 +4,5 @@ target_include_directories(biped_model INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(biped_model INTERFACE Eigen3::Eigen)
 
 # The control law and stance bookkeeping (double, no heap in the loop).
-add_library(biped_control STATIC control/hzd_control_law.cpp control/stance_tracker.cpp)
+add_library(biped_control STATIC control/hzd_control_law.cpp control/stance_tracker.cpp control/walking_controller.cpp)
 target_link_libraries(biped_control PUBLIC biped_model PRIVATE project_warnings)

@@ -9,7 +9,7 @@ namespace biped {
 
 struct TouchdownSettings {
   double min_phase = 0.5;          // touchdown is only accepted in the second half of a step
-  double height_threshold_m = 1e-3;  // swing toe this close to the ground counts as touchdown
+  double height_threshold_m = 0.0;  // swing toe at or below the ground counts as touchdown
   bool use_contact_switch = true;  // a closed switch on the swing foot also counts
 };
 

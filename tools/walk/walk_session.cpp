@@ -1,0 +1,112 @@
+#include "walk/walk_session.h"
+
+#include <chrono>
+#include <cmath>
+#include <ostream>
+
+#include "common/json_writer.h"
+#include "control/hzd_control_law.h"
+#include "control/walking_controller.h"
+#include "plant/reference_plant.h"
+
+namespace biped::walk {
+namespace {
+
+double fixedPointDistance(const GaitParameters& g, const Vec7<double>& q, const Vec7<double>& qd) {
+  Eigen::Map<const Eigen::Matrix<double, 14, 1>> star(g.fixed_point);
+  Eigen::Matrix<double, 14, 1> x;
+  x << q, qd;
+  return (x - star).norm() / star.norm();
+}
+
+}  // namespace
+
+WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  WalkResult result;
+  result.plant = o.plant;
+  plant::ReferencePlantOptions popt;
+  popt.dt_s = o.plant_dt_s;
+  plant::ReferencePlant plant(popt, o.payload);
+  const GaitParameters& first = library[o.controller];
+  plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7));
+
+  int step_controller = o.controller;  // the controller active during the plant's current step
+  plant.onStep([&](const plant::StepRecord& r) {
+    StepReport s;
+    s.k = r.k;
+    s.controller_index = step_controller;
+    s.controller_payload_kg = library[step_controller].nominal_payload_kg;
+    s.payload_kg = r.payload_kg;
+    s.energy_J = r.energy_J;
+    s.duration_s = r.duration_s;
+    s.length_m = r.length_m;
+    s.min_normal_force_N = r.min_normal_force_N;
+    s.max_friction_ratio = r.max_friction_ratio;
+    s.max_abs_torque_Nm = r.max_abs_torque_Nm;
+    s.min_swing_clearance_m = r.min_swing_clearance_m;
+    s.fixed_point_distance = fixedPointDistance(library[step_controller], r.q_post, r.qd_post);
+    result.steps.push_back(s);
+  });
+
+  const double tick = 1.0 / o.rate_hz;
+  if (o.mode == ControlMode::kIdeal) {
+    const plant::ModelTorqueLaw law = [&](const Vec7<double>& q, const Vec7<double>& qd) {
+      return hzdControl(library[step_controller], q, qd).u;
+    };
+    while (plant.stepsCompleted() < o.steps && !plant.failure().failed) plant.advance(law, tick);
+  } else {
+    WalkingController controller(library, count, o.controller);
+    while (plant.stepsCompleted() < o.steps && !plant.failure().failed) {
+      const WalkingController::Tick t = controller.tick(plant.sense());
+      step_controller = t.active_index;
+      plant.advanceHeld(t.command, tick);
+    }
+  }
+  result.steps_completed = plant.stepsCompleted();
+  result.fell = plant.failure().failed;
+  result.fall_reason = plant.failure().reason;
+  result.fall_time_s = plant.failure().time_s;
+  result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+double steadyEnergyPerStep(const WalkResult& r, int window) {
+  const int n = static_cast<int>(r.steps.size());
+  if (n == 0) return 0.0;
+  const int from = std::max(0, n - window);
+  double e = 0.0;
+  for (int i = from; i < n; ++i) e += r.steps[i].energy_J;
+  return e / (n - from);
+}
+
+void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r) {
+  out << "{\n  \"plant\": " << json::quoted(r.plant) << ",\n"
+      << "  \"payload_kg\": " << json::number(o.payload.massAtStep(0)) << ",\n"
+      << "  \"payload_schedule\": " << json::quoted(o.payload.describe()) << ",\n"
+      << "  \"control_mode\": " << json::quoted(o.mode == ControlMode::kIdeal ? "ideal" : "firmware") << ",\n"
+      << "  \"rate_hz\": " << json::number(o.rate_hz) << ",\n"
+      << "  \"steps_requested\": " << o.steps << ",\n"
+      << "  \"steps_completed\": " << r.steps_completed << ",\n"
+      << "  \"fell\": " << (r.fell ? "true" : "false") << ",\n"
+      << "  \"fall_reason\": " << (r.fell ? json::quoted(r.fall_reason) : "null") << ",\n"
+      << "  \"steady_energy_per_step_J\": " << json::number(steadyEnergyPerStep(r)) << ",\n"
+      << "  \"wall_seconds\": " << json::number(r.wall_seconds) << ",\n"
+      << "  \"steps\": [\n";
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const StepReport& s = r.steps[i];
+    out << "    {\"k\": " << s.k << ", \"controller_index\": " << s.controller_index
+        << ", \"controller_payload_kg\": " << json::number(s.controller_payload_kg)
+        << ", \"payload_kg\": " << json::number(s.payload_kg) << ", \"energy_J\": " << json::number(s.energy_J)
+        << ", \"duration_s\": " << json::number(s.duration_s) << ", \"length_m\": " << json::number(s.length_m)
+        << ", \"min_normal_force_N\": " << json::number(s.min_normal_force_N)
+        << ", \"max_friction_ratio\": " << json::number(s.max_friction_ratio)
+        << ", \"max_abs_torque_Nm\": " << json::number(s.max_abs_torque_Nm)
+        << ", \"min_swing_clearance_m\": " << json::number(s.min_swing_clearance_m)
+        << ", \"fixed_point_distance\": " << json::number(s.fixed_point_distance) << "}"
+        << (i + 1 < r.steps.size() ? ",\n" : "\n");
+  }
+  out << "  ]\n}\n";
+}
+
+}  // namespace biped::walk

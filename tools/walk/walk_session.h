@@ -1,0 +1,55 @@
+// One walk of the firmware's control code against a plant, in one process: the engine behind
+// `walk`, `cross-mass` and the campaigns.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "control/gait.h"
+#include "plant/payload_schedule.h"
+
+namespace biped::walk {
+
+enum class ControlMode {
+  kFirmware,  // the firmware's WalkingController ticking at rate_hz, torques held between ticks
+  kIdeal,     // the control law evaluated at every integration stage (reference plant only)
+};
+
+struct WalkOptions {
+  std::string plant = "reference";
+  plant::PayloadSchedule payload{0.0};
+  int steps = 30;
+  int controller = 0;
+  double rate_hz = 1000.0;
+  double plant_dt_s = 1e-4;
+  ControlMode mode = ControlMode::kFirmware;
+};
+
+struct StepReport {
+  int k = 0;
+  int controller_index = 0;
+  double controller_payload_kg = 0.0;
+  double payload_kg = 0.0;  // the plant's true payload (for reports; never given to the firmware)
+  double energy_J = 0.0, duration_s = 0.0, length_m = 0.0;
+  double min_normal_force_N = 0.0, max_friction_ratio = 0.0, max_abs_torque_Nm = 0.0, min_swing_clearance_m = 0.0;
+  double fixed_point_distance = 0.0;  // |x+ - x*| / |x*| of the controller active in this step
+};
+
+struct WalkResult {
+  std::string plant;
+  int steps_completed = 0;
+  bool fell = false;
+  std::string fall_reason;
+  double fall_time_s = 0.0;
+  std::vector<StepReport> steps;
+  double wall_seconds = 0.0;
+};
+
+WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& options);
+
+// Mean energy per step over the last `window` steps (the steady value).
+double steadyEnergyPerStep(const WalkResult& r, int window = 10);
+
+void writeWalkJson(std::ostream& out, const WalkOptions& options, const WalkResult& result);
+
+}  // namespace biped::walk
