@@ -24,7 +24,7 @@ include(ProjectWarnings)
 enable_testing()
 
 add_subdirectory(firmware)
-add_subdirectory(gains)
+
 add_subdirectory(tools)
 add_subdirectory(test)
 add_subdirectory(bench)

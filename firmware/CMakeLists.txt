@@ -3,6 +3,16 @@ add_library(biped_model INTERFACE)
 target_include_directories(biped_model INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(biped_model INTERFACE Eigen3::Eigen)
 
-# The control law and stance bookkeeping (double, no heap in the loop).
-add_library(biped_control STATIC control/hzd_control_law.cpp control/stance_tracker.cpp control/walking_controller.cpp)
+# Control law, stance bookkeeping, supervisor (double, static memory, no heap in the loop).
+add_library(biped_control STATIC
+  control/hzd_control_law.cpp
+  control/stance_tracker.cpp
+  control/walking_controller.cpp
+  supervisor/estimator_bank.cpp
+  supervisor/supervisor.cpp)
 target_link_libraries(biped_control PUBLIC biped_model PRIVATE project_warnings)
+
+# The generated gait library (gains/, written by tools/make-gain-library), compiled in as constants.
+add_library(gain_library INTERFACE)
+target_include_directories(gain_library INTERFACE ${CMAKE_SOURCE_DIR}/gains)
+target_link_libraries(gain_library INTERFACE biped_model)

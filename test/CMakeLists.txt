@@ -32,3 +32,19 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME urdf_matches_pinocchio
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_urdf_pinocchio.py ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(urdf_matches_pinocchio PROPERTIES LABELS integration)
+
+project_gtest(test_bezier unit control/test_bezier.cpp LIBS biped_control)
+project_gtest(test_control_law unit control/test_control_law.cpp LIBS biped_control gain_library allocation_counter)
+
+project_gtest(test_gain_library integration gains/test_gain_library.cpp LIBS hzd_design gain_library)
+target_compile_definitions(test_gain_library PRIVATE GAINS_DIR="${CMAKE_SOURCE_DIR}/gains")
+
+project_gtest(test_walk integration tools/test_walk.cpp LIBS walk_session gain_library)
+target_compile_definitions(test_walk PRIVATE WALK_BIN="$<TARGET_FILE:walk>")
+add_dependencies(test_walk walk)
+
+project_gtest(test_estimator_bank unit supervisor/test_estimator_bank.cpp LIBS biped_control gain_library allocation_counter)
+project_gtest(test_supervisor_walks integration supervisor/test_supervisor_walks.cpp LIBS walk_session gain_library)
+
+add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(layering PROPERTIES LABELS unit)

@@ -28,3 +28,6 @@ target_link_libraries(walk_session PUBLIC reference_plant biped_control PRIVATE 
 
 add_executable(walk walk/walk_main.cpp)
 target_link_libraries(walk PRIVATE walk_session gain_library project_warnings)
+
+add_executable(cross-mass walk/cross_mass_main.cpp)
+target_link_libraries(cross-mass PRIVATE walk_session gain_library Threads::Threads project_warnings)

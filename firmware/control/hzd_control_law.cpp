@@ -16,6 +16,11 @@ Vec6<double> torqueLimits() {
 }
 
 ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd) {
+  return hzdControl(gait, q, qd, computeDynamicsTerms<double>(q, qd));
+}
+
+ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd,
+                         const DynamicsTerms<double>& terms) {
   ControlOutput out{};
   const double theta = stanceLegAngle<double>(q);
   const double dtheta = stanceLegAngle<double>(qd);
@@ -30,7 +35,6 @@ ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, cons
   out.y = q.head<kNumActuated>() - d.hd;
   out.dy = Jy * qd;
 
-  const DynamicsTerms<double> terms = computeDynamicsTerms<double>(q, qd);
   const double p = gait.nominal_payload_kg;
   const Eigen::LLT<Mat7<double>> llt(terms.M(p));
   Eigen::Matrix<double, kNumCoords, kNumActuated + 1> rhs;

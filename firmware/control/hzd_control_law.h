@@ -4,6 +4,7 @@
 #pragma once
 
 #include "control/gait.h"
+#include "model/dynamics.h"
 
 namespace biped {
 
@@ -17,6 +18,9 @@ struct ControlOutput {
 };
 
 ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd);
+// The same with the model terms at (q, qd) already computed (shared with the estimators).
+ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd,
+                         const DynamicsTerms<double>& terms);
 
 // Per-joint torque limits, model order.
 Vec6<double> torqueLimits();

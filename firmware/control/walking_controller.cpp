@@ -4,25 +4,39 @@
 
 namespace biped {
 
-WalkingController::WalkingController(const GaitParameters* library, int count, int initial_index, Leg initial_stance,
-                                     TouchdownSettings touchdown)
-    : library_(library), count_(count), active_(initial_index), pending_(initial_index), tracker_(initial_stance, touchdown) {}
+WalkingController::WalkingController(const GaitParameters* library, int count, const SupervisorConfig& supervisor,
+                                     int initial_index, Leg initial_stance, TouchdownSettings touchdown)
+    : library_(library),
+      count_(count),
+      active_(initial_index),
+      tracker_(initial_stance, touchdown),
+      supervisor_(library, count, supervisor) {
+  restart(initial_index, initial_stance);
+}
 
-void WalkingController::selectForNextStep(int index) {
-  if (index >= 0 && index < count_) pending_ = index;
+void WalkingController::restart(int initial_index, Leg stance) {
+  active_ = initial_index;
+  tracker_.setStance(stance);
+  supervisor_.reset(initial_index);
+  started_ = false;
 }
 
 WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
   Tick t{};
   tracker_.toModel(sensed, t.q, t.qd);
   const double phase = normalizedPhase(library_[active_], stanceLegAngle<double>(t.q));
-  t.touchdown = tracker_.detectTouchdown(sensed, t.q, phase);
+  t.touchdown = started_ && tracker_.detectTouchdown(sensed, t.q, phase);
   if (t.touchdown) {
     ++steps_;
-    active_ = pending_;
     tracker_.toModel(sensed, t.q, t.qd);  // relabelled
   }
-  t.control = hzdControl(library_[active_], t.q, t.qd);
+  const double dt = started_ ? sensed.time_s - last_time_ : 0.0;
+  if (!started_ || t.touchdown) active_ = supervisor_.onStepStart();
+  started_ = true;
+  last_time_ = sensed.time_s;
+  const DynamicsTerms<double> terms = computeDynamicsTerms<double>(t.q, t.qd);
+  t.control = hzdControl(library_[active_], t.q, t.qd, terms);
+  supervisor_.update(terms, t.qd, t.control.u, dt);
   t.command = tracker_.toPhysical(t.control.u);
   t.active_index = active_;
   t.step = steps_;

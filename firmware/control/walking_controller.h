@@ -1,17 +1,19 @@
-// The low-level walking loop of one tick: stance bookkeeping, the active library controller's
-// HZD law, and the switch to the controller chosen for the next step (applied at touchdown).
+// One tick of the walking firmware: stance bookkeeping, the supervisor's choice of controller at
+// touchdown, the active library controller's HZD law, and the supervisor's estimator update with
+// the torques applied. The model terms are computed once per tick and shared.
 #pragma once
 
 #include "control/gait.h"
 #include "control/hzd_control_law.h"
 #include "control/stance_tracker.h"
+#include "supervisor/supervisor.h"
 
 namespace biped {
 
 class WalkingController {
  public:
-  WalkingController(const GaitParameters* library, int count, int initial_index, Leg initial_stance = kLeftLeg,
-                    TouchdownSettings touchdown = {});
+  WalkingController(const GaitParameters* library, int count, const SupervisorConfig& supervisor,
+                    int initial_index, Leg initial_stance = kLeftLeg, TouchdownSettings touchdown = {});
 
   struct Tick {
     MotorCommand command;
@@ -24,10 +26,10 @@ class WalkingController {
 
   Tick tick(const SensedState& sensed);
 
-  // The controller for the next step (from the supervisor); applied at the next touchdown.
-  void selectForNextStep(int index);
+  // Restarts stepping and the supervisor's search (start-up, re-entry from safe mode).
+  void restart(int initial_index, Leg stance);
   int active() const { return active_; }
-  int pending() const { return pending_; }
+  const Supervisor& supervisor() const { return supervisor_; }
   int stepsCompleted() const { return steps_; }
   Leg stance() const { return tracker_.stance(); }
   const GaitParameters& gait(int index) const { return library_[index]; }
@@ -37,9 +39,11 @@ class WalkingController {
   const GaitParameters* library_;
   int count_;
   int active_;
-  int pending_;
   int steps_ = 0;
+  bool started_ = false;
+  double last_time_ = 0.0;
   StanceTracker tracker_;
+  Supervisor supervisor_;
 };
 
 }  // namespace biped

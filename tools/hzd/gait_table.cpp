@@ -117,6 +117,7 @@ void writeGaitTable(std::ostream& o, const GaitTable& t) {
   o << "},\n";
   o << "  \"max_constraint_violation\": " << json::number(t.max_violation) << ",\n";
   o << "  \"design_variables\": " << json::array(t.design_variables) << ",\n";
+  o << "  \"initial_design_variables\": " << json::array(t.initial_design_variables) << ",\n";
   o << "  \"tool\": {\"name\": \"hzd-design\", \"source_revision\": " << json::quoted(t.source_revision)
     << ", \"warm_start\": " << json::quoted(t.warm_start) << ", \"options\": {"
     << "\"degree\": " << s.degree << ", \"intervals\": " << s.intervals
@@ -187,6 +188,7 @@ bool readGaitTable(const std::string& path, GaitTable& t, std::string& error) {
     return false;
   }
   t.design_variables = v["design_variables"].numbers();
+  t.initial_design_variables = v["initial_design_variables"].numbers();
   t.feasible = v["feasible"].boolean();
   t.closed_loop_ok = v["closed_loop_ok"].boolean();
   t.restricted_multiplier = v["poincare"]["restricted_multiplier"].number();
@@ -198,6 +200,7 @@ bool readGaitTable(const std::string& path, GaitTable& t, std::string& error) {
   t.cost_of_transport = v["cost_of_transport"].number();
   t.u2_per_meter = v["design_cost_u2_per_m"].number();
   t.source_revision = v["tool"]["source_revision"].string();
+  t.warm_start = v["tool"]["warm_start"].string();
   if (static_cast<int>(t.design_variables.size()) != numDesignVariables(g.degree)) {
     error = path + ": design_variables has the wrong length for degree " + std::to_string(g.degree);
     return false;

@@ -18,6 +18,7 @@ struct GaitTable {
   std::string source_revision = "unknown";
   std::string warm_start = "default";
   std::vector<double> design_variables;
+  std::vector<double> initial_design_variables;  // where the optimizer started (for --repeat)
   GaitParameters gait{};
   bool feasible = false;
   double max_violation = 0.0;

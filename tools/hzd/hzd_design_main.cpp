@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cli::Args args({{"payload-kg", true, "nominal payload of this controller (required)", "KG"},
                   {"out", true, "gain table to write (JSON, required)", "FILE"},
                   {"warm-start", true, "start from this gain table's design (e.g. the neighbouring mass)", "FILE"},
+                  {"repeat", true, "re-run the design recorded in this table: same start, degree, intervals and gains", "FILE"},
                   {"degree", true, "Bezier degree, >= 5 (default 5)", "M"},
                   {"intervals", true, "Simpson intervals along the step (default 20)", "N"},
                   {"kp", true, "output PD proportional gain (default 400)", "1/S2"},
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
       !args.number("max-speed", cfg.max_speed_mps, cfg.max_speed_mps) ||
       !args.number("min-normal-force", cfg.min_normal_force_N, cfg.min_normal_force_N))
     return usageError(args.error());
-  if (!args.has("payload-kg")) return usageError("--payload-kg is required");
+  if (!args.has("payload-kg") && !args.has("repeat")) return usageError("--payload-kg is required");
   if (!args.has("out")) return usageError("--out is required");
   if (cfg.payload_kg < 0.0 || cfg.payload_kg > 2.0) return usageError("--payload-kg must be within [0, 2]");
   if (degree < 5 || degree > kMaxBezierDegree || degree != static_cast<int>(degree))
@@ -75,6 +76,25 @@ int main(int argc, char** argv) {
     warm = args.string("warm-start");
     warm = warm.substr(warm.find_last_of('/') + 1);
   }
+  if (args.has("repeat")) {
+    if (args.has("warm-start")) return usageError("give --warm-start or --repeat, not both");
+    hzd::GaitTable recorded;
+    std::string error;
+    if (!hzd::readGaitTable(args.string("repeat"), recorded, error)) {
+      std::cerr << "hzd-design: " << error << "\n";
+      return 1;
+    }
+    if (static_cast<int>(recorded.initial_design_variables.size()) != hzd::numDesignVariables(recorded.settings.degree)) {
+      std::cerr << "hzd-design: " << args.string("repeat") << " records no usable initial_design_variables\n";
+      return 1;
+    }
+    const double payload = cfg.payload_kg;
+    cfg = recorded.settings;
+    cfg.payload_kg = args.has("payload-kg") ? payload : recorded.gait.nominal_payload_kg;
+    gains = recorded.gains;
+    x0 = recorded.initial_design_variables;
+    warm = recorded.warm_start;
+  }
   if (progress) *progress << "hzd-design: payload " << cfg.payload_kg << " kg, degree " << cfg.degree << ", warm start " << warm << "\n";
 
   const hzd::DesignResult design = hzd::designGait(cfg, x0, progress);
@@ -87,6 +107,7 @@ int main(int argc, char** argv) {
   hzd::GaitTable table = hzd::makeGaitTable(cfg, design, gains, check);
   table.source_revision = args.string("source-revision", "unknown");
   table.warm_start = warm;
+  table.initial_design_variables = x0;
 
   std::ofstream out(args.string("out"));
   if (!out) {

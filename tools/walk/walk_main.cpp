@@ -4,6 +4,7 @@
 
 #include "common/cli_args.h"
 #include "gait_library.h"
+#include "supervisor/supervisor_config.h"
 #include "walk/walk_session.h"
 
 namespace {
@@ -17,14 +18,21 @@ int usageError(const std::string& m) {
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"plant", true, "reference (the exact hybrid model)", "NAME"},
+  cli::Args args({{"plant", true, "reference (the exact hybrid model; default)", "NAME"},
                   {"payload-kg", true, "true payload of the plant (default 0)", "KG"},
                   {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25:0 (step:kg)", "SPEC"},
                   {"steps", true, "steps to walk (default 30)", "N"},
                   {"controller", true, "library controller index, 0 = lightest (default 0)", "R"},
                   {"rate-hz", true, "firmware control rate (default 1000)", "HZ"},
                   {"plant-dt", true, "plant integration step (default 1e-4)", "S"},
+                  {"friction", true, "ground friction coefficient (default 0.8)", "MU"},
                   {"control-mode", true, "firmware (ticks at --rate-hz) or ideal (law at every RK4 stage)", "MODE"},
+                  {"supervisor", true, "off (default), binary, bracket, bank9 or bank401", "MODE"},
+                  {"random-switching", true, "a uniformly random controller every step, seeded (no supervisor)", "SEED"},
+                  {"dwell-steps", true, "supervisor dwell time N_d in steps (default 1)", "N"},
+                  {"window-fraction", true, "monitoring window T_h / nominal step duration (default 0.8)", "F"},
+                  {"lambda", true, "estimator pole, A_p = -lambda I (default 10)", "1/S"},
+                  {"trace", true, "CSV time series of every active estimator's |e_p| and l_p", "FILE"},
                   {"json", true, "write the per-step report here", "FILE"},
                   {"quiet", false, "no per-step output", ""},
                   {"help", false, "show this help", ""}});
@@ -40,7 +48,7 @@ int main(int argc, char** argv) {
   double steps = 30, controller = 0, payload = 0.0;
   if (!args.number("steps", 30, steps) || !args.number("controller", 0, controller) ||
       !args.number("rate-hz", 1000, o.rate_hz) || !args.number("plant-dt", 1e-4, o.plant_dt_s) ||
-      !args.number("payload-kg", 0.0, payload))
+      !args.number("payload-kg", 0.0, payload) || !args.number("friction", 0.8, o.friction_mu))
     return usageError(args.error());
   o.plant = args.string("plant", "reference");
   if (o.plant != "reference") return usageError("--plant must be 'reference' (got '" + o.plant + "')");
@@ -49,6 +57,7 @@ int main(int argc, char** argv) {
     return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
   if (o.rate_hz < 100 || o.rate_hz > 20000) return usageError("--rate-hz must be within [100, 20000]");
   if (o.plant_dt_s <= 0 || o.plant_dt_s > 1.0 / o.rate_hz) return usageError("--plant-dt must be in (0, 1/rate]");
+  if (o.friction_mu <= 0.0 || o.friction_mu > 5.0) return usageError("--friction must be in (0, 5]");
   const std::string mode = args.string("control-mode", "firmware");
   if (mode == "ideal") o.mode = walk::ControlMode::kIdeal;
   else if (mode != "firmware") return usageError("--control-mode must be firmware or ideal");
@@ -60,14 +69,52 @@ int main(int argc, char** argv) {
     if (payload < 0.0 || payload > 5.0) return usageError("--payload-kg must be within [0, 5]");
     o.payload = plant::PayloadSchedule(payload);
   }
+  const std::string sup = args.string("supervisor", "off");
+  if (!parseSupervisorMode(sup.c_str(), o.supervisor.mode) || o.supervisor.mode == SupervisorMode::kRandom)
+    return usageError("--supervisor must be off, binary, bracket, bank9 or bank401 (got '" + sup + "')");
+  double seed = 0, dwell = 1;
+  if (!args.number("random-switching", 0, seed) || !args.number("dwell-steps", 1, dwell) ||
+      !args.number("window-fraction", o.supervisor.window_fraction, o.supervisor.window_fraction) ||
+      !args.number("lambda", o.supervisor.lambda, o.supervisor.lambda))
+    return usageError(args.error());
+  if (args.has("random-switching")) {
+    if (o.supervisor.mode != SupervisorMode::kOff) return usageError("--random-switching replaces the supervisor");
+    if (seed < 0 || seed != static_cast<double>(static_cast<long long>(seed))) return usageError("--random-switching needs a non-negative integer seed");
+    o.supervisor.mode = SupervisorMode::kRandom;
+    o.supervisor.random_seed = static_cast<std::uint64_t>(seed);
+  }
+  if (dwell < 1 || dwell != static_cast<int>(dwell)) return usageError("--dwell-steps must be a positive integer");
+  o.supervisor.dwell_steps = static_cast<int>(dwell);
+  if (o.supervisor.window_fraction <= 0 || o.supervisor.window_fraction > 1.5) return usageError("--window-fraction must be in (0, 1.5]");
+  if (o.supervisor.lambda < 0) return usageError("--lambda must be >= 0");
+  if (o.mode == walk::ControlMode::kIdeal && o.supervisor.mode != SupervisorMode::kOff)
+    return usageError("--control-mode ideal runs one fixed controller (no supervisor)");
   o.steps = static_cast<int>(steps);
   o.controller = static_cast<int>(controller);
 
-  const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+  std::ofstream trace_file;
+  if (args.has("trace")) {
+    trace_file.open(args.string("trace"));
+    if (!trace_file) {
+      std::cerr << "walk: cannot write " << args.string("trace") << "\n";
+      return 1;
+    }
+  }
+  const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o, args.has("trace") ? &trace_file : nullptr);
   if (!args.has("quiet")) {
-    for (const walk::StepReport& s : r.steps)
+    for (const walk::StepReport& s : r.steps) {
       std::cout << "step " << s.k << ": controller " << s.controller_index << " (" << s.controller_payload_kg * 1000
-                << " g), energy " << s.energy_J << " J, " << s.length_m << " m in " << s.duration_s << " s\n";
+                << " g), energy " << s.energy_J << " J, " << s.length_m << " m in " << s.duration_s << " s";
+      if (s.p_hat_kg >= 0.0) {
+        std::cout << ", p_hat " << s.p_hat_kg * 1000 << " g" << (s.at_edge ? " (at edge)" : "") << ", set {";
+        if (s.estimator_set_kg.size() <= 9)
+          for (std::size_t i = 0; i < s.estimator_set_kg.size(); ++i) std::cout << (i ? "," : "") << s.estimator_set_kg[i] * 1000;
+        else
+          std::cout << s.estimator_set_kg.size() << " candidates";
+        std::cout << "} g";
+      }
+      std::cout << "\n";
+    }
   }
   std::cout << "walk: " << r.steps_completed << "/" << o.steps << " steps on the " << r.plant << " plant, payload "
             << o.payload.describe() << " kg" << (r.fell ? ", FELL: " + r.fall_reason : ", no fall")

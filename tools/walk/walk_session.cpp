@@ -6,6 +6,7 @@
 
 #include "common/json_writer.h"
 #include "control/hzd_control_law.h"
+#include "control/phase.h"
 #include "control/walking_controller.h"
 #include "plant/reference_plant.h"
 
@@ -19,14 +20,22 @@ double fixedPointDistance(const GaitParameters& g, const Vec7<double>& q, const 
   return (x - star).norm() / star.norm();
 }
 
+void writeTraceRow(std::ostream& out, double time, const WalkingController::Tick& t, const Supervisor& sup) {
+  const EstimatorBank& bank = sup.bank();
+  out << time << ',' << t.step << ',' << t.active_index << ',' << stanceLegAngle<double>(t.q) << ',' << bank.count();
+  for (int i = 0; i < bank.count(); ++i) out << ',' << bank.candidate(i) << ',' << bank.errorNorm(i) << ',' << bank.monitoring(i);
+  out << '\n';
+}
+
 }  // namespace
 
-WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& o) {
+WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& o, std::ostream* trace) {
   const auto start = std::chrono::steady_clock::now();
   WalkResult result;
   result.plant = o.plant;
   plant::ReferencePlantOptions popt;
   popt.dt_s = o.plant_dt_s;
+  popt.friction_mu = o.friction_mu;
   plant::ReferencePlant plant(popt, o.payload);
   const GaitParameters& first = library[o.controller];
   plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7));
@@ -50,18 +59,34 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   });
 
   const double tick = 1.0 / o.rate_hz;
+  if (trace) *trace << "time_s,step,controller,theta_rad,estimators,then per estimator: mass_kg,error_norm,monitoring\n";
   if (o.mode == ControlMode::kIdeal) {
     const plant::ModelTorqueLaw law = [&](const Vec7<double>& q, const Vec7<double>& qd) {
       return hzdControl(library[step_controller], q, qd).u;
     };
     while (plant.stepsCompleted() < o.steps && !plant.failure().failed) plant.advance(law, tick);
   } else {
-    WalkingController controller(library, count, o.controller);
+    SupervisorConfig sup = o.supervisor;
+    if (sup.mode == SupervisorMode::kOff) sup.fixed_controller = o.controller;
+    WalkingController controller(library, count, sup, o.controller);
+    auto record_window = [&](const WalkingController::Tick& t) {
+      const WindowReport& w = controller.supervisor().lastWindow();
+      const int k = t.step - 1;
+      if (k < 0 || k >= static_cast<int>(result.steps.size()) || w.step != k || w.count == 0) return;
+      StepReport& s = result.steps[k];
+      s.p_hat_kg = w.p_hat_kg;
+      s.at_edge = w.at_edge;
+      s.estimator_set_kg.assign(w.candidates_kg.begin(), w.candidates_kg.begin() + w.count);
+      s.monitoring.assign(w.monitoring.begin(), w.monitoring.begin() + w.count);
+    };
     while (plant.stepsCompleted() < o.steps && !plant.failure().failed) {
       const WalkingController::Tick t = controller.tick(plant.sense());
+      if (t.touchdown) record_window(t);
+      if (trace) writeTraceRow(*trace, plant.time(), t, controller.supervisor());
       step_controller = t.active_index;
       plant.advanceHeld(t.command, tick);
     }
+    if (!plant.failure().failed) record_window(controller.tick(plant.sense()));  // the last touchdown
   }
   result.steps_completed = plant.stepsCompleted();
   result.fell = plant.failure().failed;
@@ -84,6 +109,7 @@ void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r)
   out << "{\n  \"plant\": " << json::quoted(r.plant) << ",\n"
       << "  \"payload_kg\": " << json::number(o.payload.massAtStep(0)) << ",\n"
       << "  \"payload_schedule\": " << json::quoted(o.payload.describe()) << ",\n"
+      << "  \"supervisor\": " << json::quoted(supervisorModeName(o.supervisor.mode)) << ",\n"
       << "  \"control_mode\": " << json::quoted(o.mode == ControlMode::kIdeal ? "ideal" : "firmware") << ",\n"
       << "  \"rate_hz\": " << json::number(o.rate_hz) << ",\n"
       << "  \"steps_requested\": " << o.steps << ",\n"
@@ -103,7 +129,12 @@ void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r)
         << ", \"max_friction_ratio\": " << json::number(s.max_friction_ratio)
         << ", \"max_abs_torque_Nm\": " << json::number(s.max_abs_torque_Nm)
         << ", \"min_swing_clearance_m\": " << json::number(s.min_swing_clearance_m)
-        << ", \"fixed_point_distance\": " << json::number(s.fixed_point_distance) << "}"
+        << ", \"fixed_point_distance\": " << json::number(s.fixed_point_distance);
+    if (s.p_hat_kg >= 0.0) {
+      out << ", \"p_hat_kg\": " << json::number(s.p_hat_kg) << ", \"at_edge\": " << (s.at_edge ? "true" : "false")
+          << ", \"estimator_set_kg\": " << json::array(s.estimator_set_kg) << ", \"monitoring\": " << json::array(s.monitoring);
+    }
+    out << "}"
         << (i + 1 < r.steps.size() ? ",\n" : "\n");
   }
   out << "  ]\n}\n";

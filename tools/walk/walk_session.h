@@ -7,6 +7,7 @@
 
 #include "control/gait.h"
 #include "plant/payload_schedule.h"
+#include "supervisor/supervisor_config.h"
 
 namespace biped::walk {
 
@@ -22,7 +23,13 @@ struct WalkOptions {
   int controller = 0;
   double rate_hz = 1000.0;
   double plant_dt_s = 1e-4;
+  double friction_mu = 0.8;  // the stance foot slips beyond this ratio
   ControlMode mode = ControlMode::kFirmware;
+  SupervisorConfig supervisor = [] {
+    SupervisorConfig c;
+    c.mode = SupervisorMode::kOff;
+    return c;
+  }();
 };
 
 struct StepReport {
@@ -33,6 +40,10 @@ struct StepReport {
   double energy_J = 0.0, duration_s = 0.0, length_m = 0.0;
   double min_normal_force_N = 0.0, max_friction_ratio = 0.0, max_abs_torque_Nm = 0.0, min_swing_clearance_m = 0.0;
   double fixed_point_distance = 0.0;  // |x+ - x*| / |x*| of the controller active in this step
+  // The supervisor's window in this step (empty for off and random).
+  double p_hat_kg = -1.0;
+  bool at_edge = false;
+  std::vector<double> estimator_set_kg, monitoring;
 };
 
 struct WalkResult {
@@ -45,7 +56,9 @@ struct WalkResult {
   double wall_seconds = 0.0;
 };
 
-WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& options);
+// trace (optional): CSV per tick of time, step, controller, theta and every active estimator's
+// candidate mass, |e_p| and l_p (firmware mode only).
+WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& options, std::ostream* trace = nullptr);
 
 // Mean energy per step over the last `window` steps (the steady value).
 double steadyEnergyPerStep(const WalkResult& r, int window = 10);

@@ -1,0 +1,52 @@
+// The multi-estimator (paper eq. 10) for up to kMaxCandidates payloads, with the monitoring
+// signals (eq. 11). x_hat_p' = -lambda (x_hat_p - x) + f_p(x) + g_p(x) u. The position part of
+// the error e_p = x_hat_p - x stays exactly zero, so only the velocity part is carried; it obeys
+// e_p' = -lambda e_p + (qdd_p(x, u) - qdd). Over one tick (u held) it is integrated exactly for a
+// linear-in-time drive, using qdd_p at both ends of the tick (trapezoid, O(dt^2) error) and the
+// measured velocity change for qdd. Static memory; all candidates share the model terms and M0's
+// factorization (PayloadBankSolver, 2x2 Woodbury corrections).
+#pragma once
+
+#include <array>
+
+#include "model/payload_bank.h"
+
+namespace biped {
+
+inline constexpr int kMaxCandidates = 401;
+
+class EstimatorBank {
+ public:
+  // Starts a new window: these candidates, every error and monitoring signal at zero.
+  void reset(const double* candidates_kg, int count);
+
+  // One tick at the measured state (terms computed there), with u the input applied from now
+  // until the next tick. Accumulates the monitoring signals while `in_window`.
+  void update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u, double dt,
+              double lambda, bool in_window);
+
+  int count() const { return count_; }
+  double candidate(int i) const { return candidates_[i]; }
+  double monitoring(int i) const { return monitoring_[i]; }
+  double errorNorm(int i) const { return error_[i].norm(); }
+  // Index of the smallest monitoring signal; ties go to the lighter candidate (deterministic).
+  int argmin() const;
+  // Index of the second smallest (same tie rule); -1 with fewer than two candidates.
+  int second() const;
+  bool solverOk() const { return solver_ok_; }
+
+ private:
+  int count_ = 0;
+  bool have_previous_ = false;
+  bool solver_ok_ = true;
+  Vec7<double> previous_qd_ = Vec7<double>::Zero();
+  Vec6<double> previous_u_ = Vec6<double>::Zero();
+  std::array<double, kMaxCandidates> candidates_{};
+  std::array<double, kMaxCandidates> monitoring_{};
+  std::array<Vec7<double>, kMaxCandidates> error_{};
+  std::array<Vec7<double>, kMaxCandidates> qdd_start_{};  // qdd_p at the start of the current tick
+  std::array<Vec7<double>, kMaxCandidates> qdd_scratch_{};
+  PayloadBankSolver solver_;
+};
+
+}  // namespace biped

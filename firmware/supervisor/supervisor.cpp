@@ -1,0 +1,210 @@
+#include "supervisor/supervisor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "model/robot_parameters.h"
+
+namespace biped {
+
+const char* supervisorModeName(SupervisorMode m) {
+  switch (m) {
+    case SupervisorMode::kOff: return "off";
+    case SupervisorMode::kBinary: return "binary";
+    case SupervisorMode::kBracket: return "bracket";
+    case SupervisorMode::kBank9: return "bank9";
+    case SupervisorMode::kBank401: return "bank401";
+    case SupervisorMode::kRandom: return "random";
+  }
+  return "?";
+}
+
+bool parseSupervisorMode(const char* text, SupervisorMode& out) {
+  for (SupervisorMode m : {SupervisorMode::kOff, SupervisorMode::kBinary, SupervisorMode::kBracket, SupervisorMode::kBank9,
+                           SupervisorMode::kBank401, SupervisorMode::kRandom}) {
+    if (std::strcmp(text, supervisorModeName(m)) == 0) {
+      out = m;
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+
+constexpr double kMassTolerance = 1e-9;
+bool sameMass(double a, double b) { return std::abs(a - b) < kMassTolerance; }
+
+// xorshift64*: deterministic, no state beyond one word.
+std::uint64_t nextRandom(std::uint64_t& s) {
+  s ^= s >> 12;
+  s ^= s << 25;
+  s ^= s >> 27;
+  return s * 2685821657736338717ull;
+}
+
+}  // namespace
+
+Supervisor::Supervisor(const GaitParameters* library, int count, const SupervisorConfig& config)
+    : library_(library), library_count_(count), config_(config) {
+  reset(config.mode == SupervisorMode::kOff ? config.fixed_controller : 0);
+}
+
+int Supervisor::nearestController(double p) const {
+  int best = 0;
+  for (int r = 1; r < library_count_; ++r)
+    if (std::abs(library_[r].nominal_payload_kg - p) < std::abs(library_[best].nominal_payload_kg - p) - kMassTolerance)
+      best = r;
+  return best;
+}
+
+void Supervisor::reset(int active_controller) {
+  active_ = std::clamp(active_controller, 0, library_count_ - 1);
+  next_ = active_;
+  steps_with_active_ = 0;
+  step_ = -1;
+  time_in_step_ = 0.0;
+  window_closed_ = false;
+  window_open_step_ = false;
+  restarts_ = 0;
+  rng_ = config_.random_seed == 0 ? 0x9E3779B97F4A7C15ull : config_.random_seed;
+  p_hat_ = library_[active_].nominal_payload_kg;
+  at_edge_ = false;
+  last_window_ = WindowReport{};
+  startSearch();
+}
+
+void Supervisor::startSearch() {
+  triple_ = {params::kPayloadMin_kg, params::kPayloadMax_kg, 0.5 * (params::kPayloadMin_kg + params::kPayloadMax_kg)};
+  bracket_center_ = 0.5 * (params::kPayloadMin_kg + params::kPayloadMax_kg);
+  bracket_spacing_ = config_.bracket_start_spacing_kg;
+  settled_ = false;
+  settled_level_ = 0.0;
+  restart_pending_ = false;
+}
+
+int Supervisor::setCandidatesForStep(double* out) const {
+  switch (config_.mode) {
+    case SupervisorMode::kOff:
+    case SupervisorMode::kRandom: return 0;
+    case SupervisorMode::kBinary:
+      std::copy(triple_.begin(), triple_.end(), out);
+      return 3;
+    case SupervisorMode::kBracket: {
+      // Three candidates centred on the winner, shifted to stay inside [min, max].
+      const double lo = params::kPayloadMin_kg, hi = params::kPayloadMax_kg, h = bracket_spacing_;
+      const double c = std::clamp(bracket_center_, lo + h, hi - h);
+      out[0] = c - h;
+      out[1] = c;
+      out[2] = c + h;
+      return 3;
+    }
+    case SupervisorMode::kBank9:
+      for (int r = 0; r < library_count_; ++r) out[r] = library_[r].nominal_payload_kg;
+      return library_count_;
+    case SupervisorMode::kBank401:
+      for (int g = 0; g < kMaxCandidates; ++g) out[g] = 1e-3 * g;
+      return kMaxCandidates;
+  }
+  return 0;
+}
+
+int Supervisor::onStepStart() {
+  if (step_ >= 0 && window_open_step_ && !window_closed_) closeWindow();  // step shorter than T_h
+  ++step_;
+  // Apply the decision, at most one switch per dwell period.
+  if (config_.mode == SupervisorMode::kRandom) {
+    next_ = static_cast<int>(nextRandom(rng_) % static_cast<std::uint64_t>(library_count_));
+  }
+  if (step_ > 0 && next_ != active_ && steps_with_active_ >= config_.dwell_steps) {
+    active_ = next_;
+    steps_with_active_ = 0;
+  }
+  ++steps_with_active_;
+  if (restart_pending_) {
+    startSearch();
+    ++restarts_;
+  }
+  double candidates[kMaxCandidates];
+  const int n = setCandidatesForStep(candidates);
+  bank_.reset(candidates, n);
+  time_in_step_ = 0.0;
+  window_s_ = config_.window_fraction * library_[active_].step_duration_s;
+  window_closed_ = false;
+  window_open_step_ = n > 0;
+  return active_;
+}
+
+void Supervisor::update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u_applied, double dt) {
+  if (bank_.count() == 0) return;
+  const bool in_window = !window_closed_;
+  bank_.update(terms, qd, u_applied, dt, config_.lambda, in_window);
+  time_in_step_ += dt;
+  if (!window_closed_ && time_in_step_ >= window_s_) closeWindow();
+}
+
+void Supervisor::closeWindow() {
+  window_closed_ = true;
+  const int n = bank_.count();
+  if (n == 0) return;
+  const int best = bank_.argmin();
+  p_hat_ = bank_.candidate(best);
+  at_edge_ = sameMass(p_hat_, params::kPayloadMin_kg) || sameMass(p_hat_, params::kPayloadMax_kg);
+  next_ = nearestController(p_hat_);
+  const double winner_level = bank_.monitoring(best);
+
+  bool restarted = false;
+  if (config_.mode == SupervisorMode::kBinary || config_.mode == SupervisorMode::kBracket) {
+    if (settled_) {
+      if (winner_level > std::max(config_.restart_factor * settled_level_, config_.restart_floor)) {
+        restart_pending_ = true;
+        restarted = true;
+      } else {
+        settled_level_ = std::max(settled_level_, winner_level);
+      }
+    }
+    if (!restarted) {
+      if (config_.mode == SupervisorMode::kBinary) {
+        const int second = bank_.second();
+        const double a = bank_.candidate(best), b = bank_.candidate(second);
+        double third = 0.0;
+        for (int i = 0; i < n; ++i)
+          if (i != best && i != second) third = bank_.candidate(i);
+        const double c = 0.5 * (a + b);
+        bool in_grid = false;
+        for (int r = 0; r < library_count_; ++r) in_grid = in_grid || sameMass(library_[r].nominal_payload_kg, c);
+        const bool refine = in_grid && !sameMass(c, a) && !sameMass(c, b);
+        std::array<double, 3> next_set = {a, b, refine ? c : third};
+        const bool unchanged = !refine;
+        triple_ = next_set;
+        if (unchanged && !settled_) {
+          settled_ = true;
+          settled_level_ = winner_level;
+        }
+      } else {
+        const bool was_at_min = bracket_spacing_ <= config_.bracket_min_spacing_kg + kMassTolerance;
+        bracket_center_ = p_hat_;
+        bracket_spacing_ = std::max(0.5 * bracket_spacing_, config_.bracket_min_spacing_kg);
+        if (was_at_min && !settled_) {
+          settled_ = true;
+          settled_level_ = winner_level;
+        }
+      }
+    }
+  }
+
+  WindowReport& w = last_window_;
+  w.step = step_;
+  w.count = n;
+  for (int i = 0; i < n; ++i) {
+    w.candidates_kg[i] = bank_.candidate(i);
+    w.monitoring[i] = bank_.monitoring(i);
+  }
+  w.p_hat_kg = p_hat_;
+  w.next_controller = next_;
+  w.at_edge = at_edge_;
+  w.restarted = restarted;
+}
+
+}  // namespace biped

@@ -1,0 +1,93 @@
+// The high-level supervisor (paper Sec. II-B, IV-B, V): runs the multi-estimator over this step's
+// candidate payloads, closes the monitoring window at T_h, picks p_hat = argmin l_p(T_h) and the
+// controller chi(p_hat) (nearest library mass) for the next step, and updates the search.
+// It sees only the measured state and the input applied: it has no access to any plant.
+// Static memory: no heap after construction.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "control/gait.h"
+#include "supervisor/estimator_bank.h"
+#include "supervisor/supervisor_config.h"
+
+namespace biped {
+
+// What one monitoring window saw (for status messages and per-step reports).
+struct WindowReport {
+  int step = -1;  // the step whose window this was
+  int count = 0;
+  std::array<double, kMaxCandidates> candidates_kg{};
+  std::array<double, kMaxCandidates> monitoring{};
+  double p_hat_kg = 0.0;
+  int next_controller = 0;
+  bool at_edge = false;
+  bool restarted = false;
+};
+
+class Supervisor {
+ public:
+  Supervisor(const GaitParameters* library, int count, const SupervisorConfig& config);
+
+  // A new walk or a re-entry from safe mode: the search starts again from the full range.
+  void reset(int active_controller);
+
+  // At touchdown (and once at start): closes a window the step left open, applies the decision
+  // (respecting the dwell time) and sets up this step's estimators. Returns the controller for
+  // the step that starts now.
+  int onStepStart();
+
+  // Every tick, after the control law: the measured state's model terms and velocity, and the
+  // input applied until the next tick.
+  void update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u_applied, double dt);
+
+  const SupervisorConfig& config() const { return config_; }
+  const EstimatorBank& bank() const { return bank_; }
+  const WindowReport& lastWindow() const { return last_window_; }
+  double pHat() const { return p_hat_; }
+  bool atEdge() const { return at_edge_; }
+  int activeController() const { return active_; }
+  int nextController() const { return next_; }
+  int restarts() const { return restarts_; }
+  int step() const { return step_; }
+  double windowLength() const { return window_s_; }
+  double timeInStep() const { return time_in_step_; }
+  bool windowClosed() const { return window_closed_; }
+  // Index of the library mass nearest to p (ties to the lighter one).
+  int nearestController(double p_kg) const;
+
+ private:
+  void closeWindow();
+  void startSearch();
+  int setCandidatesForStep(double* out) const;
+
+  const GaitParameters* library_;
+  int library_count_;
+  SupervisorConfig config_;
+  EstimatorBank bank_;
+  WindowReport last_window_;
+
+  int active_ = 0;
+  int next_ = 0;
+  int steps_with_active_ = 0;
+  int step_ = -1;
+  double p_hat_ = 0.0;
+  bool at_edge_ = false;
+  double time_in_step_ = 0.0;
+  double window_s_ = 0.0;
+  bool window_closed_ = false;
+  bool window_open_step_ = false;  // a window was opened for the current step
+
+  // Search state.
+  std::array<double, 3> triple_{};  // binary: {a, b, c}; bracket: window around the winner
+  double bracket_center_ = 0.2;
+  double bracket_spacing_ = 0.2;
+  bool settled_ = false;
+  double settled_level_ = 0.0;
+  bool restart_pending_ = false;
+  int restarts_ = 0;
+  std::uint64_t rng_ = 1;
+};
+
+}  // namespace biped

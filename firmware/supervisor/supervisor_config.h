@@ -1,0 +1,36 @@
+// Options of the high-level supervisor (paper Sec. II-B, IV-B, V). Defaults are documented in
+// docs/supervisor.md with the reasons for them.
+#pragma once
+
+#include <cstdint>
+
+namespace biped {
+
+enum class SupervisorMode : int {
+  kOff = 0,      // one fixed controller
+  kBinary = 1,   // the paper's binary search over three estimators
+  kBracket = 2,  // ours: winner and two neighbours at a spacing that halves each step (default)
+  kBank9 = 3,    // one estimator per library mass, every step
+  kBank401 = 4,  // one estimator per gram of [0, 400] g, every step
+  kRandom = 5,   // a uniformly random controller every step (the dwell-time safety check)
+};
+
+const char* supervisorModeName(SupervisorMode m);
+bool parseSupervisorMode(const char* text, SupervisorMode& out);
+
+struct SupervisorConfig {
+  SupervisorMode mode = SupervisorMode::kBracket;
+  double lambda = 10.0;            // A_p = -lambda I, 1/s
+  double window_fraction = 0.8;    // T_h as a fraction of the active gait's nominal step duration
+  int dwell_steps = 1;             // N_d: steps a controller stays in the loop at least
+  int fixed_controller = 0;        // for kOff
+  std::uint64_t random_seed = 1;   // for kRandom
+  double bracket_start_spacing_kg = 0.2;
+  double bracket_min_spacing_kg = 0.05;
+  // Re-adaptation: after the search has settled, the winner's monitoring signal exceeding
+  // restart_factor times its settled level (and restart_floor) restarts the search.
+  double restart_factor = 20.0;
+  double restart_floor = 1e-4;
+};
+
+}  // namespace biped

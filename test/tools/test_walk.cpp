@@ -1,0 +1,69 @@
+// Walking on the reference plant with the compiled library, and the walk tool's interface.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "gait_library.h"
+#include "support/json_probe.h"
+#include "walk/walk_session.h"
+
+namespace biped {
+namespace {
+
+TEST(Walk, EveryControllerWalks20StepsAtItsNominalMass) {
+  for (int r = 0; r < gains::kGaitCount; ++r) {
+    walk::WalkOptions o;
+    o.steps = 20;
+    o.controller = r;
+    o.payload = plant::PayloadSchedule(gains::kGaits[r].nominal_payload_kg);
+    const walk::WalkResult res = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+    EXPECT_FALSE(res.fell) << "controller " << r << ": " << res.fall_reason;
+    EXPECT_EQ(res.steps_completed, 20);
+    ASSERT_FALSE(res.steps.empty());
+    const walk::StepReport& last = res.steps.back();
+    std::printf("controller %d: %.3f J/step, %.4f m, %.4f s, fixed-point distance %.2e (firmware, 1 kHz)\n", r,
+                last.energy_J, last.length_m, last.duration_s, last.fixed_point_distance);
+    EXPECT_LT(last.fixed_point_distance, 0.05);  // 1 kHz zero-order hold settles near the orbit
+    EXPECT_EQ(last.controller_index, r);
+  }
+}
+
+TEST(Walk, IdealControlStaysOnTheFixedPoint) {
+  for (int r : {0, gains::kGaitCount - 1}) {
+    walk::WalkOptions o;
+    o.steps = 20;
+    o.controller = r;
+    o.mode = walk::ControlMode::kIdeal;
+    o.payload = plant::PayloadSchedule(gains::kGaits[r].nominal_payload_kg);
+    const walk::WalkResult res = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+    ASSERT_FALSE(res.fell) << res.fall_reason;
+    EXPECT_LT(res.steps.back().fixed_point_distance, 1e-6);
+  }
+}
+
+TEST(WalkTool, JsonAndExitCodes) {
+  const std::string bin = WALK_BIN;
+  const std::string json_path = testing::TempDir() + "walk_test.json";
+  const test::CommandResult ok = test::runCommand(bin + " --steps 3 --controller 0 --quiet --json " + json_path);
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  FILE* f = std::fopen(json_path.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  std::string doc(1 << 16, '\0');
+  doc.resize(std::fread(doc.data(), 1, doc.size(), f));
+  std::fclose(f);
+  EXPECT_EQ(test::jsonNumbers(doc, "steps_completed").at(0), 3.0);
+  EXPECT_NE(doc.find("\"fell\": false"), std::string::npos);
+  EXPECT_EQ(test::jsonNumbers(doc, "energy_J").size(), 1u);  // first step's (the probe reads one)
+  for (const char* bad : {" --steps 0", " --controller 99", " --plant nowhere", " --payload-kg nan", " --bogus",
+                          " --payload-schedule 3:0.1,2:0.2", " --control-mode magic", " --friction -1",
+                          " --supervisor nope", " --supervisor bracket --random-switching 3"}) {
+    EXPECT_EQ(test::runCommand(bin + bad + " 2>/dev/null").exit_code, 2) << bad;
+  }
+  // Ground too slippery for the gait's friction ratio (0.46): the stance foot slips, exit code 3.
+  const test::CommandResult fall = test::runCommand(bin + " --steps 20 --controller 0 --friction 0.3 --quiet");
+  EXPECT_NE(fall.output.find("FELL: stance foot slip"), std::string::npos) << fall.output;
+  EXPECT_EQ(fall.exit_code, 3) << fall.output;
+}
+
+}  // namespace
+}  // namespace biped
