@@ -1,5 +1,6 @@
 add_library(tools_common INTERFACE)
-target_include_directories(tools_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/firmware)
+target_include_directories(tools_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/firmware
+                                                   ${CMAKE_SOURCE_DIR}/sil)
 target_link_libraries(tools_common INTERFACE biped_model)
 
 add_library(urdf_writer STATIC urdf/urdf_writer.cpp)
@@ -31,3 +32,6 @@ target_link_libraries(walk PRIVATE walk_session gain_library project_warnings)
 
 add_executable(cross-mass walk/cross_mass_main.cpp)
 target_link_libraries(cross-mass PRIVATE walk_session gain_library Threads::Threads project_warnings)
+
+add_executable(campaign walk/campaign_main.cpp)
+target_link_libraries(campaign PRIVATE walk_session gain_library Threads::Threads project_warnings)

@@ -70,6 +70,12 @@ inline PointCoefficients centerOfMassCoefficients(double p) {
   return c;
 }
 
+// Accelerations only (no reaction), for integrators.
+template <typename S> Vec7<S> forwardDynamics(const Vec7<S>& q, const Vec7<S>& qd, const Vec6<S>& u, double p) {
+  const DynamicsTerms<S> d = computeDynamicsTerms<S>(q, qd);
+  return d.M(p).llt().solve(inputForce<S>(u) - d.h(p));
+}
+
 template <typename S> struct StanceSolution {
   Vec7<S> qdd;
   Vec2<S> ground_reaction;  // force of the ground on the stance toe (x, z), N

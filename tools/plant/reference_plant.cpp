@@ -27,10 +27,10 @@ void ReferencePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg st
 
 ReferencePlant::State ReferencePlant::derivative(const State& x, const ModelTorqueLaw& law) const {
   const Vec6<double> u = law(x.q, x.qd);
-  const StanceSolution<double> s = solveStance<double>(x.q, x.qd, u, current_.payload_kg);
+  const Vec7<double> qdd = forwardDynamics<double>(x.q, x.qd, u, current_.payload_kg);
   double power = 0.0;
   for (int i = 0; i < kNumActuated; ++i) power += std::abs(u[i] * x.qd[i]);
-  return {x.qd, s.qdd, power, u.squaredNorm()};
+  return {x.qd, qdd, power, u.squaredNorm()};
 }
 
 ReferencePlant::State ReferencePlant::rk4(const State& x, double h, const ModelTorqueLaw& law) const {

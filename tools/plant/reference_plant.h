@@ -11,6 +11,7 @@
 #include "io/sensed_state.h"
 #include "model/model.h"
 #include "plant/payload_schedule.h"
+#include "plant_interface.h"
 
 namespace biped::plant {
 
@@ -23,55 +24,37 @@ struct ReferencePlantOptions {
   double clearance_window_m = 0.10;  // swing clearance is measured while |x_swing| is within this
 };
 
-struct StepRecord {
-  int k = 0;                  // 0-based step index
-  double payload_kg = 0.0;
-  double start_time_s = 0.0;
-  double duration_s = 0.0;
-  double length_m = 0.0;
-  double energy_J = 0.0;      // integral of sum |u_i qd_i|
-  double u2 = 0.0;            // integral of |u|^2
-  double min_normal_force_N = 1e300;
-  double max_friction_ratio = 0.0;
-  double max_abs_torque_Nm = 0.0;
-  double min_swing_clearance_m = 1e300;
-  double impact_friction_ratio = 0.0;
-  Vec7<double> q_post = Vec7<double>::Zero();   // model coordinates right after the impact
-  Vec7<double> qd_post = Vec7<double>::Zero();
-};
-
-struct Failure {
-  bool failed = false;
-  std::string reason;
-  double time_s = 0.0;
-};
+using sim::Failure;
+using sim::StepRecord;
 
 // Model-order torques from the model-coordinate state (the plant knows which leg is stance).
 using ModelTorqueLaw = std::function<Vec6<double>(const Vec7<double>& q, const Vec7<double>& qd)>;
 
-class ReferencePlant {
+class ReferencePlant final : public sim::Plant {
  public:
   ReferencePlant(ReferencePlantOptions options, PayloadSchedule payload);
 
-  void reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance = kLeftLeg);
+  const char* name() const override { return "reference"; }
+  void reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance) override;
+  void reset(const Vec7<double>& q, const Vec7<double>& qd) { reset(q, qd, kLeftLeg); }
 
   // Integrates for `duration` with the law evaluated at every RK4 stage. Stops early on failure.
   void advance(const ModelTorqueLaw& law, double duration);
   // Zero-order hold of a physical command (mapped to the current stance leg, also after impact).
-  void advanceHeld(const MotorCommand& command, double duration);
+  void advanceHeld(const MotorCommand& command, double duration) override;
 
   // Called after every impact, with the finished step.
-  void onStep(std::function<void(const StepRecord&)> callback) { on_step_ = std::move(callback); }
+  void onStep(std::function<void(const StepRecord&)> callback) override { on_step_ = std::move(callback); }
 
-  SensedState sense() const;
+  SensedState sense() const override;
   const Vec7<double>& q() const { return q_; }
   const Vec7<double>& qd() const { return qd_; }
   Leg stance() const { return stance_; }
-  double time() const { return time_; }
-  int stepsCompleted() const { return static_cast<int>(steps_.size()); }
-  const std::vector<StepRecord>& steps() const { return steps_; }
-  const Failure& failure() const { return failure_; }
-  double currentPayload() const { return payload_.massAtStep(stepsCompleted()); }
+  double time() const override { return time_; }
+  int stepsCompleted() const override { return static_cast<int>(steps_.size()); }
+  const std::vector<StepRecord>& steps() const override { return steps_; }
+  const Failure& failure() const override { return failure_; }
+  double currentPayload() const override { return payload_.massAtStep(stepsCompleted()); }
   Vec2<double> hipPosition() const;  // world frame (stance toe position tracked across steps)
 
  private:

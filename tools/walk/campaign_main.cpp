@@ -1,0 +1,327 @@
+// campaign: the paper's experiments as batches of walks (see --help).
+//   dwell        random switching at every gram from 1 to 400 g (the safety of N_d = 1)
+//   convergence  for every true mass and supervisor mode: when the controller settles, and |p_hat - p*|
+//   energy       cumulative energy over 30 steps: fixed 0 g controller, each mode, and the oracle
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include "common/cli_args.h"
+#include "common/json_writer.h"
+#include "common/parallel_for.h"
+#include "gait_library.h"
+#include "walk/walk_session.h"
+
+namespace {
+
+using namespace biped;
+
+struct CampaignOptions {
+  int jobs = 2;
+  double plant_dt = 2.5e-4;
+  std::vector<double> masses_kg;
+  std::vector<SupervisorMode> modes;
+  int steps = 0;
+  std::string json_path, markdown_path;
+};
+
+walk::WalkOptions baseWalk(const CampaignOptions& c, double payload, int steps) {
+  walk::WalkOptions o;
+  o.plant_dt_s = c.plant_dt;
+  o.payload = plant::PayloadSchedule(payload);
+  o.steps = steps;
+  return o;
+}
+
+class Progress {
+ public:
+  Progress(const char* what, int total) : what_(what), total_(total), start_(std::chrono::steady_clock::now()) {}
+  void tick(const std::string& line) {
+    std::lock_guard<std::mutex> lock(m_);
+    ++done_;
+    if (done_ % every() == 0 || done_ == total_)
+      std::cerr << "campaign " << what_ << ": " << done_ << "/" << total_ << " (" << elapsed() << " s) " << line << "\n";
+  }
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+ private:
+  int every() const { return std::max(1, total_ / 20); }
+  const char* what_;
+  int total_;
+  int done_ = 0;
+  std::mutex m_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+bool writeOutputs(const CampaignOptions& c, const std::string& json, const std::string& markdown) {
+  std::cout << markdown;
+  if (!c.json_path.empty()) {
+    std::ofstream o(c.json_path);
+    if (!(o << json)) return false;
+  }
+  if (!c.markdown_path.empty()) {
+    std::ofstream o(c.markdown_path);
+    if (!(o << markdown)) return false;
+  }
+  return true;
+}
+
+int runDwell(const CampaignOptions& c) {
+  const int steps = c.steps > 0 ? c.steps : 100;
+  const int n = static_cast<int>(c.masses_kg.size());
+  std::vector<walk::WalkResult> results(n);
+  Progress progress("dwell", n);
+  parallelFor(n, c.jobs, [&](int i) {
+    walk::WalkOptions o = baseWalk(c, c.masses_kg[i], steps);
+    o.supervisor.mode = SupervisorMode::kRandom;
+    o.supervisor.random_seed = 1000 + static_cast<std::uint64_t>(i);
+    results[i] = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+    progress.tick(results[i].fell ? "FALL at " + std::to_string(c.masses_kg[i]) + " kg: " + results[i].fall_reason : "");
+  });
+  const double seconds = progress.elapsed();
+  int falls = 0, total_steps = 0, switches = 0;
+  std::ostringstream fall_list;
+  for (int i = 0; i < n; ++i) {
+    falls += results[i].fell;
+    total_steps += results[i].steps_completed;
+    for (std::size_t k = 1; k < results[i].steps.size(); ++k)
+      switches += results[i].steps[k].controller_index != results[i].steps[k - 1].controller_index;
+    if (results[i].fell) fall_list << " " << c.masses_kg[i] * 1000 << " g (" << results[i].fall_reason << ")";
+  }
+  std::ostringstream j, md;
+  j << "{\n  \"campaign\": \"dwell\",\n  \"masses\": " << n << ",\n  \"steps_per_mass\": " << steps
+    << ",\n  \"total_steps\": " << total_steps << ",\n  \"controller_switches\": " << switches << ",\n  \"falls\": " << falls
+    << ",\n  \"wall_seconds\": " << json::number(seconds) << ",\n  \"steps_per_second\": " << json::number(total_steps / seconds)
+    << ",\n  \"jobs\": " << c.jobs << ",\n  \"plant_dt_s\": " << json::number(c.plant_dt) << ",\n  \"library_hash\": \""
+    << std::hex << gains::kLibraryHash << std::dec << "\"\n}\n";
+  char line[256];
+  md << "### Dwell time N_d = 1: random switching\n\n| masses | steps each | total steps | switches | falls | steps/s (" << c.jobs
+     << " jobs) |\n|---|---|---|---|---|---|\n";
+  std::snprintf(line, sizeof line, "| %d (%.0f-%.0f g) | %d | %d | %d | %d | %.0f |\n", n, c.masses_kg.front() * 1000,
+                c.masses_kg.back() * 1000, steps, total_steps, switches, falls, total_steps / seconds);
+  md << line;
+  if (falls) md << "\nFalls:" << fall_list.str() << "\n";
+  return writeOutputs(c, j.str(), md.str()) ? (falls ? 3 : 0) : 1;
+}
+
+// The 1-based step from which the controller stays the same to the end of the walk.
+int settleStep(const walk::WalkResult& r) {
+  const int n = static_cast<int>(r.steps.size());
+  if (n == 0) return -1;
+  int k = n - 1;
+  while (k > 0 && r.steps[k - 1].controller_index == r.steps[n - 1].controller_index) --k;
+  return k + 1;
+}
+
+int runConvergence(const CampaignOptions& c) {
+  const int steps = c.steps > 0 ? c.steps : 10;
+  const int nm = static_cast<int>(c.masses_kg.size()), nmode = static_cast<int>(c.modes.size());
+  std::vector<walk::WalkResult> results(nm * nmode);
+  Progress progress("convergence", nm * nmode);
+  parallelFor(nm * nmode, c.jobs, [&](int job) {
+    walk::WalkOptions o = baseWalk(c, c.masses_kg[job % nm], steps);
+    o.supervisor.mode = c.modes[job / nm];
+    results[job] = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+    progress.tick("");
+  });
+  std::ostringstream j, md;
+  j << "{\n  \"campaign\": \"convergence\",\n  \"steps\": " << steps << ",\n  \"library_hash\": \"" << std::hex
+    << gains::kLibraryHash << std::dec << "\",\n  \"modes\": {\n";
+  md << "### Convergence: every true mass, each supervisor mode (" << steps << " steps)\n\n"
+     << "| mode | masses | falls | settled by step 4 | final within 25 g | both | worst final error g | mean settle step | misses (settle > 4 or error > 25 g) |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
+  for (int m = 0; m < nmode; ++m) {
+    int falls = 0, settled = 0, close = 0, both = 0;
+    double worst = 0.0, settle_sum = 0.0;
+    std::ostringstream misses;
+    int miss_count = 0;
+    j << "    " << json::quoted(supervisorModeName(c.modes[m])) << ": [";
+    for (int i = 0; i < nm; ++i) {
+      const walk::WalkResult& r = results[m * nm + i];
+      const double p = c.masses_kg[i];
+      const int s = settleStep(r);
+      const double err = r.steps.empty() ? 1.0 : std::abs(r.steps.back().p_hat_kg - p);
+      falls += r.fell;
+      settled += s >= 1 && s <= 4;
+      close += err <= 0.025 + 1e-9;
+      both += s >= 1 && s <= 4 && err <= 0.025 + 1e-9;
+      worst = std::max(worst, err);
+      settle_sum += s;
+      if (!(s >= 1 && s <= 4 && err <= 0.025 + 1e-9)) {
+        if (miss_count < 12) misses << (miss_count ? ", " : "") << p * 1000;
+        ++miss_count;
+      }
+      j << (i ? ", " : "") << "{\"mass_kg\": " << json::number(p) << ", \"settle_step\": " << s << ", \"final_error_kg\": "
+        << json::number(err) << ", \"fell\": " << (r.fell ? "true" : "false") << ", \"controllers\": [";
+      for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << r.steps[k].controller_index;
+      j << "], \"p_hat_kg\": [";
+      for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << json::number(r.steps[k].p_hat_kg);
+      j << "]}";
+    }
+    j << "]" << (m + 1 < nmode ? ",\n" : "\n");
+    char line[512];
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d | %d | %.1f | %.2f | %s%s |\n", supervisorModeName(c.modes[m]), nm,
+                  falls, settled, close, both, worst * 1000, settle_sum / nm, miss_count ? misses.str().c_str() : "none",
+                  miss_count > 12 ? (" and " + std::to_string(miss_count - 12) + " more").c_str() : "");
+    md << line;
+  }
+  j << "  }\n}\n";
+  return writeOutputs(c, j.str(), md.str()) ? 0 : 1;
+}
+
+int runEnergy(const CampaignOptions& c) {
+  const int steps = c.steps > 0 ? c.steps : 30;
+  // Variants: the 0 g controller fixed, each supervisor mode, the oracle.
+  const int nv = static_cast<int>(c.modes.size()) + 2, nm = static_cast<int>(c.masses_kg.size());
+  std::vector<walk::WalkResult> results(nv * nm);
+  Progress progress("energy", nv * nm);
+  auto oracle = [](double p) {
+    int best = 0;
+    for (int r = 1; r < gains::kGaitCount; ++r)
+      if (std::abs(gains::kGaits[r].nominal_payload_kg - p) < std::abs(gains::kGaits[best].nominal_payload_kg - p) - 1e-12) best = r;
+    return best;
+  };
+  parallelFor(nv * nm, c.jobs, [&](int job) {
+    const int v = job / nm, i = job % nm;
+    walk::WalkOptions o = baseWalk(c, c.masses_kg[i], steps);
+    if (v == 0) {
+      o.supervisor.mode = SupervisorMode::kOff;
+      o.controller = 0;
+    } else if (v == nv - 1) {
+      o.supervisor.mode = SupervisorMode::kOff;
+      o.controller = oracle(c.masses_kg[i]);
+    } else {
+      o.supervisor.mode = c.modes[v - 1];
+    }
+    results[job] = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+    progress.tick("");
+  });
+  auto name = [&](int v) -> std::string {
+    if (v == 0) return "fixed 0 g";
+    if (v == nv - 1) return "oracle";
+    return supervisorModeName(c.modes[v - 1]);
+  };
+  auto cumulative = [](const walk::WalkResult& r, int upto) {
+    double e = 0.0;
+    for (int k = 0; k < std::min(upto, static_cast<int>(r.steps.size())); ++k) e += r.steps[k].energy_J;
+    return e;
+  };
+  std::ostringstream j, md;
+  j << "{\n  \"campaign\": \"energy\",\n  \"steps\": " << steps << ",\n  \"library_hash\": \"" << std::hex << gains::kLibraryHash
+    << std::dec << "\",\n  \"runs\": [\n";
+  for (int job = 0; job < nv * nm; ++job) {
+    const walk::WalkResult& r = results[job];
+    j << "    {\"variant\": " << json::quoted(name(job / nm)) << ", \"mass_kg\": " << json::number(c.masses_kg[job % nm])
+      << ", \"fell\": " << (r.fell ? "true" : "false") << ", \"energy_J\": [";
+    for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << json::number(r.steps[k].energy_J);
+    j << "], \"controllers\": [";
+    for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << r.steps[k].controller_index;
+    j << "]}" << (job + 1 < nv * nm ? ",\n" : "\n");
+  }
+  j << "  ]\n}\n";
+  md << "### Energy: cumulative absolute mechanical work over " << steps << " steps (J)\n\n| mass g |";
+  for (int v = 0; v < nv; ++v) md << " " << name(v) << " |";
+  md << " saving vs fixed 0 g, steady (" << (c.modes.empty() ? "-" : supervisorModeName(c.modes[0]))
+     << ") | vs oracle, steady |\n|---|";
+  for (int v = 0; v <= nv + 1; ++v) md << "---|";
+  md << "\n";
+  for (int i = 0; i < nm; ++i) {
+    char cell[64];
+    std::snprintf(cell, sizeof cell, "| %.0f |", c.masses_kg[i] * 1000);
+    md << cell;
+    for (int v = 0; v < nv; ++v) {
+      const walk::WalkResult& r = results[v * nm + i];
+      std::snprintf(cell, sizeof cell, " %s |", r.fell ? "FELL" : (std::to_string(cumulative(r, steps)).substr(0, 6)).c_str());
+      md << cell;
+    }
+    // Steady per-step figures over the last 10 steps.
+    const double fixed0 = walk::steadyEnergyPerStep(results[i]);
+    const double adaptive = nv > 2 ? walk::steadyEnergyPerStep(results[nm + i]) : fixed0;
+    const double orc = walk::steadyEnergyPerStep(results[(nv - 1) * nm + i]);
+    std::snprintf(cell, sizeof cell, " %.1f%% | %+.2f%% |\n", (1 - adaptive / fixed0) * 100, (adaptive / orc - 1) * 100);
+    md << cell;
+  }
+  return writeOutputs(c, j.str(), md.str()) ? 0 : 1;
+}
+
+bool parseMasses(const std::string& spec, std::vector<double>& out) {
+  out.clear();
+  double a, b, s;
+  char c1, c2;
+  std::istringstream in(spec);
+  if (spec.find(':') != std::string::npos) {
+    if (!(in >> a >> c1 >> s >> c2 >> b) || c1 != ':' || c2 != ':' || s <= 0 || b < a) return false;
+    for (double g = a; g <= b + 1e-9; g += s) out.push_back(g * 1e-3);
+    return !out.empty();
+  }
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    double g;
+    if (!cli::Args::parseNumber(item, g) || g < 0) return false;
+    out.push_back(g * 1e-3);
+  }
+  return !out.empty();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
+    std::cout << "Usage: campaign dwell|convergence|energy [options]   (campaign KIND --help for the options)\n";
+    return argc < 2 ? cli::kExitUsage : 0;
+  }
+  const std::string kind = argv[1];
+  if (kind != "dwell" && kind != "convergence" && kind != "energy") {
+    std::cerr << "campaign: unknown campaign '" << kind << "' (dwell, convergence, energy)\n";
+    return cli::kExitUsage;
+  }
+  cli::Args args({{"jobs", true, "parallel walks (default 2)", "N"},
+                  {"masses-g", true, "true masses: START:STEP:END or a list (defaults: dwell 1:1:400, convergence 0:1:400, energy 100,200,300,400)", "G"},
+                  {"modes", true, "supervisor modes, comma-separated (default binary,bracket,bank9,bank401)", "LIST"},
+                  {"steps", true, "steps per walk (defaults: dwell 100, convergence 10, energy 30)", "N"},
+                  {"plant-dt", true, "reference plant step (default 2.5e-4 s)", "S"},
+                  {"json", true, "write the results here", "FILE"},
+                  {"markdown", true, "write the table here", "FILE"},
+                  {"help", false, "show this help", ""}});
+  if (!args.parse(argc - 1, argv + 1)) {
+    std::cerr << "campaign: " << args.error() << "\n";
+    return cli::kExitUsage;
+  }
+  if (args.has("help")) {
+    std::cout << args.usage("campaign " + kind, "Runs the " + kind + " campaign on the reference plant (firmware control at 1 kHz).");
+    return 0;
+  }
+  CampaignOptions c;
+  double jobs = 2, steps = 0;
+  if (!args.number("jobs", 2, jobs) || !args.number("steps", 0, steps) || !args.number("plant-dt", 2.5e-4, c.plant_dt) ||
+      jobs < 1 || steps < 0 || c.plant_dt <= 0 || c.plant_dt > 1e-3) {
+    std::cerr << "campaign: " << (args.error().empty() ? "bad --jobs, --steps or --plant-dt" : args.error()) << "\n";
+    return cli::kExitUsage;
+  }
+  c.jobs = static_cast<int>(jobs);
+  c.steps = static_cast<int>(steps);
+  const std::string default_masses = kind == "dwell" ? "1:1:400" : kind == "convergence" ? "0:1:400" : "100,200,300,400";
+  if (!parseMasses(args.string("masses-g", default_masses), c.masses_kg)) {
+    std::cerr << "campaign: bad --masses-g '" << args.string("masses-g") << "'\n";
+    return cli::kExitUsage;
+  }
+  std::istringstream modes(args.string("modes", "bracket,binary,bank9,bank401"));
+  std::string m;
+  while (std::getline(modes, m, ',')) {
+    SupervisorMode mode;
+    if (!parseSupervisorMode(m.c_str(), mode) || mode == SupervisorMode::kOff || mode == SupervisorMode::kRandom) {
+      std::cerr << "campaign: unknown supervisor mode '" << m << "'\n";
+      return cli::kExitUsage;
+    }
+    c.modes.push_back(mode);
+  }
+  c.json_path = args.string("json");
+  c.markdown_path = args.string("markdown");
+  if (kind == "dwell") return runDwell(c);
+  if (kind == "convergence") return runConvergence(c);
+  return runEnergy(c);
+}
