@@ -23,7 +23,9 @@ include(ProjectWarnings)
 
 enable_testing()
 
+add_subdirectory(lcmtypes)
 add_subdirectory(firmware)
+add_subdirectory(sil)
 
 add_subdirectory(tools)
 add_subdirectory(test)

@@ -16,3 +16,17 @@ target_link_libraries(biped_control PUBLIC biped_model PRIVATE project_warnings)
 add_library(gain_library INTERFACE)
 target_include_directories(gain_library INTERFACE ${CMAKE_SOURCE_DIR}/gains)
 target_link_libraries(gain_library INTERFACE biped_model)
+
+# The firmware process: LCM I/O, validation, safe mode, the timed loop.
+add_library(firmware_app STATIC
+  app/input_validator.cpp
+  app/firmware_core.cpp
+  app/loop_timing.cpp
+  app/lcm_io.cpp
+  app/firmware_loop.cpp
+  app/realtime_setup.cpp)
+target_include_directories(firmware_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(firmware_app PUBLIC biped_control lcmtypes_cpp Threads::Threads PRIVATE project_warnings)
+
+add_executable(firmware app/firmware_main.cpp)
+target_link_libraries(firmware PRIVATE firmware_app gain_library project_warnings)

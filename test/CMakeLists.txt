@@ -48,3 +48,5 @@ project_gtest(test_supervisor_walks integration supervisor/test_supervisor_walks
 
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(layering PROPERTIES LABELS unit)
+
+project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)

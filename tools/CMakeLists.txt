@@ -12,8 +12,8 @@ target_link_libraries(export-urdf PRIVATE urdf_writer project_warnings)
 add_executable(model-eval model/model_eval_main.cpp)
 target_link_libraries(model-eval PRIVATE tools_common project_warnings)
 
-add_library(reference_plant STATIC plant/reference_plant.cpp plant/payload_schedule.cpp)
-target_link_libraries(reference_plant PUBLIC tools_common biped_control PRIVATE project_warnings)
+add_library(reference_plant STATIC plant/reference_plant.cpp)
+target_link_libraries(reference_plant PUBLIC tools_common biped_control sil_common PRIVATE project_warnings)
 
 add_library(hzd_design STATIC hzd/gait_design.cpp hzd/closed_loop_check.cpp hzd/gait_table.cpp common/json_value.cpp)
 target_link_libraries(hzd_design PUBLIC tools_common reference_plant biped_control Ceres::ceres PRIVATE project_warnings)

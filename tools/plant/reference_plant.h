@@ -10,7 +10,7 @@
 
 #include "io/sensed_state.h"
 #include "model/model.h"
-#include "plant/payload_schedule.h"
+#include "payload_schedule.h"
 #include "plant_interface.h"
 
 namespace biped::plant {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "control/gait.h"
-#include "plant/payload_schedule.h"
+#include "payload_schedule.h"
 #include "supervisor/supervisor_config.h"
 
 namespace biped::walk {

@@ -1,4 +1,4 @@
-#include "plant/payload_schedule.h"
+#include "payload_schedule.h"
 
 #include <cstdio>
 

@@ -1,0 +1,141 @@
+#include "app/firmware_loop.h"
+
+#include <time.h>
+
+#include "biped_lcm/loop_timing_t.hpp"
+#include "biped_lcm/motor_command_t.hpp"
+#include "biped_lcm/supervisor_status_t.hpp"
+#include "channels.h"
+
+namespace biped {
+
+FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64_t library_hash, const LoopConfig& config)
+    : config_(config),
+      library_hash_(library_hash),
+      receiver_(mailbox_, validator_),
+      core_(library, count, config.firmware),
+      state_channel_(config.channel_prefix + channels::kState),
+      command_channel_(config.channel_prefix + channels::kCommand),
+      status_channel_(config.channel_prefix + channels::kSupervisorStatus),
+      timing_channel_(config.channel_prefix + channels::kLoopTiming) {}
+
+FirmwareLoop::~FirmwareLoop() { stop(); }
+
+bool FirmwareLoop::start(std::string& error) {
+  return publisher_.open(config_.lcm_url, error) && receiver_.start(config_.lcm_url, state_channel_, error);
+}
+
+void FirmwareLoop::stop() { receiver_.stop(); }
+
+void FirmwareLoop::tickOnce(std::int64_t now_ns) {
+  const std::uint64_t v = mailbox_.readIfNewer(mailbox_version_, latest_);
+  const bool fresh = v != 0;
+  if (fresh) mailbox_version_ = v;
+  const FirmwareCore::Output out = core_.tick(fresh ? &latest_ : nullptr, now_ns);
+
+  biped_lcm::motor_command_t cmd;
+  cmd.seq = ++command_seq_;
+  cmd.utime = now_ns / 1000;
+  cmd.state_seq = out.state_seq;
+  for (int j = 0; j < kNumPhysicalJoints; ++j) cmd.torque[j] = out.command.torque[j];
+  cmd.mode = out.mode == FirmwareMode::kWalking ? biped_lcm::motor_command_t::MODE_WALK
+             : config_.firmware.safe_action == SafeAction::kDamping ? biped_lcm::motor_command_t::MODE_SAFE_DAMPING
+                                                                      : biped_lcm::motor_command_t::MODE_ZERO_TORQUE;
+  cmd.controller_index = static_cast<std::int8_t>(out.controller);
+  if (!publisher_.publish(command_channel_.c_str(), cmd)) ++publish_failures_;
+
+  if (out.touchdown || out.mode_changed || now_ns - last_status_ns_ >= 100000000LL) publishStatus(now_ns);
+  if (now_ns - last_timing_ns_ >= 100000000LL) publishTiming(now_ns);
+  timing_.addTick();
+}
+
+void FirmwareLoop::publishStatus(std::int64_t now_ns) {
+  last_status_ns_ = now_ns;
+  const Supervisor& sup = core_.walking().supervisor();
+  biped_lcm::supervisor_status_t s;
+  s.seq = ++status_seq_;
+  s.utime = now_ns / 1000;
+  s.step = core_.walking().stepsCompleted();
+  s.mode = static_cast<std::int8_t>(sup.config().mode);
+  s.safe_mode = core_.mode() == FirmwareMode::kSafe;
+  s.window_closed = sup.windowClosed();
+  s.at_edge = sup.atEdge();
+  s.active_controller = static_cast<std::int8_t>(core_.walking().active());
+  s.next_controller = static_cast<std::int8_t>(sup.nextController());
+  s.p_hat_kg = sup.pHat();
+  s.restarts = sup.restarts();
+  const WindowReport& w = sup.lastWindow();
+  s.candidate_count = static_cast<std::int16_t>(w.count);
+  // The nine lowest monitoring signals of the last closed window, best first (selection, no heap).
+  bool taken[kMaxCandidates] = {};
+  for (int slot = 0; slot < 9; ++slot) {
+    int best = -1;
+    for (int i = 0; i < w.count; ++i)
+      if (!taken[i] && (best < 0 || w.monitoring[i] < w.monitoring[best])) best = i;
+    s.best_candidates_kg[slot] = best >= 0 ? w.candidates_kg[best] : -1.0;
+    s.best_monitoring[slot] = best >= 0 ? w.monitoring[best] : -1.0;
+    if (best >= 0) taken[best] = true;
+  }
+  s.library_hash = static_cast<std::int64_t>(library_hash_);
+  if (!publisher_.publish(status_channel_.c_str(), s)) ++publish_failures_;
+}
+
+void FirmwareLoop::publishTiming(std::int64_t now_ns) {
+  last_timing_ns_ = now_ns;
+  biped_lcm::loop_timing_t t;
+  t.seq = ++timing_seq_;
+  t.utime = now_ns / 1000;
+  t.rate_hz = static_cast<std::int32_t>(config_.rate_hz);
+  t.ticks = timing_.ticks();
+  t.missed_deadlines = timing_.missed();
+  t.wakeup_latency_us[0] = timing_.latency().min;
+  t.wakeup_latency_us[1] = timing_.latency().avg();
+  t.wakeup_latency_us[2] = timing_.latency().max;
+  t.exec_time_us[0] = timing_.execution().min;
+  t.exec_time_us[1] = timing_.execution().avg();
+  t.exec_time_us[2] = timing_.execution().max;
+  for (int b = 0; b < 32; ++b) {
+    std::int64_t c = timing_.latencyHistogram().count(b);
+    if (b == 31)
+      for (int r = 32; r < Histogram::kBuckets; ++r) c += timing_.latencyHistogram().count(r);
+    t.latency_histogram[b] = static_cast<std::int32_t>(c);
+  }
+  t.valid_states = validator_.accepted();
+  for (int r = 0; r < kNumDropReasons; ++r) t.drops[r] = validator_.drops(static_cast<DropReason>(r));
+  t.safe_mode = core_.mode() == FirmwareMode::kSafe;
+  t.safe_mode_entries = core_.safeModeEntries();
+  if (!publisher_.publish(timing_channel_.c_str(), t)) ++publish_failures_;
+}
+
+void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
+  const std::int64_t period = static_cast<std::int64_t>(1e9 / config_.rate_hz);
+  const std::int64_t start = monotonicNs();
+  const std::int64_t end = config_.duration_s > 0 ? start + static_cast<std::int64_t>(config_.duration_s * 1e9) : 0;
+  std::int64_t deadline = start + period;
+  while (keep_running.load(std::memory_order_relaxed) && (end == 0 || monotonicNs() < end)) {
+    std::int64_t wake;
+    if (config_.clock == ClockMode::kLockstep) {
+      receiver_.waitForArrival(static_cast<std::int64_t>(config_.firmware.stale_ms * 1e6));
+      wake = monotonicNs();
+    } else {
+      timespec ts{static_cast<time_t>(deadline / 1000000000LL), static_cast<long>(deadline % 1000000000LL)};
+      while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0 && keep_running.load()) {
+      }
+      wake = monotonicNs();
+      timing_.addWakeup(static_cast<double>(wake - deadline) * 1e-3);
+    }
+    tickOnce(wake);
+    const std::int64_t done = monotonicNs();
+    timing_.addExecution(static_cast<double>(done - wake) * 1e-3);
+    if (config_.clock == ClockMode::kTimed) {
+      deadline += period;
+      if (done > deadline) {
+        timing_.addMissed();
+        while (deadline < done) deadline += period;  // skip, never accumulate a backlog
+      }
+    }
+  }
+  publishTiming(monotonicNs());
+}
+
+}  // namespace biped

@@ -1,0 +1,68 @@
+#include "app/input_validator.h"
+
+#include <cmath>
+
+#include "model/robot_parameters.h"
+
+namespace biped {
+
+const char* dropReasonName(DropReason r) {
+  static const char* names[kNumDropReasons] = {"decode",       "not_finite", "out_of_range", "stale_time",
+                                               "repeated_seq", "old_seq",    "wrong_size",   "other"};
+  return names[static_cast<int>(r)];
+}
+
+namespace {
+
+// Physical ranges with a margin beyond the joint limits (a sensor reading past them is garbage).
+constexpr double kMargin = 0.4;
+constexpr double kMaxJointRate = 60.0;  // rad/s
+constexpr double kMaxTorsoPitch = 1.6;  // rad
+
+bool inRange(const SensedState& s) {
+  using namespace params;
+  const double lo[kNumPhysicalJoints] = {kHipMin_rad, kKneeMin_rad, kHipMin_rad, kKneeMin_rad, kShoulderMin_rad, kElbowMin_rad};
+  const double hi[kNumPhysicalJoints] = {kHipMax_rad, kKneeMax_rad, kHipMax_rad, kKneeMax_rad, kShoulderMax_rad, kElbowMax_rad};
+  for (int j = 0; j < kNumPhysicalJoints; ++j) {
+    if (s.joint_position[j] < lo[j] - kMargin || s.joint_position[j] > hi[j] + kMargin) return false;
+    if (std::abs(s.joint_velocity[j]) > kMaxJointRate) return false;
+  }
+  return std::abs(s.torso_pitch) <= kMaxTorsoPitch && std::abs(s.torso_pitch_rate) <= kMaxJointRate;
+}
+
+bool finite(const SensedState& s) {
+  for (int j = 0; j < kNumPhysicalJoints; ++j)
+    if (!std::isfinite(s.joint_position[j]) || !std::isfinite(s.joint_velocity[j])) return false;
+  return std::isfinite(s.torso_pitch) && std::isfinite(s.torso_pitch_rate) && std::isfinite(s.time_s);
+}
+
+}  // namespace
+
+bool InputValidator::accept(const ReceivedState& s) {
+  DropReason reason = DropReason::kOther;
+  bool ok = false;
+  if (!finite(s.state)) {
+    reason = DropReason::kNotFinite;
+  } else if (!inRange(s.state)) {
+    reason = DropReason::kOutOfRange;
+  } else if (have_last_ && s.seq == last_seq_) {
+    reason = DropReason::kRepeatedSeq;
+  } else if (have_last_ && s.seq < last_seq_) {
+    reason = DropReason::kOldSeq;
+  } else if (have_last_ && s.utime <= last_utime_) {
+    reason = DropReason::kStaleTime;
+  } else {
+    ok = true;
+  }
+  if (!ok) {
+    countDrop(reason);
+    return false;
+  }
+  have_last_ = true;
+  last_seq_ = s.seq;
+  last_utime_ = s.utime;
+  accepted_.fetch_add(1, std::memory_order_relaxed);
+  return true;
+}
+
+}  // namespace biped

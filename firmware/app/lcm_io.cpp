@@ -1,0 +1,97 @@
+#include "app/lcm_io.h"
+
+#include <time.h>
+
+
+#include "biped_lcm/robot_state_t.hpp"
+
+namespace biped {
+
+std::int64_t monotonicNs() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+bool LcmStateReceiver::start(const std::string& url, const std::string& state_channel, std::string& error) {
+  lcm_ = lcm_create(url.c_str());
+  if (lcm_ == nullptr) {
+    error = "cannot open LCM at '" + url + "' (for udpm, a multicast route is needed: see README)";
+    return false;
+  }
+  if (lcm_subscribe(lcm_, state_channel.c_str(), &LcmStateReceiver::onMessage, this) == nullptr) {
+    error = "cannot subscribe to " + state_channel;
+    lcm_destroy(lcm_);
+    lcm_ = nullptr;
+    return false;
+  }
+  running_ = true;
+  thread_ = std::thread([this] {
+    while (running_.load(std::memory_order_relaxed)) lcm_handle_timeout(lcm_, 50);
+  });
+  return true;
+}
+
+void LcmStateReceiver::stop() {
+  if (!running_.exchange(false)) return;
+  if (thread_.joinable()) thread_.join();
+  lcm_destroy(lcm_);
+  lcm_ = nullptr;
+}
+
+void LcmStateReceiver::onMessage(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+  static_cast<LcmStateReceiver*>(self)->handle(rbuf->data, rbuf->data_size, monotonicNs());
+}
+
+void LcmStateReceiver::handle(const void* data, std::uint32_t size, std::int64_t received_ns) {
+  biped_lcm::robot_state_t msg{};
+  const int used = msg.decode(data, 0, static_cast<int>(size));
+  if (used < 0) {
+    validator_.countDrop(DropReason::kDecode);
+    return;
+  }
+  if (static_cast<std::uint32_t>(used) != size) {
+    validator_.countDrop(DropReason::kWrongSize);
+    return;
+  }
+  ReceivedState r;
+  r.seq = msg.seq;
+  r.utime = msg.utime;
+  r.received_ns = received_ns;
+  r.state.time_s = static_cast<double>(msg.utime) * 1e-6;
+  for (int j = 0; j < kNumPhysicalJoints; ++j) {
+    r.state.joint_position[j] = msg.joint_position[j];
+    r.state.joint_velocity[j] = msg.joint_velocity[j];
+  }
+  r.state.torso_pitch = msg.torso_pitch;
+  r.state.torso_pitch_rate = msg.torso_pitch_rate;
+  r.state.foot_contact[0] = msg.foot_contact[0];
+  r.state.foot_contact[1] = msg.foot_contact[1];
+  if (!validator_.accept(r)) return;
+  mailbox_.write(r);
+  sem_post(&arrivals_);
+}
+
+bool LcmStateReceiver::waitForArrival(std::int64_t timeout_ns) {
+  timespec deadline;
+  clock_gettime(CLOCK_REALTIME, &deadline);  // sem_timedwait takes CLOCK_REALTIME
+  const std::int64_t ns = deadline.tv_nsec + timeout_ns;
+  deadline.tv_sec += static_cast<time_t>(ns / 1000000000LL);
+  deadline.tv_nsec = static_cast<long>(ns % 1000000000LL);
+  if (sem_timedwait(&arrivals_, &deadline) != 0) return false;  // timeout or a signal
+  while (sem_trywait(&arrivals_) == 0) {
+  }  // coalesce: the mailbox holds only the newest state
+  return true;
+}
+
+LcmPublisher::~LcmPublisher() {
+  if (lcm_) lcm_destroy(lcm_);
+}
+
+bool LcmPublisher::open(const std::string& url, std::string& error) {
+  lcm_ = lcm_create(url.c_str());
+  if (lcm_ == nullptr) error = "cannot open LCM at '" + url + "' for publishing";
+  return lcm_ != nullptr;
+}
+
+}  // namespace biped

@@ -1,0 +1,66 @@
+// LCM transport of the firmware. Reception runs on its own thread with its own LCM instance:
+// decode, validate, hand the state to the loop through the mailbox and wake a lockstep loop.
+// Publishing uses a second instance owned by the loop, encoding into a fixed buffer (no heap).
+#pragma once
+
+#include <lcm/lcm.h>
+#include <semaphore.h>
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <thread>
+
+#include "app/input_validator.h"
+#include "app/state_mailbox.h"
+
+namespace biped {
+
+std::int64_t monotonicNs();
+
+class LcmStateReceiver {
+ public:
+  LcmStateReceiver(StateMailbox<ReceivedState>& mailbox, InputValidator& validator) : mailbox_(mailbox), validator_(validator) {
+    sem_init(&arrivals_, 0, 0);
+  }
+  ~LcmStateReceiver() {
+    stop();
+    sem_destroy(&arrivals_);
+  }
+  // False (with a message) if LCM cannot be set up on this URL.
+  bool start(const std::string& url, const std::string& state_channel, std::string& error);
+  void stop();
+  // Lockstep: waits up to timeout_ns for a state to arrive (true if one did).
+  bool waitForArrival(std::int64_t timeout_ns);
+  // Handles one raw message (also the fuzzing entry point).
+  void handle(const void* data, std::uint32_t size, std::int64_t received_ns);
+
+ private:
+  static void onMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
+
+  StateMailbox<ReceivedState>& mailbox_;
+  InputValidator& validator_;
+  lcm_t* lcm_ = nullptr;
+  std::thread thread_;
+  std::atomic<bool> running_{false};
+  sem_t arrivals_;
+};
+
+class LcmPublisher {
+ public:
+  ~LcmPublisher();
+  bool open(const std::string& url, std::string& error);
+  // Encodes msg into the fixed buffer and publishes it; false on failure (counted by the caller).
+  template <typename Message> bool publish(const char* channel, const Message& msg) {
+    const int size = msg.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
+    if (size < 0 || lcm_ == nullptr) return false;
+    return lcm_publish(lcm_, channel, buffer_.data(), static_cast<unsigned int>(size)) == 0;
+  }
+
+ private:
+  lcm_t* lcm_ = nullptr;
+  std::array<std::uint8_t, 16384> buffer_{};
+};
+
+}  // namespace biped

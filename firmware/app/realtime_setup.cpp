@@ -1,0 +1,40 @@
+#include "app/realtime_setup.h"
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <sys/prctl.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace biped {
+
+RealtimeReport setupRealtime(bool request, int cpu, int priority) {
+  RealtimeReport r;
+  // The default 50 us timer slack of normal threads would add itself to every wake-up.
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  if (cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    r.pinned = sched_setaffinity(0, sizeof set, &set) == 0;
+    r.text += r.pinned ? "pinned to CPU " + std::to_string(cpu) : "CPU " + std::to_string(cpu) + " affinity refused (" + std::strerror(errno) + ")";
+  } else {
+    r.text += "not pinned";
+  }
+  if (request) {
+    sched_param p{};
+    p.sched_priority = priority;
+    r.fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
+    r.text += r.fifo ? ", SCHED_FIFO priority " + std::to_string(priority) : ", SCHED_FIFO refused (needs CAP_SYS_NICE or root)";
+    r.locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+    r.text += r.locked ? ", memory locked" : std::string(", mlockall refused (") + std::strerror(errno) + ")";
+  } else {
+    r.text += ", default scheduling (no --rt)";
+  }
+  return r;
+}
+
+}  // namespace biped

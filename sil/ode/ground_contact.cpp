@@ -1,0 +1,52 @@
+#include "ode/ground_contact.h"
+
+#include "ode/robot_measurement.h"
+
+namespace biped::sim::ode {
+
+GroundContact::GroundContact(ContactSurface surface) : surface_(surface), group_(dJointGroupCreate(0)) {}
+
+GroundContact::~GroundContact() {
+  if (group_) dJointGroupDestroy(group_);
+}
+
+void GroundContact::clear() {
+  dJointGroupEmpty(group_);
+  for (Leg leg : {kLeftLeg, kRightLeg}) {
+    active_[leg] = false;
+    feedback_[leg] = dJointFeedback{};
+  }
+}
+
+void GroundContact::update(const OdeRobot& robot, const bool in_contact[2], double scale) {
+  dJointGroupEmpty(group_);
+  for (Leg leg : {kLeftLeg, kRightLeg}) {
+    active_[leg] = in_contact[leg];
+    feedback_[leg] = dJointFeedback{};
+    if (!in_contact[leg]) continue;
+    const Vec2<double> toe = toePosition(robot, leg);
+    dContact c{};
+    c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    c.surface.mu = surface_.mu;
+    c.surface.soft_erp = surface_.erp * scale;
+    c.surface.soft_cfm = surface_.cfm * scale;
+    c.surface.bounce = 0.0;
+    c.geom.pos[0] = toe[0];
+    c.geom.pos[1] = 0.0;
+    c.geom.pos[2] = toe[1];
+    c.geom.normal[0] = 0.0;
+    c.geom.normal[1] = 0.0;
+    c.geom.normal[2] = 1.0;  // into body 1 (the tibia), out of the ground
+    c.geom.depth = -toe[1];  // ODE treats a negative depth (toe above the plane) as zero
+    dJointID j = dJointCreateContact(robot.world(), group_, &c);
+    dJointAttach(j, robot.tibia(leg), nullptr);
+    dJointSetFeedback(j, &feedback_[leg]);
+  }
+}
+
+Vec2<double> GroundContact::force(Leg leg) const {
+  if (!active_[leg]) return Vec2<double>::Zero();
+  return Vec2<double>(feedback_[leg].f1[0], feedback_[leg].f1[2]);
+}
+
+}  // namespace biped::sim::ode

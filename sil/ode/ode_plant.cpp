@@ -1,0 +1,232 @@
+#include "ode/ode_plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "model/robot_parameters.h"
+#include "ode/robot_measurement.h"
+
+namespace biped::sim {
+namespace {
+
+double torqueLimit(int physical_joint) {
+  return physical_joint == kShoulderJoint || physical_joint == kElbowJoint ? params::kArmTorqueLimit_Nm
+                                                                           : params::kLegTorqueLimit_Nm;
+}
+
+}  // namespace
+
+OdePlant::OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step)
+    : options_(options), payload_at_step_(std::move(payload_at_step)) {
+  if (!(options_.dt_s > 0.0)) throw std::invalid_argument("OdePlant: dt_s must be positive");
+  if (!payload_at_step_) payload_at_step_ = [](int) { return 0.0; };
+  robot_ = std::make_unique<ode::OdeRobot>();
+  contact_ = std::make_unique<ode::GroundContact>(
+      ode::ContactSurface{options_.friction_mu, options_.contact_erp, options_.contact_cfm});
+  dWorldSetContactSurfaceLayer(robot_->world(), options_.contact_surface_layer_m);
+  dWorldSetQuickStepNumIterations(robot_->world(), options_.quickstep_iterations);
+  dWorldSetQuickStepW(robot_->world(), options_.quickstep_sor_w);
+  reset(Vec7<double>::Zero(), Vec7<double>::Zero(), kLeftLeg);
+}
+
+void OdePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance) {
+  contact_->clear();
+  robot_->place(q, qd, stance, 0.0, options_.initial_toe_height_m);
+  stance_ = stance;
+  time_ = 0.0;
+  step_start_ = 0.0;
+  stance_touchdown_x_ = 0.0;
+  swing_left_ground_ = false;
+  steps_.clear();
+  failure_ = Failure{};
+  pre_touchdown_q_.setZero();
+  pre_touchdown_qd_.setZero();
+  startStep(0);
+}
+
+void OdePlant::startStep(int k) {
+  current_ = StepRecord{};
+  current_.k = k;
+  current_.start_time_s = time_;
+  current_.payload_kg = payload_at_step_(k);
+  robot_->setPayloadMass(current_.payload_kg);
+}
+
+SensedState OdePlant::sense() const {
+  // Contact switch: the toe's contact pushed on it in the last step, or the toe is on the plane.
+  bool contact[2];
+  for (Leg leg : {kLeftLeg, kRightLeg})
+    contact[leg] = contact_->loaded(leg) || ode::toePosition(*robot_, leg)[1] <= 0.0;
+  return ode::sensedState(*robot_, time_, contact);
+}
+
+void OdePlant::advanceHeld(const MotorCommand& command, double duration) {
+  if (failure_.failed || !(duration > 0.0)) return;
+  double torque[kNumPhysicalJoints];
+  for (int p = 0; p < kNumPhysicalJoints; ++p) {
+    if (!std::isfinite(command.torque[p])) return fail("non-finite motor command");
+    torque[p] = std::clamp(command.torque[p], -torqueLimit(p), torqueLimit(p));
+  }
+  // Equal substeps of at most dt (a 1 ms hold at dt = 0.1 ms is exactly ten of them).
+  const int n = std::max(1, static_cast<int>(std::ceil(duration / options_.dt_s - 1e-9)));
+  const double h = duration / n;
+  for (int i = 0; i < n && !failure_.failed; ++i) substep(torque, h);
+}
+
+// One substep of length h. Contact joints for the toes on the ground; a toe that would pass
+// through the plane during the step is found afterwards, the step is undone and split at the
+// crossing (linear in the toe height): the first part without its contact, the rest with it, so
+// the impact is resolved at the plane inside this substep and no caller ever sees a toe below
+// the ground without its impact.
+bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7<double>& pre_q, Vec7<double>& pre_qd) {
+  const Leg swing = otherLeg(stance_);
+  bool in_contact[2];
+  for (Leg leg : {kLeftLeg, kRightLeg})
+    in_contact[leg] = contact_->loaded(leg) || ode::toePosition(*robot_, leg)[1] <= 0.0;
+  if (!in_contact[swing]) swing_left_ground_ = true;
+
+  double remaining = h;
+  for (int pass = 0; pass < 3 && remaining > 0.0; ++pass) {  // at most one split per toe
+    robot_->save(snapshot_);
+    double z0[2];
+    for (Leg leg : {kLeftLeg, kRightLeg}) z0[leg] = ode::toePosition(*robot_, leg)[1];
+    if (!worldStep(torque, remaining, in_contact)) return false;
+    int landing = -1;
+    double tau = remaining;
+    for (Leg leg : {kLeftLeg, kRightLeg}) {
+      if (in_contact[leg]) continue;
+      const double z1 = ode::toePosition(*robot_, leg)[1];
+      if (z1 > 0.0) continue;
+      const double t = remaining * z0[leg] / (z0[leg] - z1);  // z0 > 0 for a toe without contact
+      if (landing < 0 || t < tau) {
+        landing = leg;
+        tau = t;
+      }
+    }
+    if (landing < 0) break;
+    robot_->restore(snapshot_);
+    if (tau > 1e-12 * h && !worldStep(torque, tau, in_contact)) return false;
+    if (landing == swing) ode::modelState(*robot_, stance_, pre_q, pre_qd);
+    in_contact[landing] = true;
+    remaining -= tau;
+  }
+  return true;
+}
+
+bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, const bool in_contact[2]) {
+  // A shortened step keeps the nominal ERP/h and CFM/h (what ODE's solver sees), so the
+  // constraint stabilization does not change with the step length.
+  const double scale = s / options_.dt_s;
+  dWorldSetERP(robot_->world(), options_.joint_erp * scale);
+  dWorldSetCFM(robot_->world(), options_.joint_cfm * scale);
+  contact_->update(*robot_, in_contact, scale);
+  for (int p = 0; p < kNumPhysicalJoints; ++p)
+    dJointAddHingeTorque(robot_->hinge(p), torque[p]);  // +u on the child, -u on the parent
+  const int ok = options_.use_quickstep ? dWorldQuickStep(robot_->world(), s) : dWorldStep(robot_->world(), s);
+  if (ok == 0) {
+    fail("ODE world step failed (memory)");
+    return false;
+  }
+  robot_->projectToPlane();
+  return true;
+}
+
+void OdePlant::substep(const double torque[kNumPhysicalJoints], double h) {
+  double rate_before[kNumPhysicalJoints];
+  for (int p = 0; p < kNumPhysicalJoints; ++p) rate_before[p] = ode::jointRate(*robot_, p);
+  Vec7<double> pre_q, pre_qd;
+  ode::modelState(*robot_, stance_, pre_q, pre_qd);
+  if (!integrate(torque, h, pre_q, pre_qd)) return;
+  time_ += h;
+  if (!ode::bodiesFinite(*robot_)) return fail("non-finite body state (the simulation diverged)");
+
+  // Touchdown: the swing toe carries load ahead of the stance toe, late enough in the step.
+  const Leg swing = otherLeg(stance_);
+  bool touchdown = false;
+  if (contact_->loaded(swing)) {
+    const bool ahead = ode::toePosition(*robot_, swing)[0] > ode::toePosition(*robot_, stance_)[0];
+    const bool late_enough = time_ - step_start_ >= options_.min_step_time_s;
+    if (ahead) {
+      touchdown = late_enough;  // earlier, it is just a contact
+    } else if (swing_left_ground_) {
+      return fail("swing foot scuffed the ground behind the stance foot");
+    } else if (late_enough) {
+      return fail("old stance foot did not lift off");
+    }
+  }
+  accumulate(torque, rate_before, h, touchdown);
+  checkFailures();
+  if (!touchdown || failure_.failed) return;
+  pre_touchdown_q_ = pre_q;
+  pre_touchdown_qd_ = pre_qd;
+  finishStep();
+}
+
+void OdePlant::accumulate(const double torque[kNumPhysicalJoints], const double rate_before[kNumPhysicalJoints],
+                          double h, bool touchdown_substep) {
+  double power_before = 0.0, power_after = 0.0, u2 = 0.0;
+  for (int p = 0; p < kNumPhysicalJoints; ++p) {
+    const double u = torque[p];
+    power_before += std::abs(u * rate_before[p]);
+    power_after += std::abs(u * ode::jointRate(*robot_, p));
+    u2 += u * u;
+    current_.max_abs_torque_Nm = std::max(current_.max_abs_torque_Nm, std::abs(u));
+  }
+  current_.energy_J += 0.5 * (power_before + power_after) * h;  // trapezoid
+  current_.u2 += u2 * h;
+
+  const Leg swing = otherLeg(stance_);
+  if (touchdown_substep) {
+    // The substep of the impact: the new stance toe's contact force is the impact impulse / h;
+    // the old stance foot is being unloaded, so it does not count for the stance figures.
+    const Vec2<double> f = contact_->force(swing);
+    if (f[1] > 0.0) current_.impact_friction_ratio = std::abs(f[0]) / f[1];
+    return;
+  }
+  const Vec2<double> f = contact_->force(stance_);  // zero if the stance toe has no contact
+  current_.min_normal_force_N = std::min(current_.min_normal_force_N, f[1]);
+  if (f[1] > 0.0) current_.max_friction_ratio = std::max(current_.max_friction_ratio, std::abs(f[0]) / f[1]);
+  const Vec2<double> stance_toe = ode::toePosition(*robot_, stance_);
+  const Vec2<double> swing_toe = ode::toePosition(*robot_, swing);
+  if (std::abs(swing_toe[0] - stance_toe[0]) <= options_.clearance_window_m)
+    current_.min_swing_clearance_m = std::min(current_.min_swing_clearance_m, swing_toe[1]);
+}
+
+void OdePlant::checkFailures() {
+  if (ode::hipPosition(*robot_)[1] < options_.min_hip_height_m) return fail("fall: hip too low");
+  if (std::abs(ode::torsoPitch(*robot_)) > options_.max_torso_pitch_rad) return fail("fall: torso pitch beyond limit");
+  const double slip = std::abs(ode::toePosition(*robot_, stance_)[0] - stance_touchdown_x_);
+  if (slip > options_.max_stance_slip_m) return fail("stance foot slip (" + std::to_string(slip) + " m)");
+  if (time_ - step_start_ > options_.max_step_duration_s) return fail("stall: step took too long");
+}
+
+void OdePlant::finishStep() {
+  const Leg new_stance = otherLeg(stance_);
+  const Vec2<double> old_toe = ode::toePosition(*robot_, stance_);
+  const Vec2<double> new_toe = ode::toePosition(*robot_, new_stance);
+  current_.start_time_s = step_start_;
+  current_.duration_s = time_ - step_start_;
+  current_.length_m = new_toe[0] - old_toe[0];
+  ode::modelState(*robot_, new_stance, current_.q_post, current_.qd_post);
+  steps_.push_back(current_);
+  stance_ = new_stance;
+  step_start_ = time_;
+  stance_touchdown_x_ = new_toe[0];
+  swing_left_ground_ = false;
+  startStep(current_.k + 1);
+  if (on_step_) on_step_(steps_.back());
+}
+
+void OdePlant::fail(const std::string& reason) {
+  if (failure_.failed) return;
+  failure_ = Failure{true, reason, time_};
+}
+
+Vec2<double> OdePlant::toePosition(Leg leg) const { return ode::toePosition(*robot_, leg); }
+Vec2<double> OdePlant::toeVelocity(Leg leg) const { return ode::toeVelocity(*robot_, leg); }
+Vec2<double> OdePlant::hipPosition() const { return ode::hipPosition(*robot_); }
+double OdePlant::mechanicalEnergy() const { return ode::mechanicalEnergy(*robot_); }
+void OdePlant::modelState(Vec7<double>& q, Vec7<double>& qd) const { ode::modelState(*robot_, stance_, q, qd); }
+
+}  // namespace biped::sim

@@ -1,0 +1,56 @@
+// Options of the ODE software-in-the-loop plant (sil/ode/README.md explains the choices).
+#pragma once
+
+#include <functional>
+
+namespace biped::sim {
+
+struct OdePlantOptions {
+  // Integration step of dWorldStep / dWorldQuickStep. 0.1 ms: ten substeps per 1 kHz control tick,
+  // the reference plant's step, and small enough that a touchdown lands at most ~0.05 mm deep.
+  double dt_s = 1e-4;
+
+  // Coulomb friction of the toe contacts (ODE's pyramid approximation, dContactApprox1:
+  // |f_t| <= mu f_n per friction direction, f_n from the same solve).
+  double friction_mu = 0.8;
+
+  // Contact softness (ODE soft_erp / soft_cfm). As a spring-damper, k = ERP / (h CFM) and
+  // c = (1 - ERP) / CFM: with h = 1e-4 s these give k = 2e11 N/m and c = 8e7 N s/m, a damping
+  // ratio of about 15 for the whole robot on one toe. Effectively rigid and fully inelastic: the
+  // static penetration under the robot's weight is ~2e-9 m, the normal velocity is stopped within
+  // the step of touchdown, no bounce (dContactBounce is never set).
+  double contact_erp = 0.2;
+  double contact_cfm = 1e-8;
+  // ODE's contact surface layer (penetration that is not pushed out). Touchdowns are located at the
+  // plane (the step is split at the crossing), so none is needed.
+  double contact_surface_layer_m = 0.0;
+  // Stabilization of the hinge and fixed joints (ODE's double-precision defaults).
+  double joint_erp = 0.2;
+  double joint_cfm = 1e-10;
+
+  // Failures (the same limits as the reference plant).
+  double min_hip_height_m = 0.45;
+  double max_torso_pitch_rad = 1.0;
+  double max_step_duration_s = 3.0;
+  double max_stance_slip_m = 0.02;   // horizontal drift of the stance toe from where it touched down
+  double clearance_window_m = 0.10;  // swing clearance counts while |x_swing - x_stance| <= this
+
+  // A swing toe contact ahead of the stance toe ends the step only this long after the last
+  // touchdown (about a quarter of the library's 0.56 s nominal step).
+  double min_step_time_s = 0.15;
+
+  // Height of the stance toe at reset. 0: on the ground (the plant interface's post-impact start);
+  // positive values start the robot in flight, at rest at the toe, for dynamics tests.
+  double initial_toe_height_m = 0.0;
+
+  // dWorldQuickStep (iterative SOR) instead of dWorldStep (direct Dantzig LCP). See the README for
+  // the measured speed and accuracy; dWorldStep is the default because it is the accurate one.
+  bool use_quickstep = false;
+  int quickstep_iterations = 100;
+  double quickstep_sor_w = 1.3;
+};
+
+// True payload (kg) as a function of the 0-based step index; it changes only when a step starts.
+using PayloadAtStep = std::function<double(int step)>;
+
+}  // namespace biped::sim

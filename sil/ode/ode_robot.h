@@ -1,0 +1,83 @@
+// The robot as ODE rigid bodies: torso, two femurs, two tibias, upper arm, forearm and the payload
+// (a point mass fixed at the hand), with hinges about +y at hips, knees, shoulder and elbow.
+// Every number comes from firmware/model/robot_parameters.h through the model's point tables.
+//
+// World frame: x forward, z up, y into the page; every body rotates about +y only, and a
+// positive angle tilts the body's z axis toward +x, exactly the model's link angle. Each body's
+// origin is its centre of mass and its z axis is the link's upward direction u(phi).
+#pragma once
+
+#include <ode/ode.h>
+
+#include <array>
+
+#include "io/sensed_state.h"
+#include "model/coordinates.h"
+
+namespace biped::sim::ode {
+
+// The physical bodies (not stance/swing roles).
+enum class Part : int { kTorso, kLeftFemur, kLeftTibia, kRightFemur, kRightTibia, kUpperArm, kForearm, kPayload };
+inline constexpr int kNumParts = 8;
+
+// The body carrying model link `link` while `stance` is the stance leg.
+Part partOfLink(LinkId link, Leg stance);
+
+// The payload body's rotational inertia (ODE needs a positive-definite inertia). It is taken
+// off the forearm's inertia, so forearm plus payload have exactly the model's sagittal inertia.
+inline constexpr double kPayloadBodyInertia_kgm2 = 1e-6;
+// ODE needs a positive mass: a zero payload is simulated as this (3e-8 of the robot's mass).
+inline constexpr double kMinPayloadBodyMass_kg = 1e-6;
+
+class OdeRobot {
+ public:
+  OdeRobot();
+  ~OdeRobot();
+  OdeRobot(const OdeRobot&) = delete;
+  OdeRobot& operator=(const OdeRobot&) = delete;
+
+  dWorldID world() const { return world_; }
+  dBodyID body(Part p) const { return bodies_[static_cast<int>(p)]; }
+  // Hinge of a physical joint (io/sensed_state.h order). Body 1 is the child, body 2 the parent,
+  // so ODE's hinge angle is the child's rotation relative to the parent about +y (the model's
+  // joint angle) and dJointAddHingeTorque(+u) puts +u on the child and -u on the parent.
+  dJointID hinge(int physical_joint) const { return hinges_[physical_joint]; }
+
+  // Places every body from model coordinates: the stance toe at (toe_x, toe_z), at rest there,
+  // links and velocities from the pinned model's kinematics.
+  void place(const Vec7<double>& q, const Vec7<double>& qd, Leg stance, double toe_x, double toe_z);
+
+  void setPayloadMass(double kg);
+  double payloadBodyMass() const;
+
+  // Removes the out-of-plane round-off ODE accumulates (y position and velocity, angular velocity
+  // about x and z, rotation other than about y); see the README for why Plane2D is not used.
+  void projectToPlane();
+
+  // Every body's position, orientation and velocities, to redo part of a substep.
+  struct Snapshot {
+    double position[kNumParts][3];
+    double quaternion[kNumParts][4];
+    double linear_velocity[kNumParts][3];
+    double angular_velocity[kNumParts][3];
+  };
+  void save(Snapshot& s) const;
+  void restore(const Snapshot& s);
+
+  // Toe of a leg in its tibia's frame; hip in the torso's frame.
+  const dVector3& toeInTibia(Leg leg) const { return toe_local_[leg]; }
+  const dVector3& hipInTorso() const { return hip_local_; }
+  dBodyID tibia(Leg leg) const { return body(leg == kLeftLeg ? Part::kLeftTibia : Part::kRightTibia); }
+
+ private:
+  void placeBody(Part part, double x, double z, double phi, double vx, double vz, double omega);
+
+  dWorldID world_ = nullptr;
+  std::array<dBodyID, kNumParts> bodies_{};
+  std::array<dJointID, kNumPhysicalJoints> hinges_{};
+  dJointID hand_ = nullptr;  // fixed joint forearm-payload
+  dVector3 toe_local_[2] = {};
+  dVector3 hip_local_ = {};
+};
+
+}  // namespace biped::sim::ode
