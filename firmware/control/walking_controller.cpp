@@ -1,5 +1,7 @@
 #include "control/walking_controller.h"
 
+#include <cmath>
+
 #include "control/phase.h"
 
 namespace biped {
@@ -30,7 +32,10 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
     ++steps_;
     tracker_.toModel(sensed, t.q, t.qd);  // relabelled
   }
-  const double dt = started_ ? sensed.time_s - last_time_ : 0.0;
+  // Sensor time travels as integer microseconds (robot_state_t.utime): quantize the same way
+  // in-process, so `walk` and the LCM harness see identical tick lengths.
+  const double dt =
+      started_ ? static_cast<double>(std::llround(sensed.time_s * 1e6) - std::llround(last_time_ * 1e6)) * 1e-6 : 0.0;
   if (!started_ || t.touchdown) active_ = supervisor_.onStepStart();
   started_ = true;
   last_time_ = sensed.time_s;

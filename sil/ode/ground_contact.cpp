@@ -18,16 +18,18 @@ void GroundContact::clear() {
   }
 }
 
-void GroundContact::update(const OdeRobot& robot, const bool in_contact[2], double scale) {
+void GroundContact::update(const OdeRobot& robot, const bool in_contact[2], double step_s,
+                           const double friction_bound_N[2]) {
   dJointGroupEmpty(group_);
+  const double scale = step_s / surface_.nominal_step_s;
   for (Leg leg : {kLeftLeg, kRightLeg}) {
     active_[leg] = in_contact[leg];
     feedback_[leg] = dJointFeedback{};
     if (!in_contact[leg]) continue;
     const Vec2<double> toe = toePosition(robot, leg);
     dContact c{};
-    c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-    c.surface.mu = surface_.mu;
+    c.surface.mode = dContactApprox0 | dContactSoftERP | dContactSoftCFM;
+    c.surface.mu = friction_bound_N[leg];  // N, the same bound for both friction directions
     c.surface.soft_erp = surface_.erp * scale;
     c.surface.soft_cfm = surface_.cfm * scale;
     c.surface.bounce = 0.0;
@@ -37,7 +39,13 @@ void GroundContact::update(const OdeRobot& robot, const bool in_contact[2], doub
     c.geom.normal[0] = 0.0;
     c.geom.normal[1] = 0.0;
     c.geom.normal[2] = 1.0;  // into body 1 (the tibia), out of the ground
-    c.geom.depth = -toe[1];  // ODE treats a negative depth (toe above the plane) as zero
+    if (toe[1] <= 0.0) {
+      c.geom.depth = -toe[1];  // pushed out at ERP/h times the depth
+    } else {
+      c.geom.depth = 0.0;  // drawn back at the same rate: a target normal velocity toward the plane
+      c.surface.mode |= dContactMotionN;
+      c.surface.motionN = -surface_.erp / surface_.nominal_step_s * toe[1];
+    }
     dJointID j = dJointCreateContact(robot.world(), group_, &c);
     dJointAttach(j, robot.tibia(leg), nullptr);
     dJointSetFeedback(j, &feedback_[leg]);

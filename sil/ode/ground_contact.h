@@ -1,14 +1,26 @@
 // Point contact of the two toes with the ground plane z = 0, without ODE geoms. For every world
 // step the plant says which toes are in contact and this creates one ODE contact joint per such
-// toe at the toe (normal +z, depth -z, Coulomb friction in ODE's pyramid approximation
-// dContactApprox1, the softness of OdePlantOptions, no bounce). A toe that is not in contact gets
-// no joint, so a foot that lifts off is released without any bookkeeping. The forces come back
+// toe at the toe: normal +z, depth -z, Coulomb friction with a force bound per friction direction
+// (a pyramid), the softness of OdePlantOptions, no bounce. A toe that is not in contact gets no
+// joint, so a foot that lifts off is released without any bookkeeping. The forces come back
 // through joint feedback.
 //
+// Friction: ODE's dContactApprox1 (bound = mu times the normal force) is not used because ODE's
+// Dantzig solver takes the normal force for that bound before the friction rows have been added,
+// and for a stance toe that force is well below the final one: measured at the end of a step, the
+// toe slid at |f_x|/f_z = 0.34 with mu = 0.8. Instead the plant passes an explicit force bound
+// (dContactApprox0, mu in newtons): mu f_z of the previous step, or unbounded for a new contact,
+// and re-solves the step with mu f_z of the solution if that violates the cone (OdePlant).
+//
+// Position: ODE only pushes a toe that is below the plane out (ERP). A toe above the plane with a
+// contact (one that landed a hair above it, or a stance toe the first-order integration of the
+// rolling tibia lifts by ~1e-8 m per step) is drawn back with the same rate, through the contact's
+// target normal velocity (dContactMotionN), so a loaded toe stays on the plane.
+//
 // Which toes are in contact (decided by OdePlant): a toe at or below the plane, or one whose joint
-// carried load in the previous step (a toe that landed a hair above the plane). A toe that would
-// pass through the plane during a step is caught by OdePlant, which splits the step at the
-// crossing so that the impact happens at the plane, inside that step.
+// carried load in the previous step. A toe that would pass through the plane during a step is
+// caught by OdePlant, which splits the step at the crossing so that the impact happens at the
+// plane, inside that step.
 #pragma once
 
 #include <ode/ode.h>
@@ -20,9 +32,9 @@
 namespace biped::sim::ode {
 
 struct ContactSurface {
-  double mu = 0.8;
-  double erp = 0.2;
-  double cfm = 1e-8;
+  double erp = 0.2;          // at the nominal step
+  double cfm = 1e-8;         // at the nominal step
+  double nominal_step_s = 1e-4;
 };
 
 class GroundContact {
@@ -32,10 +44,11 @@ class GroundContact {
   GroundContact(const GroundContact&) = delete;
   GroundContact& operator=(const GroundContact&) = delete;
 
-  // Replaces the previous step's contact joints: one for each toe with in_contact set.
-  // `scale` (step length / nominal step) multiplies ERP and CFM so that a shortened step has the
-  // nominal step's ERP/h and CFM/h, which is what ODE's solver sees.
-  void update(const OdeRobot& robot, const bool in_contact[2], double scale);
+  // Replaces the previous step's contact joints, for a world step of `step_s`: one for each toe
+  // with in_contact set, friction bounded by friction_bound_N (dInfinity: sticking). ERP and CFM
+  // are scaled by step_s / nominal so that a shortened step keeps the nominal ERP/h and CFM/h,
+  // which is what ODE's solver sees.
+  void update(const OdeRobot& robot, const bool in_contact[2], double step_s, const double friction_bound_N[2]);
   // Removes every contact joint and the remembered forces (reset).
   void clear();
 

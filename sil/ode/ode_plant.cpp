@@ -10,6 +10,10 @@
 namespace biped::sim {
 namespace {
 
+// Re-solves of a step whose contact force left the friction cone, and the accepted excess.
+constexpr int kMaxFrictionIterations = 4;
+constexpr double kFrictionConeTolerance = 1e-3;
+
 double torqueLimit(int physical_joint) {
   return physical_joint == kShoulderJoint || physical_joint == kElbowJoint ? params::kArmTorqueLimit_Nm
                                                                            : params::kLegTorqueLimit_Nm;
@@ -23,7 +27,7 @@ OdePlant::OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step)
   if (!payload_at_step_) payload_at_step_ = [](int) { return 0.0; };
   robot_ = std::make_unique<ode::OdeRobot>();
   contact_ = std::make_unique<ode::GroundContact>(
-      ode::ContactSurface{options_.friction_mu, options_.contact_erp, options_.contact_cfm});
+      ode::ContactSurface{options_.contact_erp, options_.contact_cfm, options_.dt_s});
   dWorldSetContactSurfaceLayer(robot_->world(), options_.contact_surface_layer_m);
   dWorldSetQuickStepNumIterations(robot_->world(), options_.quickstep_iterations);
   dWorldSetQuickStepW(robot_->world(), options_.quickstep_sor_w);
@@ -120,16 +124,36 @@ bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, cons
   const double scale = s / options_.dt_s;
   dWorldSetERP(robot_->world(), options_.joint_erp * scale);
   dWorldSetCFM(robot_->world(), options_.joint_cfm * scale);
-  contact_->update(*robot_, in_contact, scale);
-  for (int p = 0; p < kNumPhysicalJoints; ++p)
-    dJointAddHingeTorque(robot_->hinge(p), torque[p]);  // +u on the child, -u on the parent
-  const int ok = options_.use_quickstep ? dWorldQuickStep(robot_->world(), s) : dWorldStep(robot_->world(), s);
-  if (ok == 0) {
-    fail("ODE world step failed (memory)");
-    return false;
+  // Coulomb friction as an explicit bound (see ground_contact.h): mu f_z of the previous step for a
+  // loaded toe, sticking for a new contact; re-solved with mu f_z of the solution if that is outside
+  // the cone (a sliding toe, or an impact that cannot stick).
+  const double mu = options_.friction_mu;
+  double bound[2];
+  for (Leg leg : {kLeftLeg, kRightLeg}) bound[leg] = contact_->loaded(leg) ? mu * contact_->force(leg)[1] : dInfinity;
+  robot_->save(friction_snapshot_);
+  for (int iteration = 0;; ++iteration) {
+    contact_->update(*robot_, in_contact, s, bound);
+    for (int p = 0; p < kNumPhysicalJoints; ++p)
+      dJointAddHingeTorque(robot_->hinge(p), torque[p]);  // +u on the child, -u on the parent
+    const int ok = options_.use_quickstep ? dWorldQuickStep(robot_->world(), s) : dWorldStep(robot_->world(), s);
+    if (ok == 0) {
+      fail("ODE world step failed (memory)");
+      return false;
+    }
+    robot_->projectToPlane();
+    bool inside_cone = true;
+    for (Leg leg : {kLeftLeg, kRightLeg}) {
+      if (!in_contact[leg]) continue;
+      const Vec2<double> f = contact_->force(leg);
+      const double limit = mu * std::max(f[1], 0.0);
+      if (std::abs(f[0]) > limit * (1.0 + kFrictionConeTolerance) + 1e-9) {
+        bound[leg] = limit;
+        inside_cone = false;
+      }
+    }
+    if (inside_cone || iteration == kMaxFrictionIterations) return true;
+    robot_->restore(friction_snapshot_);
   }
-  robot_->projectToPlane();
-  return true;
 }
 
 void OdePlant::substep(const double torque[kNumPhysicalJoints], double h) {

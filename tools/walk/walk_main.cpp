@@ -18,7 +18,7 @@ int usageError(const std::string& m) {
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"plant", true, "reference (the exact hybrid model; default)", "NAME"},
+  cli::Args args({{"plant", true, "reference (the exact hybrid model; default) or ode (the SIL rigid-body plant)", "NAME"},
                   {"payload-kg", true, "true payload of the plant (default 0)", "KG"},
                   {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25:0 (step:kg)", "SPEC"},
                   {"steps", true, "steps to walk (default 30)", "N"},
@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
       !args.number("payload-kg", 0.0, payload) || !args.number("friction", 0.8, o.friction_mu))
     return usageError(args.error());
   o.plant = args.string("plant", "reference");
-  if (o.plant != "reference") return usageError("--plant must be 'reference' (got '" + o.plant + "')");
+  if (o.plant != "reference" && o.plant != "ode") return usageError("--plant must be reference or ode (got '" + o.plant + "')");
   if (steps < 1 || steps != static_cast<int>(steps)) return usageError("--steps must be a positive integer");
   if (controller < 0 || controller >= gains::kGaitCount || controller != static_cast<int>(controller))
     return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
   o.supervisor.dwell_steps = static_cast<int>(dwell);
   if (o.supervisor.window_fraction <= 0 || o.supervisor.window_fraction > 1.5) return usageError("--window-fraction must be in (0, 1.5]");
   if (o.supervisor.lambda < 0) return usageError("--lambda must be >= 0");
+  if (o.mode == walk::ControlMode::kIdeal && o.plant != "reference") return usageError("--control-mode ideal needs --plant reference");
   if (o.mode == walk::ControlMode::kIdeal && o.supervisor.mode != SupervisorMode::kOff)
     return usageError("--control-mode ideal runs one fixed controller (no supervisor)");
   o.steps = static_cast<int>(steps);

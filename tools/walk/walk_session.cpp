@@ -1,6 +1,7 @@
 #include "walk/walk_session.h"
 
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <ostream>
 
@@ -8,6 +9,7 @@
 #include "control/hzd_control_law.h"
 #include "control/phase.h"
 #include "control/walking_controller.h"
+#include "ode/ode_plant.h"
 #include "plant/reference_plant.h"
 
 namespace biped::walk {
@@ -36,12 +38,19 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   plant::ReferencePlantOptions popt;
   popt.dt_s = o.plant_dt_s;
   popt.friction_mu = o.friction_mu;
-  plant::ReferencePlant plant(popt, o.payload);
+  plant::ReferencePlant reference(popt, o.payload);
+  sim::OdePlantOptions oopt;
+  oopt.dt_s = o.plant_dt_s;
+  oopt.friction_mu = o.friction_mu;
+  const plant::PayloadSchedule schedule = o.payload;
+  std::unique_ptr<sim::OdePlant> ode;
+  if (o.plant == "ode") ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k) { return schedule.massAtStep(k); });
+  sim::Plant& plant = ode ? static_cast<sim::Plant&>(*ode) : reference;
   const GaitParameters& first = library[o.controller];
-  plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7));
+  plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7), kLeftLeg);
 
   int step_controller = o.controller;  // the controller active during the plant's current step
-  plant.onStep([&](const plant::StepRecord& r) {
+  plant.onStep([&](const sim::StepRecord& r) {
     StepReport s;
     s.k = r.k;
     s.controller_index = step_controller;
@@ -64,7 +73,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
     const plant::ModelTorqueLaw law = [&](const Vec7<double>& q, const Vec7<double>& qd) {
       return hzdControl(library[step_controller], q, qd).u;
     };
-    while (plant.stepsCompleted() < o.steps && !plant.failure().failed) plant.advance(law, tick);
+    while (reference.stepsCompleted() < o.steps && !reference.failure().failed) reference.advance(law, tick);
   } else {
     SupervisorConfig sup = o.supervisor;
     if (sup.mode == SupervisorMode::kOff) sup.fixed_controller = o.controller;
