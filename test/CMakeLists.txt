@@ -18,6 +18,13 @@ function(project_gtest name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# A GoogleTest binary registered by hand (e.g. to run it through a wrapper).
+function(project_gtest_plain name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE test_support project_warnings ${ARG_LIBS})
+endfunction()
+
 project_gtest(test_model_dynamics unit model/test_dynamics_consistency.cpp)
 project_gtest(test_model_energy unit model/test_energy.cpp)
 project_gtest(test_model_impact unit model/test_impact.cpp)
@@ -50,3 +57,17 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layeri
 set_tests_properties(layering PROPERTIES LABELS unit)
 
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
+
+project_gtest(test_lcm_messages unit firmware/test_lcm_messages.cpp LIBS lcmtypes_cpp)
+project_gtest(test_firmware_input unit firmware/test_firmware_input.cpp LIBS firmware_app gain_library)
+
+# Tests that use LCM multicast run inside a private network namespace.
+set(NETNS_RUN ${CMAKE_SOURCE_DIR}/tools/netns-run)
+project_gtest_plain(test_firmware_loop firmware/test_firmware_loop.cpp LIBS firmware_app gain_library allocation_counter)
+add_test(NAME firmware_timed_loop COMMAND ${NETNS_RUN} $<TARGET_FILE:test_firmware_loop>)
+set_tests_properties(firmware_timed_loop PROPERTIES LABELS timing RUN_SERIAL TRUE TIMEOUT 120)
+add_test(NAME sil_lockstep_equivalence COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_lockstep_equivalence.sh
+                                               ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME sil_process_faults COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_process_faults.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_process_faults PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)

@@ -6,6 +6,7 @@ add_library(ode_plant STATIC
   ode_robot.cpp
   robot_measurement.cpp
   ground_contact.cpp
+  coulomb_bound.cpp
   ode_plant.cpp)
 target_include_directories(ode_plant PUBLIC ${CMAKE_SOURCE_DIR}/sil ${CMAKE_SOURCE_DIR}/firmware)
 # ODE's headers are third-party C: never let their warnings fail the build.

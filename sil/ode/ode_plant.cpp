@@ -5,13 +5,14 @@
 #include <stdexcept>
 
 #include "model/robot_parameters.h"
+#include "ode/coulomb_bound.h"
 #include "ode/robot_measurement.h"
 
 namespace biped::sim {
 namespace {
 
-// Re-solves of a step whose contact force left the friction cone, and the accepted excess.
-constexpr int kMaxFrictionIterations = 4;
+// Re-solves of a step whose contact force disobeys Coulomb's law, and the accepted relative excess.
+constexpr int kMaxFrictionIterations = 8;
 constexpr double kFrictionConeTolerance = 1e-3;
 
 double torqueLimit(int physical_joint) {
@@ -124,14 +125,16 @@ bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, cons
   const double scale = s / options_.dt_s;
   dWorldSetERP(robot_->world(), options_.joint_erp * scale);
   dWorldSetCFM(robot_->world(), options_.joint_cfm * scale);
-  // Coulomb friction as an explicit bound (see ground_contact.h): mu f_z of the previous step for a
-  // loaded toe, sticking for a new contact; re-solved with mu f_z of the solution if that is outside
-  // the cone (a sliding toe, or an impact that cannot stick).
+  // Coulomb friction as an explicit bound (see ground_contact.h, coulomb_bound.h): first mu f_z of
+  // the previous step for a loaded toe, sticking for a new contact; re-solved while the solution
+  // disobeys Coulomb's law for the bound used (a sliding toe, or an impact that cannot stick).
   const double mu = options_.friction_mu;
-  double bound[2];
-  for (Leg leg : {kLeftLeg, kRightLeg}) bound[leg] = contact_->loaded(leg) ? mu * contact_->force(leg)[1] : dInfinity;
+  ode::CoulombBound coulomb[2];
+  for (Leg leg : {kLeftLeg, kRightLeg})
+    coulomb[leg].start(contact_->loaded(leg) ? mu * contact_->force(leg)[1] : dInfinity);
   robot_->save(friction_snapshot_);
   for (int iteration = 0;; ++iteration) {
+    const double bound[2] = {coulomb[kLeftLeg].bound(), coulomb[kRightLeg].bound()};
     contact_->update(*robot_, in_contact, s, bound);
     for (int p = 0; p < kNumPhysicalJoints; ++p)
       dJointAddHingeTorque(robot_->hinge(p), torque[p]);  // +u on the child, -u on the parent
@@ -141,17 +144,13 @@ bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, cons
       return false;
     }
     robot_->projectToPlane();
-    bool inside_cone = true;
+    bool coulomb_ok = true;
     for (Leg leg : {kLeftLeg, kRightLeg}) {
       if (!in_contact[leg]) continue;
       const Vec2<double> f = contact_->force(leg);
-      const double limit = mu * std::max(f[1], 0.0);
-      if (std::abs(f[0]) > limit * (1.0 + kFrictionConeTolerance) + 1e-9) {
-        bound[leg] = limit;
-        inside_cone = false;
-      }
+      if (!coulomb[leg].accept(f[0], f[1], mu, kFrictionConeTolerance)) coulomb_ok = false;
     }
-    if (inside_cone || iteration == kMaxFrictionIterations) return true;
+    if (coulomb_ok || iteration == kMaxFrictionIterations) return true;
     robot_->restore(friction_snapshot_);
   }
 }

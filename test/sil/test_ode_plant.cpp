@@ -82,7 +82,9 @@ TEST(OdePlant, ResetThenSenseReturnsTheModelState) {
 
 // At rest in flight, one substep's change of the joint rates is the model's acceleration under
 // the torque (no velocity terms, no contact): M_e qdd_e + h_e = B u, the extended model. Fails if
-// a torque sign, a joint sign or a parameter differs.
+// a torque sign, a joint sign or a parameter differs. The tolerance is ODE's joint softness: the
+// solver adds CFM/h = 1e-10 / 1e-4 to the constraint matrix, which moves the accelerations by
+// ~4e-6 of their size (with a joint CFM of 1e-14 the agreement is 6e-8).
 TEST(OdePlant, InitialAccelerationsMatchTheFlightModel) {
   const Vec7<double> q = fixedPointQ();
   const double payload = 0.25;
@@ -107,7 +109,7 @@ TEST(OdePlant, InitialAccelerationsMatchTheFlightModel) {
       const Vec9<double> qdd_model = e.M.llt().solve(bu - e.h);
       const double scale = qdd_model.head<7>().cwiseAbs().maxCoeff();
       for (int c = 0; c < kNumCoords; ++c)
-        EXPECT_NEAR(qdd_ode[c], qdd_model[c], 1e-6 * scale) << "torque at coordinate " << j << ", qdd " << c;
+        EXPECT_NEAR(qdd_ode[c], qdd_model[c], 1e-5 * scale) << "torque at coordinate " << j << ", qdd " << c;
     }
   }
 }
@@ -195,16 +197,19 @@ TEST(OdePlant, WalksWithTheFirmwareController) {
   EXPECT_GT(min_fz, 0.0);
   EXPECT_LT(max_ratio, plant.options().friction_mu);
 
-  // The contact's impact is the rigid, inelastic impact map of the model (up to one substep of
-  // gravity and torque): compare the last touchdown with the map applied to the pre-impact state.
+  // The contact's impact is the rigid, inelastic impact map of the model: compare the last
+  // touchdown with the map applied to the pre-impact state. The ODE state is measured at the end
+  // of the substep of the impact, up to one substep (0.1 ms) of motion after it.
   const ImpactResult<double> m = impactMap<double>(plant.preTouchdownQ(), plant.preTouchdownQd(), 0.0);
   const double q_err = (m.q_post - steps.back().q_post).cwiseAbs().maxCoeff();
   const double qd_err = (m.qd_post - steps.back().qd_post).cwiseAbs().maxCoeff();
+  const double qd_max = m.qd_post.cwiseAbs().maxCoeff();
   std::printf("impact vs impact map: max |dq| %.2e rad, max |dqd| %.2e rad/s (|qd+| max %.2f), friction ratio "
               "ODE %.3f model %.3f\n",
-              q_err, qd_err, m.qd_post.cwiseAbs().maxCoeff(), steps.back().impact_friction_ratio, m.friction_ratio);
-  EXPECT_LT(q_err, 1e-3);
-  EXPECT_LT(qd_err, 0.02 * m.qd_post.cwiseAbs().maxCoeff());
+              q_err, qd_err, qd_max, steps.back().impact_friction_ratio, m.friction_ratio);
+  EXPECT_LT(q_err, 1.5 * plant.options().dt_s * qd_max);
+  EXPECT_LT(qd_err, 0.005 * qd_max);
+  EXPECT_NEAR(steps.back().impact_friction_ratio, m.friction_ratio, 0.01);
 }
 
 TEST(OdePlant, PayloadChangesWhenAStepStarts) {
@@ -222,6 +227,51 @@ TEST(OdePlant, PayloadChangesWhenAStepStarts) {
   EXPECT_DOUBLE_EQ(body_mass_at_step_start[1], 0.3);    // step 2 starts
   EXPECT_DOUBLE_EQ(plant.currentPayload(), 0.3);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(plant.steps()[k].k, k);
+}
+
+TEST(OdePlant, QuickStepWalksToo) {
+  OdePlantOptions o;
+  o.use_quickstep = true;
+  OdePlant plant(o, constantPayload(0.0));
+  const WalkRun r = walk(plant, 6);
+  ASSERT_FALSE(r.fell) << r.reason;
+  const StepRecord& last = plant.steps().back();
+  std::printf("quickstep (%d iterations): step 6 length %.4f m, duration %.4f s, energy %.3f J; wall %.2f s for %.2f s\n",
+              o.quickstep_iterations, last.length_m, last.duration_s, last.energy_J, r.wall_s, plant.time());
+  EXPECT_NEAR(last.duration_s, gains::kGaits[0].step_duration_s, 0.1 * gains::kGaits[0].step_duration_s);
+}
+
+// The gait needs |f_x| / f_z up to ~0.46 at the stance toe. With mu = 0.3 the toe slides a few
+// millimetres each step with the friction force on the cone; with mu = 0.2 it slides away.
+TEST(OdePlant, CoulombFrictionLimitsTheStanceFoot) {
+  {
+    OdePlantOptions o;
+    o.friction_mu = 0.3;
+    OdePlant plant(o, constantPayload(0.0));
+    const WalkRun r = walk(plant, 3);
+    ASSERT_FALSE(r.fell) << r.reason;
+    for (const StepRecord& s : plant.steps()) {
+      EXPECT_LE(s.max_friction_ratio, 0.3 * (1 + 2e-3)) << "step " << s.k;
+      EXPECT_GE(s.max_friction_ratio, 0.3 * (1 - 2e-3)) << "step " << s.k;  // it did slide
+    }
+  }
+  OdePlantOptions o;
+  o.friction_mu = 0.2;
+  OdePlant plant(o, constantPayload(0.0));
+  const WalkRun r = walk(plant, 3);
+  ASSERT_TRUE(r.fell);
+  EXPECT_NE(r.reason.find("slip"), std::string::npos) << r.reason;
+  std::printf("mu 0.2: \"%s\" at %.3f s\n", r.reason.c_str(), plant.failure().time_s);
+}
+
+TEST(OdePlant, RejectsANonFiniteCommand) {
+  OdePlant plant(OdePlantOptions{}, constantPayload(0.0));
+  plant.reset(fixedPointQ(), fixedPointQd(), kLeftLeg);
+  MotorCommand bad;
+  bad.torque[kRightKneeJoint] = std::numeric_limits<double>::quiet_NaN();
+  plant.advanceHeld(bad, 1e-3);
+  EXPECT_TRUE(plant.failure().failed);
+  EXPECT_EQ(plant.time(), 0.0);
 }
 
 TEST(OdePlant, FailsWhenItFalls) {

@@ -13,19 +13,24 @@ void __libc_free(void*);
 
 namespace {
 std::atomic<std::uint64_t> g_allocations{0};
+thread_local std::uint64_t t_allocations = 0;  // trivially initialized: safe inside malloc
+void count() {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
 }
+}  // namespace
 
 extern "C" {
 void* malloc(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  count();
   return __libc_malloc(n);
 }
 void* calloc(std::size_t n, std::size_t s) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  count();
   return __libc_calloc(n, s);
 }
 void* realloc(void* p, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  count();
   return __libc_realloc(p, n);
 }
 void free(void* p) { __libc_free(p); }
@@ -47,9 +52,10 @@ void operator delete[](void* p, std::size_t) noexcept { free(p); }
 namespace biped::test {
 
 std::uint64_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+std::uint64_t threadAllocationCount() { return t_allocations; }
 
-AllocationScope::AllocationScope() : start_(allocationCount()) {}
+AllocationScope::AllocationScope() : start_(threadAllocationCount()) {}
 AllocationScope::~AllocationScope() = default;
-std::uint64_t AllocationScope::allocations() const { return allocationCount() - start_; }
+std::uint64_t AllocationScope::allocations() const { return threadAllocationCount() - start_; }
 
 }  // namespace biped::test

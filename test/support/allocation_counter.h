@@ -7,8 +7,11 @@
 
 namespace biped::test {
 
-std::uint64_t allocationCount();
+std::uint64_t allocationCount();        // the whole process
+std::uint64_t threadAllocationCount();  // the calling thread only
 
+// Counts allocations made by the calling thread while it lives (other threads, such as an LCM
+// receive thread, are not counted: the control loop is what must not allocate).
 class AllocationScope {
  public:
   AllocationScope();

@@ -1,0 +1,137 @@
+// The firmware's input path without a network: every kind of bad state is dropped and counted
+// by reason; safe mode is entered after stale_ms without valid states and left as documented.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "app/firmware_core.h"
+#include "app/lcm_io.h"
+#include "biped_lcm/motor_command_t.hpp"
+#include "biped_lcm/robot_state_t.hpp"
+#include "gait_library.h"
+
+namespace biped {
+namespace {
+
+biped_lcm::robot_state_t validState(std::int64_t seq) {
+  biped_lcm::robot_state_t s{};
+  s.seq = seq;
+  s.utime = 1000 * seq;
+  const GaitParameters& g = gains::kGaits[0];
+  // Left stance: model stance hip/knee are the left joints.
+  s.joint_position[0] = g.fixed_point[kStanceHip];
+  s.joint_position[1] = g.fixed_point[kStanceKnee];
+  s.joint_position[2] = g.fixed_point[kSwingHip];
+  s.joint_position[3] = g.fixed_point[kSwingKnee];
+  s.joint_position[4] = g.fixed_point[kShoulder];
+  s.joint_position[5] = g.fixed_point[kElbow];
+  s.torso_pitch = g.fixed_point[kTorsoPitch];
+  s.foot_contact[0] = true;
+  return s;
+}
+
+std::vector<std::uint8_t> encode(const biped_lcm::robot_state_t& s) {
+  std::vector<std::uint8_t> b(s.getEncodedSize());
+  s.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+
+struct InputPath {
+  StateMailbox<ReceivedState> mailbox;
+  InputValidator validator;
+  LcmStateReceiver receiver{mailbox, validator};
+  void feed(const std::vector<std::uint8_t>& b) { receiver.handle(b.data(), static_cast<std::uint32_t>(b.size()), 0); }
+};
+
+TEST(FirmwareInput, EveryBadStateIsDroppedAndCountedByReason) {
+  InputPath in;
+  in.feed(encode(validState(10)));
+  EXPECT_EQ(in.validator.accepted(), 1);
+
+  std::mt19937 rng(3);
+  std::vector<std::uint8_t> garbage(200);
+  for (auto& b : garbage) b = static_cast<std::uint8_t>(rng());
+  in.feed(garbage);
+  EXPECT_EQ(in.validator.drops(DropReason::kDecode), 1);
+
+  biped_lcm::motor_command_t wrong{};
+  std::vector<std::uint8_t> wb(wrong.getEncodedSize());
+  wrong.encode(wb.data(), 0, static_cast<int>(wb.size()));
+  in.feed(wb);
+  EXPECT_EQ(in.validator.drops(DropReason::kDecode), 2);  // wrong type: fingerprint mismatch
+
+  std::vector<std::uint8_t> longer = encode(validState(11));
+  longer.push_back(0);
+  in.feed(longer);
+  EXPECT_EQ(in.validator.drops(DropReason::kWrongSize), 1);
+  std::vector<std::uint8_t> shorter = encode(validState(11));
+  shorter.pop_back();
+  in.feed(shorter);
+  EXPECT_EQ(in.validator.drops(DropReason::kDecode), 3);
+
+  biped_lcm::robot_state_t nan = validState(12);
+  nan.joint_velocity[2] = std::nan("");
+  in.feed(encode(nan));
+  biped_lcm::robot_state_t inf = validState(13);
+  inf.torso_pitch = INFINITY;
+  in.feed(encode(inf));
+  EXPECT_EQ(in.validator.drops(DropReason::kNotFinite), 2);
+
+  biped_lcm::robot_state_t range = validState(14);
+  range.joint_position[1] = -1.0;  // knee hyperextended by a radian: a broken encoder
+  in.feed(encode(range));
+  EXPECT_EQ(in.validator.drops(DropReason::kOutOfRange), 1);
+
+  in.feed(encode(validState(10)));  // repeats the accepted sequence number
+  EXPECT_EQ(in.validator.drops(DropReason::kRepeatedSeq), 1);
+  in.feed(encode(validState(9)));
+  EXPECT_EQ(in.validator.drops(DropReason::kOldSeq), 1);
+  biped_lcm::robot_state_t stale = validState(20);
+  stale.utime = 5000;  // newer sequence, older time
+  in.feed(encode(stale));
+  EXPECT_EQ(in.validator.drops(DropReason::kStaleTime), 1);
+
+  in.feed(encode(validState(21)));
+  EXPECT_EQ(in.validator.accepted(), 2);
+  ReceivedState latest;
+  ASSERT_NE(in.mailbox.readIfNewer(0, latest), 0u);
+  EXPECT_EQ(latest.seq, 21);  // nothing invalid reached the mailbox
+}
+
+TEST(FirmwareCore, SafeModeAfterStaleAndDocumentedReentry) {
+  FirmwareConfig cfg;
+  cfg.stale_ms = 20;
+  cfg.reentry_ticks = 10;
+  FirmwareCore core(gains::kGaits, gains::kGaitCount, cfg);
+  ReceivedState s;
+  std::int64_t now = 1'000'000'000;
+  auto state = [&](std::int64_t seq) {
+    const biped_lcm::robot_state_t m = validState(seq);
+    s.seq = m.seq;
+    s.utime = m.utime;
+    s.received_ns = now;
+    s.state.time_s = static_cast<double>(m.utime) * 1e-6;
+    for (int j = 0; j < 6; ++j) s.state.joint_position[j] = m.joint_position[j];
+    s.state.torso_pitch = m.torso_pitch;
+    s.state.foot_contact[0] = true;
+    return &s;
+  };
+  EXPECT_EQ(core.tick(nullptr, now).mode, FirmwareMode::kWaiting);
+  std::int64_t seq = 1;
+  for (int i = 0; i < 5; ++i, now += 1'000'000) EXPECT_EQ(core.tick(state(seq++), now).mode, FirmwareMode::kWalking);
+  // States stop: walking continues (command held) until stale_ms, then safe mode with zero torque.
+  const std::int64_t last = now - 1'000'000;
+  FirmwareCore::Output out{};
+  while ((out = core.tick(nullptr, now)).mode == FirmwareMode::kWalking) now += 1'000'000;
+  EXPECT_EQ(out.mode, FirmwareMode::kSafe);
+  EXPECT_NEAR(static_cast<double>(now - last) * 1e-6, 21.0, 1.01);
+  for (double t : out.command.torque) EXPECT_EQ(t, 0.0);
+  EXPECT_EQ(core.safeModeEntries(), 1);
+  // Re-entry only after reentry_ticks consecutive fresh states.
+  for (int i = 1; i < cfg.reentry_ticks; ++i, now += 1'000'000) EXPECT_EQ(core.tick(state(seq++), now).mode, FirmwareMode::kSafe);
+  EXPECT_EQ(core.tick(state(seq++), now).mode, FirmwareMode::kWalking);
+  EXPECT_EQ(core.walking().supervisor().step(), 0);  // the supervisor restarted its search
+}
+
+}  // namespace
+}  // namespace biped

@@ -1,0 +1,79 @@
+// Every message type survives encode/decode with its values (catches the LCM 1.3.1 aliasing
+// miscompile that turned double arrays into zeros), and decoding rejects the wrong type.
+#include <gtest/gtest.h>
+
+#include "biped_lcm/loop_timing_t.hpp"
+#include "biped_lcm/motor_command_t.hpp"
+#include "biped_lcm/plant_truth_t.hpp"
+#include "biped_lcm/robot_state_t.hpp"
+#include "biped_lcm/supervisor_status_t.hpp"
+
+namespace {
+
+template <typename M> M roundTrip(const M& m) {
+  std::vector<std::uint8_t> buf(m.getEncodedSize());
+  EXPECT_EQ(m.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
+  M out{};
+  EXPECT_EQ(out.decode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
+  return out;
+}
+
+TEST(LcmMessages, StateAndCommandRoundTrip) {
+  biped_lcm::robot_state_t s{};
+  s.seq = 42;
+  s.utime = 123456789;
+  for (int j = 0; j < 6; ++j) {
+    s.joint_position[j] = 0.1 * (j + 1) - 0.35;
+    s.joint_velocity[j] = -1.5 + j;
+  }
+  s.torso_pitch = 0.0625;
+  s.torso_pitch_rate = -0.75;
+  s.foot_contact[1] = true;
+  const biped_lcm::robot_state_t d = roundTrip(s);
+  EXPECT_EQ(d.seq, 42);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_EQ(d.joint_position[j], s.joint_position[j]);
+    EXPECT_EQ(d.joint_velocity[j], s.joint_velocity[j]);
+  }
+  EXPECT_EQ(d.torso_pitch, 0.0625);
+  EXPECT_TRUE(d.foot_contact[1]);
+  EXPECT_FALSE(d.foot_contact[0]);
+
+  biped_lcm::motor_command_t c{};
+  c.state_seq = 41;
+  for (int j = 0; j < 6; ++j) c.torque[j] = 10.0 * j - 25.0;
+  c.controller_index = 5;
+  const biped_lcm::motor_command_t dc = roundTrip(c);
+  for (int j = 0; j < 6; ++j) EXPECT_EQ(dc.torque[j], c.torque[j]);
+  EXPECT_EQ(dc.controller_index, 5);
+}
+
+TEST(LcmMessages, StatusTruthTimingRoundTrip) {
+  biped_lcm::supervisor_status_t st{};
+  for (int i = 0; i < 9; ++i) st.best_candidates_kg[i] = 0.05 * i;
+  st.p_hat_kg = 0.25;
+  EXPECT_EQ(roundTrip(st).best_candidates_kg[8], 0.4);
+  EXPECT_EQ(roundTrip(st).p_hat_kg, 0.25);
+  biped_lcm::plant_truth_t t{};
+  t.hip_position[0] = 3.5;
+  t.contact_force[3] = 300.0;
+  EXPECT_EQ(roundTrip(t).hip_position[0], 3.5);
+  EXPECT_EQ(roundTrip(t).contact_force[3], 300.0);
+  biped_lcm::loop_timing_t lt{};
+  lt.exec_time_us[2] = 12.5;
+  lt.drops[3] = 7;
+  lt.latency_histogram[31] = 9;
+  EXPECT_EQ(roundTrip(lt).exec_time_us[2], 12.5);
+  EXPECT_EQ(roundTrip(lt).drops[3], 7);
+  EXPECT_EQ(roundTrip(lt).latency_histogram[31], 9);
+}
+
+TEST(LcmMessages, WrongTypeDoesNotDecode) {
+  biped_lcm::motor_command_t c{};
+  std::vector<std::uint8_t> buf(c.getEncodedSize());
+  c.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  biped_lcm::robot_state_t s{};
+  EXPECT_LT(s.decode(buf.data(), 0, static_cast<int>(buf.size())), 0);  // fingerprint mismatch
+}
+
+}  // namespace
