@@ -71,3 +71,5 @@ add_test(NAME sil_lockstep_equivalence COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOUR
 set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_process_faults COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_process_faults.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_process_faults PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)
+add_test(NAME lcm_spy_under_xvfb COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/lcm_spy_smoke.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(lcm_spy_under_xvfb PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)

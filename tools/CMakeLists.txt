@@ -35,3 +35,6 @@ target_link_libraries(cross-mass PRIVATE walk_session gain_library Threads::Thre
 
 add_executable(campaign walk/campaign_main.cpp)
 target_link_libraries(campaign PRIVATE walk_session gain_library Threads::Threads project_warnings)
+
+add_executable(lcm-log-csv log/lcm_log_csv_main.cpp)
+target_link_libraries(lcm-log-csv PRIVATE lcmtypes_cpp project_warnings)

@@ -53,7 +53,7 @@ void OdePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance) 
 void OdePlant::startStep(int k) {
   current_ = StepRecord{};
   current_.k = k;
-  current_.start_time_s = time_;
+  current_.start_time_s = step_start_;
   current_.payload_kg = payload_at_step_(k);
   robot_->setPayloadMass(current_.payload_kg);
 }
@@ -84,7 +84,8 @@ void OdePlant::advanceHeld(const MotorCommand& command, double duration) {
 // crossing (linear in the toe height): the first part without its contact, the rest with it, so
 // the impact is resolved at the plane inside this substep and no caller ever sees a toe below
 // the ground without its impact.
-bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7<double>& pre_q, Vec7<double>& pre_qd) {
+bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7<double>& pre_q, Vec7<double>& pre_qd,
+                         double& swing_landing) {
   const Leg swing = otherLeg(stance_);
   bool in_contact[2];
   for (Leg leg : {kLeftLeg, kRightLeg})
@@ -103,7 +104,9 @@ bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7
       if (in_contact[leg]) continue;
       const double z1 = ode::toePosition(*robot_, leg)[1];
       if (z1 > 0.0) continue;
-      const double t = remaining * z0[leg] / (z0[leg] - z1);  // z0 > 0 for a toe without contact
+      // Linear in the toe height. z0 > 0 for a toe without contact, except one that the shortened
+      // step before went a hair through the plane as well: that one lands at once.
+      const double t = z0[leg] > 0.0 ? remaining * z0[leg] / (z0[leg] - z1) : 0.0;
       if (landing < 0 || t < tau) {
         landing = leg;
         tau = t;
@@ -112,7 +115,10 @@ bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7
     if (landing < 0) break;
     robot_->restore(snapshot_);
     if (tau > 1e-12 * h && !worldStep(torque, tau, in_contact)) return false;
-    if (landing == swing) ode::modelState(*robot_, stance_, pre_q, pre_qd);
+    if (landing == swing) {
+      ode::modelState(*robot_, stance_, pre_q, pre_qd);
+      swing_landing = h - remaining + tau;
+    }
     in_contact[landing] = true;
     remaining -= tau;
   }
@@ -160,7 +166,9 @@ void OdePlant::substep(const double torque[kNumPhysicalJoints], double h) {
   for (int p = 0; p < kNumPhysicalJoints; ++p) rate_before[p] = ode::jointRate(*robot_, p);
   Vec7<double> pre_q, pre_qd;
   ode::modelState(*robot_, stance_, pre_q, pre_qd);
-  if (!integrate(torque, h, pre_q, pre_qd)) return;
+  double swing_landing = 0.0;  // into the substep; stays 0 unless the swing toe lands in it
+  const double t0 = time_;
+  if (!integrate(torque, h, pre_q, pre_qd, swing_landing)) return;
   time_ += h;
   if (!ode::bodiesFinite(*robot_)) return fail("non-finite body state (the simulation diverged)");
 
@@ -183,7 +191,7 @@ void OdePlant::substep(const double torque[kNumPhysicalJoints], double h) {
   if (!touchdown || failure_.failed) return;
   pre_touchdown_q_ = pre_q;
   pre_touchdown_qd_ = pre_qd;
-  finishStep();
+  finishStep(t0 + swing_landing);
 }
 
 void OdePlant::accumulate(const double torque[kNumPhysicalJoints], const double rate_before[kNumPhysicalJoints],
@@ -201,8 +209,9 @@ void OdePlant::accumulate(const double torque[kNumPhysicalJoints], const double 
 
   const Leg swing = otherLeg(stance_);
   if (touchdown_substep) {
-    // The substep of the impact: the new stance toe's contact force is the impact impulse / h;
-    // the old stance foot is being unloaded, so it does not count for the stance figures.
+    // The substep of the impact: the new stance toe's contact force is dominated by the impact
+    // impulse (spread over the rest of the substep); the old stance foot is being unloaded, so it
+    // does not count for the stance figures.
     const Vec2<double> f = contact_->force(swing);
     if (f[1] > 0.0) current_.impact_friction_ratio = std::abs(f[0]) / f[1];
     return;
@@ -224,17 +233,17 @@ void OdePlant::checkFailures() {
   if (time_ - step_start_ > options_.max_step_duration_s) return fail("stall: step took too long");
 }
 
-void OdePlant::finishStep() {
+void OdePlant::finishStep(double touchdown_time) {
   const Leg new_stance = otherLeg(stance_);
   const Vec2<double> old_toe = ode::toePosition(*robot_, stance_);
   const Vec2<double> new_toe = ode::toePosition(*robot_, new_stance);
   current_.start_time_s = step_start_;
-  current_.duration_s = time_ - step_start_;
+  current_.duration_s = touchdown_time - step_start_;
   current_.length_m = new_toe[0] - old_toe[0];
   ode::modelState(*robot_, new_stance, current_.q_post, current_.qd_post);
   steps_.push_back(current_);
   stance_ = new_stance;
-  step_start_ = time_;
+  step_start_ = touchdown_time;
   stance_touchdown_x_ = new_toe[0];
   swing_left_ground_ = false;
   startStep(current_.k + 1);

@@ -56,12 +56,13 @@ class OdePlant final : public Plant {
 
  private:
   void substep(const double torque[kNumPhysicalJoints], double h);
-  bool integrate(const double torque[kNumPhysicalJoints], double h, Vec7<double>& pre_q, Vec7<double>& pre_qd);
+  bool integrate(const double torque[kNumPhysicalJoints], double h, Vec7<double>& pre_q, Vec7<double>& pre_qd,
+                 double& swing_landing);
   bool worldStep(const double torque[kNumPhysicalJoints], double s, const bool in_contact[2]);
   void accumulate(const double torque[kNumPhysicalJoints], const double rate_before[kNumPhysicalJoints], double h,
                   bool touchdown_substep);
   void checkFailures();
-  void finishStep();
+  void finishStep(double touchdown_time);
   void startStep(int k);
   void fail(const std::string& reason);
 

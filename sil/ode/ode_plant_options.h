@@ -46,7 +46,7 @@ struct OdePlantOptions {
   // dWorldQuickStep (iterative SOR) instead of dWorldStep (direct Dantzig LCP). See the README for
   // the measured speed and accuracy; dWorldStep is the default because it is the accurate one.
   bool use_quickstep = false;
-  int quickstep_iterations = 100;
+  int quickstep_iterations = 50;
   double quickstep_sor_w = 1.3;
 };
 

@@ -4,6 +4,28 @@
 #include <cstdlib>
 #include <new>
 
+#if defined(BIPED_SANITIZER_BUILD)
+// Sanitizer build: ASan/TSan own malloc and operator new, so replacing them here would bypass (or
+// fight) the sanitizer's allocator. Count through the sanitizer's allocation hook instead; it sees
+// malloc/calloc/realloc/new from every thread, like the replacement below does.
+#include <sanitizer/allocator_interface.h>
+
+namespace {
+std::atomic<std::uint64_t> g_allocations{0};
+thread_local std::uint64_t t_allocations = 0;
+void onSanitizerMalloc(const volatile void*, std::size_t) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
+}
+void onSanitizerFree(const volatile void*) {}
+const bool g_hooks_installed = [] {
+  __sanitizer_install_malloc_and_free_hooks(&onSanitizerMalloc, &onSanitizerFree);
+  return true;
+}();
+}  // namespace
+
+#else  // !BIPED_SANITIZER_BUILD
+
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -48,6 +70,8 @@ void operator delete(void* p) noexcept { free(p); }
 void operator delete[](void* p) noexcept { free(p); }
 void operator delete(void* p, std::size_t) noexcept { free(p); }
 void operator delete[](void* p, std::size_t) noexcept { free(p); }
+
+#endif  // BIPED_SANITIZER_BUILD
 
 namespace biped::test {
 

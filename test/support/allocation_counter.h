@@ -1,6 +1,8 @@
 // Counts heap allocations made by this process while a scope is armed. Linking
 // allocation_counter.cpp replaces operator new/delete and malloc/calloc/realloc (through glibc's
 // __libc_* entry points), so both C++ and C allocations (Eigen's aligned_malloc) are seen.
+// In a sanitizer build (BIPED_SANITIZER_BUILD, see cmake/Sanitizers.cmake) nothing is replaced:
+// allocations are counted through the sanitizer's malloc hook instead, so the tests still run.
 #pragma once
 
 #include <cstdint>

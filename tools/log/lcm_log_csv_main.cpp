@@ -1,0 +1,99 @@
+// lcm-log-csv: turns an LCM log of a run into one CSV per channel (see --help).
+#include <lcm/eventlog.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "biped_lcm/loop_timing_t.hpp"
+#include "biped_lcm/motor_command_t.hpp"
+#include "biped_lcm/plant_truth_t.hpp"
+#include "biped_lcm/robot_state_t.hpp"
+#include "biped_lcm/supervisor_status_t.hpp"
+#include "channels.h"
+
+namespace {
+
+template <typename T, std::size_t N> void row(std::ostream& o, const T (&a)[N]) {
+  for (std::size_t i = 0; i < N; ++i) o << ',' << +a[i];
+}
+
+bool writeRow(const std::string& name, const void* data, int size, std::ostream& o, bool header) {
+  using namespace biped_lcm;
+  if (name == biped::channels::kState) {
+    robot_state_t m{};
+    if (m.decode(data, 0, size) < 0) return false;
+    if (header) o << "seq,utime,q_lhip,q_lknee,q_rhip,q_rknee,q_shoulder,q_elbow,qd_lhip,qd_lknee,qd_rhip,qd_rknee,qd_shoulder,qd_elbow,torso_pitch,torso_pitch_rate,contact_left,contact_right\n";
+    o << m.seq << ',' << m.utime;
+    row(o, m.joint_position);
+    row(o, m.joint_velocity);
+    o << ',' << m.torso_pitch << ',' << m.torso_pitch_rate << ',' << +m.foot_contact[0] << ',' << +m.foot_contact[1] << '\n';
+  } else if (name == biped::channels::kCommand) {
+    motor_command_t m{};
+    if (m.decode(data, 0, size) < 0) return false;
+    if (header) o << "seq,utime,state_seq,u_lhip,u_lknee,u_rhip,u_rknee,u_shoulder,u_elbow,mode,controller\n";
+    o << m.seq << ',' << m.utime << ',' << m.state_seq;
+    row(o, m.torque);
+    o << ',' << +m.mode << ',' << +m.controller_index << '\n';
+  } else if (name == biped::channels::kPlantTruth) {
+    plant_truth_t m{};
+    if (m.decode(data, 0, size) < 0) return false;
+    if (header) o << "seq,utime,sim_time,payload_kg,fell,fall_reason,stance_leg,steps_completed,hip_x,hip_z\n";
+    o << m.seq << ',' << m.utime << ',' << m.sim_time << ',' << m.payload_kg << ',' << +m.fell << ',' << +m.fall_reason << ','
+      << +m.stance_leg << ',' << m.steps_completed << ',' << m.hip_position[0] << ',' << m.hip_position[1] << '\n';
+  } else if (name == biped::channels::kSupervisorStatus) {
+    supervisor_status_t m{};
+    if (m.decode(data, 0, size) < 0) return false;
+    if (header) o << "seq,utime,step,mode,safe_mode,window_closed,at_edge,active_controller,next_controller,p_hat_kg,restarts,candidate_count,best_kg,best_monitoring\n";
+    o << m.seq << ',' << m.utime << ',' << m.step << ',' << +m.mode << ',' << +m.safe_mode << ',' << +m.window_closed << ','
+      << +m.at_edge << ',' << +m.active_controller << ',' << +m.next_controller << ',' << m.p_hat_kg << ',' << m.restarts << ','
+      << m.candidate_count << ',' << m.best_candidates_kg[0] << ',' << m.best_monitoring[0] << '\n';
+  } else if (name == biped::channels::kLoopTiming) {
+    loop_timing_t m{};
+    if (m.decode(data, 0, size) < 0) return false;
+    if (header) o << "seq,utime,rate_hz,ticks,missed,lat_min_us,lat_avg_us,lat_max_us,exec_min_us,exec_avg_us,exec_max_us,valid_states,drops_total,safe_mode,safe_entries\n";
+    std::int64_t drops = 0;
+    for (auto d : m.drops) drops += d;
+    o << m.seq << ',' << m.utime << ',' << m.rate_hz << ',' << m.ticks << ',' << m.missed_deadlines;
+    row(o, m.wakeup_latency_us);
+    row(o, m.exec_time_us);
+    o << ',' << m.valid_states << ',' << drops << ',' << +m.safe_mode << ',' << m.safe_mode_entries << '\n';
+  } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3 || std::string(argv[1]) == "--help") {
+    std::cout << "Usage: lcm-log-csv LOGFILE OUTDIR [CHANNEL_PREFIX]\n"
+                 "Writes OUTDIR/<CHANNEL>.csv for every project channel in an lcm-logger log.\n";
+    return argc < 3 ? 2 : 0;
+  }
+  const std::string prefix = argc > 3 ? argv[3] : "";
+  lcm_eventlog_t* log = lcm_eventlog_create(argv[1], "r");
+  if (log == nullptr) {
+    std::cerr << "lcm-log-csv: cannot read " << argv[1] << "\n";
+    return 1;
+  }
+  std::map<std::string, std::ofstream> files;
+  std::map<std::string, long> counts;
+  long skipped = 0;
+  for (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log); e != nullptr; e = lcm_eventlog_read_next_event(log)) {
+    std::string channel(e->channel, static_cast<std::size_t>(e->channellen));
+    const std::string name = channel.rfind(prefix, 0) == 0 ? channel.substr(prefix.size()) : channel;
+    auto it = files.find(channel);
+    const bool first = it == files.end();
+    if (first) it = files.emplace(channel, std::ofstream(std::string(argv[2]) + "/" + channel + ".csv")).first;
+    if (writeRow(name, e->data, static_cast<int>(e->datalen), it->second, first)) ++counts[channel]; else ++skipped;
+    lcm_eventlog_free_event(e);
+  }
+  lcm_eventlog_destroy(log);
+  for (const auto& [c, n] : counts) std::cout << "lcm-log-csv: " << c << ": " << n << " rows\n";
+  if (skipped) std::cout << "lcm-log-csv: " << skipped << " messages of unknown channels or types skipped\n";
+  return 0;
+}
