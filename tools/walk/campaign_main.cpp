@@ -21,6 +21,7 @@ namespace {
 using namespace biped;
 
 struct CampaignOptions {
+  std::string plant = "reference";
   int jobs = 2;
   double plant_dt = 2.5e-4;
   std::vector<double> masses_kg;
@@ -31,7 +32,8 @@ struct CampaignOptions {
 
 walk::WalkOptions baseWalk(const CampaignOptions& c, double payload, int steps) {
   walk::WalkOptions o;
-  o.plant_dt_s = c.plant_dt;
+  o.plant = c.plant;
+  o.plant_dt_s = c.plant == "ode" ? 1e-4 : c.plant_dt;
   o.payload = plant::PayloadSchedule(payload);
   o.steps = steps;
   return o;
@@ -99,7 +101,7 @@ int runDwell(const CampaignOptions& c) {
     << ",\n  \"jobs\": " << c.jobs << ",\n  \"plant_dt_s\": " << json::number(c.plant_dt) << ",\n  \"library_hash\": \""
     << std::hex << gains::kLibraryHash << std::dec << "\"\n}\n";
   char line[256];
-  md << "### Dwell time N_d = 1: random switching\n\n| masses | steps each | total steps | switches | falls | steps/s (" << c.jobs
+  md << "### Dwell time N_d = 1: random switching on the " << c.plant << " plant\n\n| masses | steps each | total steps | switches | falls | steps/s (" << c.jobs
      << " jobs) |\n|---|---|---|---|---|---|\n";
   std::snprintf(line, sizeof line, "| %d (%.0f-%.0f g) | %d | %d | %d | %d | %.0f |\n", n, c.masses_kg.front() * 1000,
                 c.masses_kg.back() * 1000, steps, total_steps, switches, falls, total_steps / seconds);
@@ -131,7 +133,7 @@ int runConvergence(const CampaignOptions& c) {
   std::ostringstream j, md;
   j << "{\n  \"campaign\": \"convergence\",\n  \"steps\": " << steps << ",\n  \"library_hash\": \"" << std::hex
     << gains::kLibraryHash << std::dec << "\",\n  \"modes\": {\n";
-  md << "### Convergence: every true mass, each supervisor mode (" << steps << " steps)\n\n"
+  md << "### Convergence on the " << c.plant << " plant: every true mass, each supervisor mode (" << steps << " steps)\n\n"
      << "| mode | masses | falls | settled by step 4 | final within 25 g | both | worst final error g | mean settle step | misses (settle > 4 or error > 25 g) |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (int m = 0; m < nmode; ++m) {
@@ -248,6 +250,51 @@ int runEnergy(const CampaignOptions& c) {
   return writeOutputs(c, j.str(), md.str()) ? 0 : 1;
 }
 
+// Every controller at its own nominal mass, on both plants: steady energy, step length, duration.
+int runLibrary(const CampaignOptions& c) {
+  const int steps = c.steps > 0 ? c.steps : 100;
+  const int n = gains::kGaitCount;
+  std::vector<walk::WalkResult> results(2 * n);
+  Progress progress("library", 2 * n);
+  parallelFor(2 * n, c.jobs, [&](int job) {
+    CampaignOptions pc = c;
+    pc.plant = job < n ? "reference" : "ode";
+    walk::WalkOptions o = baseWalk(pc, gains::kGaits[job % n].nominal_payload_kg, steps);
+    o.controller = job % n;
+    results[job] = walk::runWalk(gains::kGaits, n, o);
+    progress.tick("");
+  });
+  auto steady = [](const walk::WalkResult& r, double walk::StepReport::*field) {
+    const int m = static_cast<int>(r.steps.size()), from = std::max(0, m - 10);
+    double v = 0;
+    for (int k = from; k < m; ++k) v += r.steps[k].*field;
+    return m > from ? v / (m - from) : 0.0;
+  };
+  std::ostringstream j, md;
+  j << "{\n  \"campaign\": \"library\",\n  \"steps\": " << steps << ",\n  \"controllers\": [\n";
+  md << "### Every controller at its nominal mass, " << steps << " steps: ODE against the reference plant (steady: last 10 steps)\n\n"
+     << "| r | mass g | falls ref/ODE | energy J ref | energy J ODE | diff | length m ref | length m ODE | diff | duration s ref | duration s ODE | diff |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (int r = 0; r < n; ++r) {
+    const walk::WalkResult &a = results[r], &b = results[n + r];
+    const double ea = steady(a, &walk::StepReport::energy_J), eb = steady(b, &walk::StepReport::energy_J);
+    const double la = steady(a, &walk::StepReport::length_m), lb = steady(b, &walk::StepReport::length_m);
+    const double da = steady(a, &walk::StepReport::duration_s), db = steady(b, &walk::StepReport::duration_s);
+    char line[512];
+    std::snprintf(line, sizeof line, "| %d | %.0f | %d/%d | %.3f | %.3f | %+.2f%% | %.4f | %.4f | %+.2f%% | %.4f | %.4f | %+.2f%% |\n", r,
+                  gains::kGaits[r].nominal_payload_kg * 1000, a.fell, b.fell, ea, eb, (eb / ea - 1) * 100, la, lb,
+                  (lb / la - 1) * 100, da, db, (db / da - 1) * 100);
+    md << line;
+    j << "    {\"controller\": " << r << ", \"reference\": {\"fell\": " << (a.fell ? "true" : "false")
+      << ", \"energy_J\": " << json::number(ea) << ", \"length_m\": " << json::number(la) << ", \"duration_s\": " << json::number(da)
+      << "}, \"ode\": {\"fell\": " << (b.fell ? "true" : "false") << ", \"energy_J\": " << json::number(eb)
+      << ", \"length_m\": " << json::number(lb) << ", \"duration_s\": " << json::number(db) << ", \"wall_seconds\": "
+      << json::number(b.wall_seconds) << "}}" << (r + 1 < n ? ",\n" : "\n");
+  }
+  j << "  ]\n}\n";
+  return writeOutputs(c, j.str(), md.str()) ? 0 : 1;
+}
+
 bool parseMasses(const std::string& spec, std::vector<double>& out) {
   out.clear();
   double a, b, s;
@@ -271,15 +318,16 @@ bool parseMasses(const std::string& spec, std::vector<double>& out) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
-    std::cout << "Usage: campaign dwell|convergence|energy [options]   (campaign KIND --help for the options)\n";
+    std::cout << "Usage: campaign dwell|convergence|energy|library [options]   (campaign KIND --help for the options)\n";
     return argc < 2 ? cli::kExitUsage : 0;
   }
   const std::string kind = argv[1];
-  if (kind != "dwell" && kind != "convergence" && kind != "energy") {
-    std::cerr << "campaign: unknown campaign '" << kind << "' (dwell, convergence, energy)\n";
+  if (kind != "dwell" && kind != "convergence" && kind != "energy" && kind != "library") {
+    std::cerr << "campaign: unknown campaign '" << kind << "' (dwell, convergence, energy, library)\n";
     return cli::kExitUsage;
   }
-  cli::Args args({{"jobs", true, "parallel walks (default 2)", "N"},
+  cli::Args args({{"plant", true, "reference (default) or ode", "NAME"},
+                  {"jobs", true, "parallel walks (default 2)", "N"},
                   {"masses-g", true, "true masses: START:STEP:END or a list (defaults: dwell 1:1:400, convergence 0:1:400, energy 100,200,300,400)", "G"},
                   {"modes", true, "supervisor modes, comma-separated (default binary,bracket,bank9,bank401)", "LIST"},
                   {"steps", true, "steps per walk (defaults: dwell 100, convergence 10, energy 30)", "N"},
@@ -292,7 +340,7 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
   if (args.has("help")) {
-    std::cout << args.usage("campaign " + kind, "Runs the " + kind + " campaign on the reference plant (firmware control at 1 kHz).");
+    std::cout << args.usage("campaign " + kind, "Runs the " + kind + " campaign (firmware control at 1 kHz; library: both plants).");
     return 0;
   }
   CampaignOptions c;
@@ -319,9 +367,15 @@ int main(int argc, char** argv) {
     }
     c.modes.push_back(mode);
   }
+  c.plant = args.string("plant", "reference");
+  if (c.plant != "reference" && c.plant != "ode") {
+    std::cerr << "campaign: --plant must be reference or ode\n";
+    return cli::kExitUsage;
+  }
   c.json_path = args.string("json");
   c.markdown_path = args.string("markdown");
   if (kind == "dwell") return runDwell(c);
   if (kind == "convergence") return runConvergence(c);
+  if (kind == "library") return runLibrary(c);
   return runEnergy(c);
 }
