@@ -107,6 +107,18 @@ int main(int argc, char** argv) {
                   {"rate-noise", true, "sensor noise on rates, rad/s (default 0)", "RAD/S"},
                   {"quantization", true, "encoder resolution, rad (default 0)", "RAD"},
                   {"latency-ticks", true, "publish the state one tick late: 0 or 1 (default 0)", "N"},
+                  {"imu-bias", true, "constant torso pitch bias, rad", "RAD"},
+                  {"imu-noise", true, "torso pitch noise, rad", "RAD"},
+                  {"nan-dropout", true, "per-tick probability of a 5-tick NaN dropout of one joint", "P"},
+                  {"glitch-tick", true, "tick of a one-tick encoder jump (left knee)", "K"},
+                  {"glitch-rad", true, "size of that jump, rad", "RAD"},
+                  {"loss", true, "probability that a state message is lost", "P"},
+                  {"duplicate", true, "probability that a state message is sent twice", "P"},
+                  {"reorder", true, "probability that a state is sent after the next one (realtime)", "P"},
+                  {"delay-spike-prob", true, "per-tick probability of a publication delay spike", "P"},
+                  {"delay-spike-ms", true, "length of a delay spike, ms", "MS"},
+                  {"unanswered-ms", true, "lockstep with faults: advance on the last command after this wait (default 2)", "MS"},
+                  {"fault-seed", true, "seed of the injected faults (default 1)", "N"},
                   {"json", true, "write the walk report here (walk's format)", "FILE"},
                   {"quiet", false, "no per-step output", ""},
                   {"help", false, "show this help", ""}});
@@ -126,6 +138,22 @@ int main(int argc, char** argv) {
       !args.number("angle-noise", 0, faults.angle_noise_rad) || !args.number("rate-noise", 0, faults.rate_noise_radps) ||
       !args.number("quantization", 0, faults.quantization_rad) || !args.number("latency-ticks", 0, latency))
     return usageError(args.error());
+  sim::TransportFaultOptions tfaults;
+  double glitch_tick = -1, unanswered_ms = 2, fault_seed = 1;
+  if (!args.number("imu-bias", 0, faults.imu_bias_rad) || !args.number("imu-noise", 0, faults.imu_noise_rad) ||
+      !args.number("nan-dropout", 0, faults.nan_dropout_prob) || !args.number("glitch-tick", -1, glitch_tick) ||
+      !args.number("glitch-rad", 0, faults.glitch_rad) || !args.number("loss", 0, tfaults.loss_prob) ||
+      !args.number("duplicate", 0, tfaults.duplicate_prob) || !args.number("reorder", 0, tfaults.reorder_prob) ||
+      !args.number("delay-spike-prob", 0, tfaults.delay_spike_prob) || !args.number("delay-spike-ms", 0, tfaults.delay_spike_ms) ||
+      !args.number("unanswered-ms", 2, unanswered_ms) || !args.number("fault-seed", 1, fault_seed))
+    return usageError(args.error());
+  for (double p : {faults.nan_dropout_prob, tfaults.loss_prob, tfaults.duplicate_prob, tfaults.reorder_prob, tfaults.delay_spike_prob})
+    if (p < 0 || p > 1) return usageError("fault probabilities must be within [0, 1]");
+  if (tfaults.delay_spike_ms < 0 || tfaults.delay_spike_ms > 1000 || faults.imu_noise_rad < 0 || unanswered_ms <= 0)
+    return usageError("--delay-spike-ms must be within [0, 1000], --imu-noise >= 0, --unanswered-ms > 0");
+  faults.glitch_tick = static_cast<std::int64_t>(glitch_tick);
+  faults.seed = static_cast<std::uint64_t>(fault_seed);
+  tfaults.seed = static_cast<std::uint64_t>(fault_seed) + 7919;
   const std::string mode = args.string("mode", "lockstep");
   if (mode != "lockstep" && mode != "realtime") return usageError("--mode must be lockstep or realtime");
   if (popt.dt_s <= 0 || popt.dt_s > control_dt) return usageError("--dt must be in (0, control-dt]");
@@ -164,6 +192,11 @@ int main(int argc, char** argv) {
   const GaitParameters& start = gains::kGaits[static_cast<int>(controller)];
   plant.reset(Eigen::Map<const Vec7<double>>(start.fixed_point), Eigen::Map<const Vec7<double>>(start.fixed_point + 7), kLeftLeg);
   sim::SensorFaults sensor(faults);
+  sim::TransportFaults bus(tfaults);
+  const bool faults_on = bus.any() || faults.nan_dropout_prob > 0 || faults.glitch_tick >= 0 || faults.imu_bias_rad != 0 ||
+                         faults.imu_noise_rad > 0;
+  std::int64_t faulted_ticks = 0, lost = 0, duplicated = 0, reordered = 0, delayed = 0, unanswered = 0;
+  std::vector<std::uint8_t> held_message;
 
   std::vector<int> step_controller;
   int current_controller = static_cast<int>(controller);
@@ -171,7 +204,8 @@ int main(int argc, char** argv) {
 
   std::vector<std::uint8_t> buf(4096);
   auto publishState = [&](std::int64_t seq) {
-    const SensedState s = sensor.apply(plant.sense());
+    bool faulted = false;
+    const SensedState s = sensor.apply(plant.sense(), seq, faulted);
     biped_lcm::robot_state_t m{};
     m.seq = seq;
     m.utime = static_cast<std::int64_t>(std::llround(plant.time() * 1e6)) + 1;  // strictly increasing from 1
@@ -184,7 +218,32 @@ int main(int argc, char** argv) {
     m.foot_contact[0] = s.foot_contact[0];
     m.foot_contact[1] = s.foot_contact[1];
     const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    const sim::TransportFaults::Decision d = bus.next();
+    faulted = faulted || d.drop || d.duplicate || d.reorder || d.delay_ms > 0;
+    faulted_ticks += faulted;
+    if (d.delay_ms > 0) {
+      ++delayed;
+      const std::int64_t until = monoNs() + static_cast<std::int64_t>(d.delay_ms * 1e6);
+      while (monoNs() < until) lcm_handle_timeout(lcm, 1);
+    }
+    if (d.drop) {
+      ++lost;
+      return;
+    }
+    if (d.reorder && mode == "realtime" && held_message.empty()) {
+      ++reordered;
+      held_message.assign(buf.begin(), buf.begin() + n);
+      return;
+    }
     lcm_publish(lcm, state_ch.c_str(), buf.data(), static_cast<unsigned>(n));
+    if (!held_message.empty()) {  // the older state arrives after the newer one
+      lcm_publish(lcm, state_ch.c_str(), held_message.data(), static_cast<unsigned>(held_message.size()));
+      held_message.clear();
+    }
+    if (d.duplicate) {
+      ++duplicated;
+      lcm_publish(lcm, state_ch.c_str(), buf.data(), static_cast<unsigned>(n));
+    }
   };
   auto publishTruth = [&](std::int64_t seq) {
     biped_lcm::plant_truth_t t{};
@@ -216,10 +275,15 @@ int main(int argc, char** argv) {
     publishState(seq);
     MotorCommand cmd{};
     if (mode == "lockstep") {
-      const std::int64_t give_up = monoNs() + static_cast<std::int64_t>(timeout * 1e9);
+      // With faults injected, a state may never be answered (lost, or dropped as invalid): after
+      // --unanswered-ms the plant goes on with the last command, and counts it.
+      const double wait_s = faults_on ? unanswered_ms * 1e-3 : timeout;
+      const std::int64_t give_up = monoNs() + static_cast<std::int64_t>(wait_s * 1e9);
       while (g_running && !(inbox.have_command && inbox.command.state_seq == seq) && monoNs() < give_up)
-        lcm_handle_timeout(lcm, 5);
-      if (!(inbox.have_command && inbox.command.state_seq == seq)) {
+        lcm_handle_timeout(lcm, 1);
+      if (faults_on && !(inbox.have_command && inbox.command.state_seq == seq)) {
+        ++unanswered;
+      } else if (!(inbox.have_command && inbox.command.state_seq == seq)) {
         firmware_lost = g_running;
         lost_reason = "no command for state " + std::to_string(seq) + " within " + std::to_string(timeout) + " s";
         break;
@@ -269,6 +333,8 @@ int main(int argc, char** argv) {
       << (plant.failure().failed ? json::quoted(plant.failure().reason) : "null") << ",\n  \"firmware_lost\": "
       << (firmware_lost ? json::quoted(lost_reason) : "null") << ",\n  \"commands_received\": " << inbox.commands
       << ",\n  \"bad_commands\": " << inbox.bad_commands << ",\n  \"stale_command_ticks\": " << stale_ticks
+      << ",\n  \"faults\": {\"faulted_ticks\": " << faulted_ticks << ", \"lost\": " << lost << ", \"duplicated\": " << duplicated
+      << ", \"reordered\": " << reordered << ", \"delayed\": " << delayed << ", \"unanswered\": " << unanswered << "}"
       << ",\n  \"sim_seconds\": " << json::number(plant.time()) << ",\n  \"wall_seconds\": " << json::number(wall)
       << ",\n  \"steps\": [\n";
     for (std::size_t k = 0; k < records.size(); ++k) {

@@ -49,8 +49,8 @@ class OdePlant final : public Plant {
   double mechanicalEnergy() const;  // T + V of all bodies, V = 0 at the ground
   double payloadBodyMass() const { return robot_->payloadBodyMass(); }
   void modelState(Vec7<double>& q, Vec7<double>& qd) const;  // current stance leg's coordinates
-  // The state (old stance leg's coordinates) at the start of the substep in which the last
-  // touchdown's impact was resolved: the pre-impact state, for checks against the impact map.
+  // The state (old stance leg's coordinates) just before the last touchdown's impact, at the
+  // crossing of the plane inside its substep: for checks against the model's impact map.
   const Vec7<double>& preTouchdownQ() const { return pre_touchdown_q_; }
   const Vec7<double>& preTouchdownQd() const { return pre_touchdown_qd_; }
 
