@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   std::signal(SIGPIPE, SIG_IGN);
-  FirmwareLoop loop(gains::kGaits, gains::kGaitCount, hash, cfg);
+  // Static storage: the estimator bank and buffers live in .bss, not on the stack or the heap.
+  static FirmwareLoop loop(gains::kGaits, gains::kGaitCount, hash, cfg);
   std::string error;
   if (!loop.start(error)) {
     std::cerr << "firmware: " << error << "\n";
