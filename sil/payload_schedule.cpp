@@ -29,8 +29,8 @@ bool PayloadSchedule::parse(const std::string& spec, PayloadSchedule& out, std::
       error = "payload schedule steps must increase ('" + spec + "')";
       return false;
     }
-    if (changes.empty() && step != 0.0) changes.push_back({0, 0.0});
-    changes.push_back({static_cast<int>(step), kg});
+    if (changes.empty() && step != 0.0) changes.emplace_back(0, 0.0);
+    changes.emplace_back(static_cast<int>(step), kg);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }

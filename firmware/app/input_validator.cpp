@@ -18,6 +18,7 @@ namespace {
 constexpr double kMargin = 0.4;
 constexpr double kMaxJointRate = 60.0;  // rad/s
 constexpr double kMaxTorsoPitch = 1.6;  // rad
+constexpr std::int64_t kMaxUtime = 1'000'000'000'000'000;  // 31 years of sensor time, in us
 
 bool inRange(const SensedState& s) {
   using namespace params;
@@ -43,7 +44,7 @@ bool InputValidator::accept(const ReceivedState& s) {
   bool ok = false;
   if (!finite(s.state)) {
     reason = DropReason::kNotFinite;
-  } else if (!inRange(s.state)) {
+  } else if (!inRange(s.state) || s.utime <= 0 || s.utime > kMaxUtime) {
     reason = DropReason::kOutOfRange;
   } else if (have_last_ && s.seq == last_seq_) {
     reason = DropReason::kRepeatedSeq;

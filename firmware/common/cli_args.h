@@ -36,7 +36,7 @@ class Args {
       const auto eq = name.find('=');
       if (eq != std::string::npos) {
         value = name.substr(eq + 1);
-        name = name.substr(0, eq);
+        name.resize(eq);
       }
       const OptionSpec* spec = find(name);
       if (spec == nullptr) return fail("unknown option '--" + name + "' (see --help)");

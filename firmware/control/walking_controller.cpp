@@ -32,10 +32,12 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
     ++steps_;
     tracker_.toModel(sensed, t.q, t.qd);  // relabelled
   }
-  // Sensor time travels as integer microseconds (robot_state_t.utime): quantize the same way
-  // in-process, so `walk` and the LCM harness see identical tick lengths.
-  const double dt =
-      started_ ? static_cast<double>(std::llround(sensed.time_s * 1e6) - std::llround(last_time_ * 1e6)) * 1e-6 : 0.0;
+  // Sensor time travels as integer microseconds (robot_state_t.utime): quantize the tick the same
+  // way in-process, so `walk` and the LCM harness see identical tick lengths. A gap that is not a
+  // plausible tick (negative, non-finite, a second or more) gives dt = 0: the estimators skip it
+  // (found by fuzzing: huge timestamps overflowed an integer difference).
+  const double gap = sensed.time_s - last_time_;
+  const double dt = started_ && std::isfinite(gap) && gap > 0.0 && gap < 1.0 ? std::round(gap * 1e6) * 1e-6 : 0.0;
   if (!started_ || t.touchdown) active_ = supervisor_.onStepStart();
   started_ = true;
   last_time_ = sensed.time_s;

@@ -135,3 +135,38 @@ TEST(FirmwareCore, SafeModeAfterStaleAndDocumentedReentry) {
 
 }  // namespace
 }  // namespace biped
+
+namespace biped {
+namespace {
+
+// Found by the fuzzer: timestamps at the ends of int64 overflowed the tick computation.
+TEST(FirmwareInput, ImplausibleTimestampsAreDropped) {
+  InputPath in;
+  biped_lcm::robot_state_t s = validState(1);
+  s.utime = -9'000'000'000'000'000'000;
+  in.feed(encode(s));
+  s.seq = 2;
+  s.utime = 9'000'000'000'000'000'000;
+  in.feed(encode(s));
+  EXPECT_EQ(in.validator.drops(DropReason::kOutOfRange), 2);
+  EXPECT_EQ(in.validator.accepted(), 0);
+}
+
+TEST(WalkingController, ImplausibleTimeGapsDoNotReachTheEstimators) {
+  SupervisorConfig cfg;
+  WalkingController c(gains::kGaits, gains::kGaitCount, cfg, 0);
+  SensedState s;
+  const GaitParameters& g = gains::kGaits[0];
+  const int order[6] = {kStanceHip, kStanceKnee, kSwingHip, kSwingKnee, kShoulder, kElbow};
+  for (int j = 0; j < 6; ++j) s.joint_position[j] = g.fixed_point[order[j]];
+  s.torso_pitch = g.fixed_point[kTorsoPitch];
+  for (double t : {-9e12, 9e12, 1e300, std::nan(""), 0.001}) {
+    s.time_s = t;
+    const WalkingController::Tick tick = c.tick(s);
+    EXPECT_TRUE(std::isfinite(tick.command.torque[0]));
+  }
+  EXPECT_LT(c.supervisor().timeInStep(), 1.0);
+}
+
+}  // namespace
+}  // namespace biped

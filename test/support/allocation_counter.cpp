@@ -8,7 +8,10 @@
 // Sanitizer build: ASan/TSan own malloc and operator new, so replacing them here would bypass (or
 // fight) the sanitizer's allocator. Count through the sanitizer's allocation hook instead; it sees
 // malloc/calloc/realloc/new from every thread, like the replacement below does.
-#include <sanitizer/allocator_interface.h>
+// Declared here: GCC does not ship <sanitizer/allocator_interface.h> (clang does); the function is
+// in libasan and libtsan of both.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 
 namespace {
 std::atomic<std::uint64_t> g_allocations{0};

@@ -43,8 +43,8 @@ template <typename S> struct OrbitSample {
 template <typename S> struct OrbitEvaluation {
   GaitShape<S> shape;
   std::vector<OrbitSample<S>> samples;  // 2N+1, uniform in s
-  S zeta_minus, multiplier, duration, cost_u2, speed;
-  S theta_rate_minus;  // at touchdown, on the orbit
+  S zeta_minus{}, multiplier{}, duration{}, cost_u2{}, speed{};
+  S theta_rate_minus{};  // at touchdown, on the orbit
 };
 
 // Builds the Bezier coefficients and the impact from the design variables.
