@@ -144,14 +144,56 @@ void Supervisor::update(const DynamicsTerms<double>& terms, const Vec7<double>& 
   if (!window_closed_ && time_in_step_ >= window_s_) closeWindow();
 }
 
+// l_p grows like (p - p*)^2 near the true mass: the vertex of the parabola through three equally
+// spaced candidates around the winner (the winner and its neighbours, or the two next to it when
+// it is at the end of the set) places p_hat between grid points, within half a spacing of the
+// winner and inside the admissible range. Without it, masses 1 g from a grid midpoint (24 g,
+// 74 g) are decided by the signal's asymmetry (a heavier wrong candidate looks closer): 26 g off.
+double Supervisor::refineEstimate(int best) const {
+  const double m0 = bank_.candidate(best);
+  auto nearestOnSide = [&](double from, int side) {  // the next candidate beyond `from`
+    int found = -1;
+    for (int i = 0; i < bank_.count(); ++i) {
+      const double m = bank_.candidate(i);
+      if (side * (m - from) > kMassTolerance && (found < 0 || side * (m - bank_.candidate(found)) < 0)) found = i;
+    }
+    return found;
+  };
+  int left = nearestOnSide(m0, -1), mid = best, right = nearestOnSide(m0, +1);
+  if (left < 0 && right >= 0) {
+    mid = right;
+    left = best;
+    right = nearestOnSide(bank_.candidate(mid), +1);
+  } else if (right < 0 && left >= 0) {
+    mid = left;
+    right = best;
+    left = nearestOnSide(bank_.candidate(mid), -1);
+  }
+  if (left < 0 || right < 0) return m0;
+  const double xm = bank_.candidate(mid), h = xm - bank_.candidate(left);
+  if (h <= 0.0 || std::abs((bank_.candidate(right) - xm) - h) > 1e-9) return m0;
+  const double a = bank_.monitoring(left), b = bank_.monitoring(mid), c = bank_.monitoring(right);
+  const double curvature = a - 2.0 * b + c;
+  if (!(curvature > 0.0)) return m0;
+  const double vertex = xm + 0.5 * h * (a - c) / curvature;
+  return std::clamp(std::clamp(vertex, m0 - 0.5 * h, m0 + 0.5 * h), params::kPayloadMin_kg, params::kPayloadMax_kg);
+}
+
 void Supervisor::closeWindow() {
   window_closed_ = true;
   const int n = bank_.count();
   if (n == 0) return;
   const int best = bank_.argmin();
   p_hat_ = bank_.candidate(best);
+  if (config_.mode == SupervisorMode::kBracket || config_.mode == SupervisorMode::kBank9) p_hat_ = refineEstimate(best);
   at_edge_ = sameMass(p_hat_, params::kPayloadMin_kg) || sameMass(p_hat_, params::kPayloadMax_kg);
   next_ = nearestController(p_hat_);
+  // Hysteresis: a new controller must be closer to p_hat than the active one by a margin, so an
+  // estimate hovering at the midpoint between two library masses does not flip between them.
+  if (next_ != active_ && std::abs(p_hat_ - library_[active_].nominal_payload_kg) -
+                                  std::abs(p_hat_ - library_[next_].nominal_payload_kg) <
+                              config_.switch_hysteresis_kg)
+    next_ = active_;
   const double winner_level = bank_.monitoring(best);
 
   bool restarted = false;
@@ -184,7 +226,7 @@ void Supervisor::closeWindow() {
         }
       } else {
         const bool was_at_min = bracket_spacing_ <= config_.bracket_min_spacing_kg + kMassTolerance;
-        bracket_center_ = p_hat_;
+        bracket_center_ = bank_.candidate(best);  // the search stays on the grid
         bracket_spacing_ = std::max(0.5 * bracket_spacing_, config_.bracket_min_spacing_kg);
         if (was_at_min && !settled_) {
           settled_ = true;

@@ -59,6 +59,7 @@ class Supervisor {
 
  private:
   void closeWindow();
+  double refineEstimate(int best) const;
   void startSearch();
   int setCandidatesForStep(double* out) const;
 
