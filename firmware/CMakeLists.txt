@@ -24,7 +24,8 @@ add_library(firmware_app STATIC
   app/loop_timing.cpp
   app/lcm_io.cpp
   app/firmware_loop.cpp
-  app/realtime_setup.cpp)
+  app/realtime_setup.cpp
+  app/stack_watermark.cpp)
 target_include_directories(firmware_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(firmware_app PUBLIC biped_control lcmtypes_cpp Threads::Threads PRIVATE project_warnings)
 

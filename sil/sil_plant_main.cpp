@@ -5,6 +5,7 @@
 #include <lcm/lcm.h>
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -48,6 +49,7 @@ struct Inbox {
   std::int64_t commands = 0, bad_commands = 0;
   std::map<int, double> p_hat_by_step;  // supervisor status: estimate after each step
   std::map<int, bool> at_edge_by_step;
+  int keep_steps = 0;  // record the estimate only for the first this many steps (0: all)
 };
 
 void onCommand(const lcm_recv_buf_t* rbuf, const char*, void* user) {
@@ -72,7 +74,7 @@ void onStatus(const lcm_recv_buf_t* rbuf, const char*, void* user) {
   auto* in = static_cast<Inbox*>(user);
   biped_lcm::supervisor_status_t s{};
   if (s.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) return;
-  if (s.candidate_count > 0) {
+  if (s.candidate_count > 0 && (in->keep_steps <= 0 || s.step <= in->keep_steps)) {
     in->p_hat_by_step[s.step] = s.p_hat_kg;
     in->at_edge_by_step[s.step] = s.at_edge;
   }
@@ -119,6 +121,8 @@ int main(int argc, char** argv) {
                   {"delay-spike-ms", true, "length of a delay spike, ms", "MS"},
                   {"unanswered-ms", true, "lockstep with faults: advance on the last command after this wait (default 2)", "MS"},
                   {"fault-seed", true, "seed of the injected faults (default 1)", "N"},
+                  {"keep-steps", true, "per-step records kept for the report: the first N (default 0: all)", "N"},
+                  {"republish-ms", true, "lockstep: send the waiting state again this often (default 100)", "MS"},
                   {"json", true, "write the walk report here (walk's format)", "FILE"},
                   {"quiet", false, "no per-step output", ""},
                   {"help", false, "show this help", ""}});
@@ -139,18 +143,22 @@ int main(int argc, char** argv) {
       !args.number("quantization", 0, faults.quantization_rad) || !args.number("latency-ticks", 0, latency))
     return usageError(args.error());
   sim::TransportFaultOptions tfaults;
-  double glitch_tick = -1, unanswered_ms = 2, fault_seed = 1;
+  double glitch_tick = -1, unanswered_ms = 2, fault_seed = 1, keep_steps = 0, republish_ms = 100;
   if (!args.number("imu-bias", 0, faults.imu_bias_rad) || !args.number("imu-noise", 0, faults.imu_noise_rad) ||
       !args.number("nan-dropout", 0, faults.nan_dropout_prob) || !args.number("glitch-tick", -1, glitch_tick) ||
       !args.number("glitch-rad", 0, faults.glitch_rad) || !args.number("loss", 0, tfaults.loss_prob) ||
       !args.number("duplicate", 0, tfaults.duplicate_prob) || !args.number("reorder", 0, tfaults.reorder_prob) ||
       !args.number("delay-spike-prob", 0, tfaults.delay_spike_prob) || !args.number("delay-spike-ms", 0, tfaults.delay_spike_ms) ||
-      !args.number("unanswered-ms", 2, unanswered_ms) || !args.number("fault-seed", 1, fault_seed))
+      !args.number("unanswered-ms", 2, unanswered_ms) || !args.number("fault-seed", 1, fault_seed) ||
+      !args.number("keep-steps", 0, keep_steps) || !args.number("republish-ms", 100, republish_ms))
     return usageError(args.error());
   for (double p : {faults.nan_dropout_prob, tfaults.loss_prob, tfaults.duplicate_prob, tfaults.reorder_prob, tfaults.delay_spike_prob})
     if (p < 0 || p > 1) return usageError("fault probabilities must be within [0, 1]");
   if (tfaults.delay_spike_ms < 0 || tfaults.delay_spike_ms > 1000 || faults.imu_noise_rad < 0 || unanswered_ms <= 0)
     return usageError("--delay-spike-ms must be within [0, 1000], --imu-noise >= 0, --unanswered-ms > 0");
+  if (keep_steps < 0 || keep_steps != static_cast<int>(keep_steps) || republish_ms <= 0)
+    return usageError("--keep-steps must be an integer >= 0 and --republish-ms > 0");
+  popt.max_step_records = static_cast<int>(keep_steps);
   faults.glitch_tick = static_cast<std::int64_t>(glitch_tick);
   faults.seed = static_cast<std::uint64_t>(fault_seed);
   tfaults.seed = static_cast<std::uint64_t>(fault_seed) + 7919;
@@ -182,6 +190,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   Inbox inbox;
+  inbox.keep_steps = static_cast<int>(keep_steps);
   const std::string state_ch = prefix + channels::kState, truth_ch = prefix + channels::kPlantTruth;
   lcm_subscribe(lcm, (prefix + channels::kCommand).c_str(), onCommand, &inbox);
   lcm_subscribe(lcm, (prefix + channels::kSupervisorStatus).c_str(), onStatus, &inbox);
@@ -200,9 +209,13 @@ int main(int argc, char** argv) {
 
   std::vector<int> step_controller;
   int current_controller = static_cast<int>(controller);
-  plant.onStep([&](const sim::StepRecord&) { step_controller.push_back(current_controller); });
+  plant.onStep([&](const sim::StepRecord&) {
+    if (keep_steps <= 0 || step_controller.size() < static_cast<std::size_t>(keep_steps)) step_controller.push_back(current_controller);
+  });
 
   std::vector<std::uint8_t> buf(4096);
+  std::int64_t states_sent = 0;  // every state message put on the bus
+  int state_len = 0;  // the last state as published (buf), for a lockstep re-send
   auto publishState = [&](std::int64_t seq) {
     bool faulted = false;
     const SensedState s = sensor.apply(plant.sense(), seq, faulted);
@@ -218,6 +231,7 @@ int main(int argc, char** argv) {
     m.foot_contact[0] = s.foot_contact[0];
     m.foot_contact[1] = s.foot_contact[1];
     const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    state_len = n;
     const sim::TransportFaults::Decision d = bus.next();
     faulted = faulted || d.drop || d.duplicate || d.reorder || d.delay_ms > 0;
     faulted_ticks += faulted;
@@ -235,13 +249,16 @@ int main(int argc, char** argv) {
       held_message.assign(buf.begin(), buf.begin() + n);
       return;
     }
+    ++states_sent;
     lcm_publish(lcm, state_ch.c_str(), buf.data(), static_cast<unsigned>(n));
     if (!held_message.empty()) {  // the older state arrives after the newer one
+      ++states_sent;
       lcm_publish(lcm, state_ch.c_str(), held_message.data(), static_cast<unsigned>(held_message.size()));
       held_message.clear();
     }
     if (d.duplicate) {
       ++duplicated;
+      ++states_sent;
       lcm_publish(lcm, state_ch.c_str(), buf.data(), static_cast<unsigned>(n));
     }
   };
@@ -264,7 +281,7 @@ int main(int argc, char** argv) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   const int max_steps = static_cast<int>(steps);
-  std::int64_t seq = 0, stale_ticks = 0;
+  std::int64_t seq = 0, stale_ticks = 0, republished = 0, longest_wait_ns = 0;
   bool firmware_lost = false;
   std::string lost_reason;
   const std::int64_t period_ns = static_cast<std::int64_t>(control_dt * 1e9);
@@ -278,9 +295,20 @@ int main(int argc, char** argv) {
       // With faults injected, a state may never be answered (lost, or dropped as invalid): after
       // --unanswered-ms the plant goes on with the last command, and counts it.
       const double wait_s = faults_on ? unanswered_ms * 1e-3 : timeout;
-      const std::int64_t give_up = monoNs() + static_cast<std::int64_t>(wait_s * 1e9);
-      while (g_running && !(inbox.have_command && inbox.command.state_seq == seq) && monoNs() < give_up)
+      const std::int64_t wait_start = monoNs(), give_up = wait_start + static_cast<std::int64_t>(wait_s * 1e9);
+      std::int64_t resend_at = wait_start + static_cast<std::int64_t>(republish_ms * 1e6);
+      while (g_running && !(inbox.have_command && inbox.command.state_seq == seq) && monoNs() < give_up) {
         lcm_handle_timeout(lcm, 1);
+        // A firmware that was restarted never saw the state we published: send it again (the
+        // same bytes, same seq; a live firmware drops the copy as a repeated seq).
+        if (!faults_on && monoNs() >= resend_at && state_len > 0) {
+          ++states_sent;
+          lcm_publish(lcm, state_ch.c_str(), buf.data(), static_cast<unsigned>(state_len));
+          ++republished;
+          resend_at += static_cast<std::int64_t>(republish_ms * 1e6);
+        }
+      }
+      longest_wait_ns = std::max(longest_wait_ns, monoNs() - wait_start);
       if (faults_on && !(inbox.have_command && inbox.command.state_seq == seq)) {
         ++unanswered;
       } else if (!(inbox.have_command && inbox.command.state_seq == seq)) {
@@ -324,6 +352,9 @@ int main(int argc, char** argv) {
               plant.stepsCompleted(), max_steps, mode.c_str(), schedule.describe().c_str(),
               plant.failure().failed ? ("FELL: " + plant.failure().reason).c_str() : "no fall", plant.time(), wall,
               plant.time() / wall, firmware_lost ? (", FIRMWARE LOST: " + lost_reason).c_str() : "");
+  if (republished > 0)
+    std::printf("sil-plant: waited up to %.2f s for a command; re-sent the waiting state %lld time(s) (firmware restarted?)\n",
+                static_cast<double>(longest_wait_ns) * 1e-9, static_cast<long long>(republished));
   if (args.has("json")) {
     std::ofstream o(args.string("json"));
     o << "{\n  \"plant\": \"ode\",\n  \"transport\": \"lcm\",\n  \"mode\": " << json::quoted(mode)
@@ -333,6 +364,8 @@ int main(int argc, char** argv) {
       << (plant.failure().failed ? json::quoted(plant.failure().reason) : "null") << ",\n  \"firmware_lost\": "
       << (firmware_lost ? json::quoted(lost_reason) : "null") << ",\n  \"commands_received\": " << inbox.commands
       << ",\n  \"bad_commands\": " << inbox.bad_commands << ",\n  \"stale_command_ticks\": " << stale_ticks
+      << ",\n  \"states_republished\": " << republished << ",\n  \"longest_command_wait_s\": " << json::number(static_cast<double>(longest_wait_ns) * 1e-9)
+      << ",\n  \"step_records_kept\": " << records.size() << ",\n  \"states_sent\": " << states_sent
       << ",\n  \"faults\": {\"faulted_ticks\": " << faulted_ticks << ", \"lost\": " << lost << ", \"duplicated\": " << duplicated
       << ", \"reordered\": " << reordered << ", \"delayed\": " << delayed << ", \"unanswered\": " << unanswered << "}"
       << ",\n  \"sim_seconds\": " << json::number(plant.time()) << ",\n  \"wall_seconds\": " << json::number(wall)

@@ -30,7 +30,12 @@ void FirmwareLoop::stop() { receiver_.stop(); }
 void FirmwareLoop::tickOnce(std::int64_t now_ns) {
   const std::uint64_t v = mailbox_.readIfNewer(mailbox_version_, latest_);
   const bool fresh = v != 0;
-  if (fresh) mailbox_version_ = v;
+  if (fresh) {
+    // The mailbox's version advances by 2 per write: a larger jump means states nobody read.
+    states_superseded_ += static_cast<std::int64_t>((v - mailbox_version_) / 2) - 1;
+    ++ticks_with_new_state_;
+    mailbox_version_ = v;
+  }
   const FirmwareCore::Output out = core_.tick(fresh ? &latest_ : nullptr, now_ns);
 
   biped_lcm::motor_command_t cmd;
@@ -121,6 +126,7 @@ void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
       timespec ts{static_cast<time_t>(deadline / 1000000000LL), static_cast<long>(deadline % 1000000000LL)};
       while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0 && keep_running.load()) {
       }
+      if (!keep_running.load()) break;  // woken early by the stop signal: no tick, no latency sample
       wake = monotonicNs();
       timing_.addWakeup(static_cast<double>(wake - deadline) * 1e-3);
     }

@@ -39,6 +39,11 @@ class FirmwareLoop {
   const FirmwareCore& core() const { return core_; }
   std::int64_t publishFailures() const { return publish_failures_; }
   std::int64_t ticks() const { return timing_.ticks(); }
+  // Counters that add up: received = valid + drops; ticks = with + without a new state;
+  // valid = ticks with a new state + superseded (+ at most one still unread at the end).
+  std::int64_t statesReceived() const { return receiver_.received(); }
+  std::int64_t ticksWithNewState() const { return ticks_with_new_state_; }
+  std::int64_t statesSuperseded() const { return states_superseded_; }
   // Runs one tick now (the tests drive the loop by hand).
   void tickOnce(std::int64_t now_ns);
 
@@ -59,6 +64,8 @@ class FirmwareLoop {
   std::int64_t command_seq_ = 0, status_seq_ = 0, timing_seq_ = 0;
   std::int64_t last_status_ns_ = 0, last_timing_ns_ = 0;
   std::int64_t publish_failures_ = 0;
+  std::int64_t ticks_with_new_state_ = 0;
+  std::int64_t states_superseded_ = 0;  // overwritten in the mailbox before a tick read them
   std::string state_channel_, command_channel_, status_channel_, timing_channel_;
 };
 

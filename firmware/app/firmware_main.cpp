@@ -8,6 +8,7 @@
 
 #include "app/firmware_loop.h"
 #include "app/realtime_setup.h"
+#include "app/stack_watermark.h"
 #include "channels.h"
 #include "common/cli_args.h"
 #include "control/gait_hash.h"
@@ -23,7 +24,8 @@ int usageError(const std::string& m) {
   return biped::cli::kExitUsage;
 }
 
-void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::LoopConfig& cfg, const char* rt) {
+void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::LoopConfig& cfg, const char* rt,
+                const biped::StackWatermark& stack) {
   using namespace biped;
   const LoopTiming& t = loop.timing();
   o << "{\n  \"rate_hz\": " << cfg.rate_hz << ",\n  \"clock\": \"" << (cfg.clock == ClockMode::kTimed ? "timed" : "lockstep")
@@ -33,7 +35,10 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
     << ", \"max\": " << t.latency().max << "},\n  \"exec_time_us\": {\"min\": " << t.execution().min
     << ", \"avg\": " << t.execution().avg() << ", \"p50\": " << t.executionHistogram().percentile(50)
     << ", \"p99\": " << t.executionHistogram().percentile(99) << ", \"max\": " << t.execution().max
-    << "},\n  \"valid_states\": " << loop.validator().accepted() << ",\n  \"drops\": {";
+    << "},\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
+    << ",\n  \"ticks_with_new_state\": " << loop.ticksWithNewState() << ",\n  \"ticks_without_new_state\": "
+    << loop.ticks() - loop.ticksWithNewState() << ",\n  \"states_superseded\": " << loop.statesSuperseded()
+    << ",\n  \"loop_stack_high_water_bytes\": " << stack.highWaterBytes() << ",\n  \"drops\": {";
   for (int r = 0; r < kNumDropReasons; ++r)
     o << (r ? ", " : "") << "\"" << dropReasonName(static_cast<DropReason>(r)) << "\": " << loop.validator().drops(static_cast<DropReason>(r));
   o << "},\n  \"safe_mode_entries\": " << loop.core().safeModeEntries() << ",\n  \"final_mode\": "
@@ -123,13 +128,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "firmware: %s, %s clock at %.0f Hz, supervisor %s, LCM %s, channels prefix '%s'\n",
                  rt.text.c_str(), clock.c_str(), cfg.rate_hz, supervisorModeName(cfg.firmware.supervisor.mode),
                  cfg.lcm_url.c_str(), cfg.channel_prefix.c_str());
+  static StackWatermark stack;
+  stack.paint();
   loop.run(g_running);
   loop.stop();
 
-  writeStats(std::cout, loop, cfg, rt.text.c_str());
+  writeStats(std::cout, loop, cfg, rt.text.c_str(), stack);
   if (args.has("stats-json")) {
     std::ofstream out(args.string("stats-json"));
-    writeStats(out, loop, cfg, rt.text.c_str());
+    writeStats(out, loop, cfg, rt.text.c_str(), stack);
   }
   return 0;
 }

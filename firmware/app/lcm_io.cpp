@@ -44,6 +44,7 @@ void LcmStateReceiver::onMessage(const lcm_recv_buf_t* rbuf, const char*, void* 
 }
 
 void LcmStateReceiver::handle(const void* data, std::uint32_t size, std::int64_t received_ns) {
+  received_.fetch_add(1, std::memory_order_relaxed);
   biped_lcm::robot_state_t msg{};
   const int used = msg.decode(data, 0, static_cast<int>(size));
   if (used < 0) {

@@ -35,12 +35,15 @@ class LcmStateReceiver {
   bool waitForArrival(std::int64_t timeout_ns);
   // Handles one raw message (also the fuzzing entry point).
   void handle(const void* data, std::uint32_t size, std::int64_t received_ns);
+  // Messages handled so far, valid or not: received = validator accepted + drops.
+  std::int64_t received() const { return received_.load(std::memory_order_relaxed); }
 
  private:
   static void onMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
 
   StateMailbox<ReceivedState>& mailbox_;
   InputValidator& validator_;
+  std::atomic<std::int64_t> received_{0};  // every message on the state channel
   lcm_t* lcm_ = nullptr;
   std::thread thread_;
   std::atomic<bool> running_{false};

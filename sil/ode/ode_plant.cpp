@@ -44,6 +44,7 @@ void OdePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance) 
   stance_touchdown_x_ = 0.0;
   swing_left_ground_ = false;
   steps_.clear();
+  steps_completed_ = 0;
   failure_ = Failure{};
   pre_touchdown_q_.setZero();
   pre_touchdown_qd_.setZero();
@@ -241,13 +242,16 @@ void OdePlant::finishStep(double touchdown_time) {
   current_.duration_s = touchdown_time - step_start_;
   current_.length_m = new_toe[0] - old_toe[0];
   ode::modelState(*robot_, new_stance, current_.q_post, current_.qd_post);
-  steps_.push_back(current_);
+  const StepRecord finished = current_;
+  ++steps_completed_;
+  if (options_.max_step_records <= 0 || static_cast<int>(steps_.size()) < options_.max_step_records)
+    steps_.push_back(finished);
   stance_ = new_stance;
   step_start_ = touchdown_time;
   stance_touchdown_x_ = new_toe[0];
   swing_left_ground_ = false;
   startStep(current_.k + 1);
-  if (on_step_) on_step_(steps_.back());
+  if (on_step_) on_step_(finished);
 }
 
 void OdePlant::fail(const std::string& reason) {

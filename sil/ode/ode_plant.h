@@ -31,7 +31,7 @@ class OdePlant final : public Plant {
   // equal substeps of at most options.dt_s. Stops at the first failure.
   void advanceHeld(const MotorCommand& command, double duration) override;
 
-  int stepsCompleted() const override { return static_cast<int>(steps_.size()); }
+  int stepsCompleted() const override { return steps_completed_; }
   const std::vector<StepRecord>& steps() const override { return steps_; }
   const Failure& failure() const override { return failure_; }
   double time() const override { return time_; }
@@ -80,6 +80,7 @@ class OdePlant final : public Plant {
   bool swing_left_ground_ = false;   // the swing toe has been above the ground during this step
   StepRecord current_;
   std::vector<StepRecord> steps_;
+  int steps_completed_ = 0;
   Failure failure_;
   std::function<void(const StepRecord&)> on_step_;
   Vec7<double> pre_touchdown_q_ = Vec7<double>::Zero();

@@ -43,6 +43,10 @@ struct OdePlantOptions {
   // positive values start the robot in flight, at rest at the toe, for dynamics tests.
   double initial_toe_height_m = 0.0;
 
+  // Step records kept for steps() (the first this many; 0 keeps all). Long real-time runs set it so
+  // the plant's memory stays flat; stepsCompleted() still counts every step.
+  int max_step_records = 0;
+
   // dWorldQuickStep (iterative SOR) instead of dWorldStep (direct Dantzig LCP). See the README for
   // the measured speed and accuracy; dWorldStep is the default because it is the accurate one.
   bool use_quickstep = false;

@@ -2,7 +2,9 @@
 # Process faults, inside a private network namespace:
 #  1. kill -9 of the plant: the firmware enters safe mode within --stale-ms and keeps running;
 #  2. kill -9 of the firmware: the lockstep plant reports that the firmware stopped answering
-#     (exit 5), and the real-time plant zeroes torque on the stale command (counted).
+#     (exit 5), and the real-time plant zeroes torque on the stale command (counted);
+#  3. restart of the firmware while the lockstep plant waits: the plant re-sends the waiting
+#     state, the new firmware answers it and the walk goes on to the last step.
 set -euo pipefail
 bin=$1; out=$(mktemp -d)
 trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
@@ -41,3 +43,46 @@ set -e
 grep -q "FIRMWARE LOST" "$out/plant2.txt" || { cat "$out/plant2.txt"; exit 1; }
 [[ $rc -eq 5 ]] || { echo "plant exit code $rc, expected 5"; exit 1; }
 echo "firmware killed: lockstep plant exit 5, '$(grep -o 'FIRMWARE LOST.*' "$out/plant2.txt")'"
+
+# 2b. Firmware dies under a real-time plant: every later tick runs on zero torque, counted.
+"$bin/firmware" --quiet > /dev/null &
+fw=$!
+sleep 0.3
+set +e
+"$bin/sil-plant" --mode realtime --steps 100 --duration 4 --quiet --json "$out/plant2b.json" > /dev/null &
+plant=$!
+sleep 1.5
+kill -9 $fw
+wait $plant
+set -e
+python3 - "$out/plant2b.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))
+assert p["stale_command_ticks"] > 100, p["stale_command_ticks"]
+print(f"firmware killed under the real-time plant: {p['stale_command_ticks']} ticks on zero torque, "
+      f"{p['steps_completed']} steps, fell: {p['fall_reason']}")
+PY
+
+# 3. Firmware restarted while the lockstep plant waits for its command.
+"$bin/firmware" --clock lockstep --quiet > /dev/null &
+fw=$!
+sleep 0.3
+"$bin/sil-plant" --steps 12 --command-timeout 10 --quiet --json "$out/plant3.json" > "$out/plant3.txt" &
+plant=$!
+sleep 1.5
+kill -9 $fw
+wait $fw 2>/dev/null || true
+sleep 0.5
+"$bin/firmware" --clock lockstep --quiet > /dev/null &
+fw=$!
+wait $plant || { cat "$out/plant3.txt"; exit 1; }
+kill -INT $fw
+wait $fw || true
+python3 - "$out/plant3.json" <<'PY'
+import json, sys
+p = json.load(open(sys.argv[1]))
+assert p["steps_completed"] == 12 and not p["fell"] and p["firmware_lost"] is None, p
+assert p["states_republished"] >= 1 and p["longest_command_wait_s"] > 0.4, p
+print(f"firmware restarted while the plant waited {p['longest_command_wait_s']:.2f} s: "
+      f"state re-sent {p['states_republished']} time(s), 12/12 steps, no fall")
+PY
