@@ -39,6 +39,8 @@ FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t
       if (stale) {
         mode_ = FirmwareMode::kSafe;
         ++safe_entries_;
+        last_safe_entry_after_ms_ = have_valid_ ? static_cast<double>(now_ns - last_valid_ns_) * 1e-6 : 0.0;
+        if (last_safe_entry_after_ms_ > max_safe_entry_after_ms_) max_safe_entry_after_ms_ = last_safe_entry_after_ms_;
       }
       break;
     case FirmwareMode::kSafe:

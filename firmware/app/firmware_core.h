@@ -45,6 +45,10 @@ class FirmwareCore {
 
   FirmwareMode mode() const { return mode_; }
   std::int64_t safeModeEntries() const { return safe_entries_; }
+  // Time from the last valid state to the tick that entered safe mode (last entry, and the
+  // longest over all entries), ms; 0 before the first entry. Bounded by stale_ms + one tick.
+  double lastSafeEntryAfterMs() const { return last_safe_entry_after_ms_; }
+  double maxSafeEntryAfterMs() const { return max_safe_entry_after_ms_; }
   const WalkingController& walking() const { return walking_; }
   const FirmwareConfig& config() const { return config_; }
 
@@ -60,6 +64,7 @@ class FirmwareCore {
   std::int64_t last_seq_ = 0;
   int consecutive_fresh_ = 0;
   std::int64_t safe_entries_ = 0;
+  double last_safe_entry_after_ms_ = 0.0, max_safe_entry_after_ms_ = 0.0;
   MotorCommand held_{};
 };
 

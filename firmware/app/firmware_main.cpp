@@ -41,7 +41,8 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
     << ",\n  \"loop_stack_high_water_bytes\": " << stack.highWaterBytes() << ",\n  \"drops\": {";
   for (int r = 0; r < kNumDropReasons; ++r)
     o << (r ? ", " : "") << "\"" << dropReasonName(static_cast<DropReason>(r)) << "\": " << loop.validator().drops(static_cast<DropReason>(r));
-  o << "},\n  \"safe_mode_entries\": " << loop.core().safeModeEntries() << ",\n  \"final_mode\": "
+  o << "},\n  \"safe_mode_entries\": " << loop.core().safeModeEntries() << ",\n  \"safe_mode_entry_after_ms\": {\"last\": "
+    << loop.core().lastSafeEntryAfterMs() << ", \"max\": " << loop.core().maxSafeEntryAfterMs() << "},\n  \"final_mode\": "
     << static_cast<int>(loop.core().mode()) << ",\n  \"steps\": " << loop.core().walking().stepsCompleted()
     << ",\n  \"p_hat_kg\": " << loop.core().walking().supervisor().pHat() << ",\n  \"publish_failures\": " << loop.publishFailures()
     << "\n}\n";

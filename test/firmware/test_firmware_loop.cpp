@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app/firmware_loop.h"
+#include "app/stack_watermark.h"
 #include "biped_lcm/robot_state_t.hpp"
 #include "channels.h"
 #include "gait_library.h"
@@ -56,8 +57,10 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
   std::atomic<bool> feeding{true}, keep{true};
   std::thread feeder(feedStates, std::cref(feeding), std::string("TEST_") + channels::kState);
   std::uint64_t allocations = 0;
+  StackWatermark stack;
   {
     test::AllocationScope scope;  // counts the loop thread only
+    stack.paint();
     loop.run(keep);
     allocations = scope.allocations();
   }
@@ -67,12 +70,27 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
   const LoopTiming& t = loop.timing();
   const double expected = rate_hz * seconds;
   std::printf("%s at %.0f Hz for %.0f s: %lld ticks (expected %.0f), missed %lld, wake-up latency p50/p99/max %.0f/%.0f/%.1f us, "
-              "exec p50/p99/max %.0f/%.0f/%.1f us, valid states %lld, loop-thread allocations %llu\n",
+              "exec p50/p99/max %.0f/%.0f/%.1f us, valid states %lld, loop-thread allocations %llu, loop stack %zu bytes\n",
               supervisorModeName(mode), rate_hz, seconds, static_cast<long long>(t.ticks()), expected,
               static_cast<long long>(t.missed()), t.latencyHistogram().percentile(50), t.latencyHistogram().percentile(99),
               t.latency().max, t.executionHistogram().percentile(50), t.executionHistogram().percentile(99), t.execution().max,
-              static_cast<long long>(loop.validator().accepted()), static_cast<unsigned long long>(allocations));
+              static_cast<long long>(loop.validator().accepted()), static_cast<unsigned long long>(allocations), stack.highWaterBytes());
   EXPECT_EQ(allocations, 0u);
+  // Counters add up (the receive thread may still add one state after the last tick).
+  EXPECT_EQ(loop.statesReceived(), loop.validator().accepted() + [&] {
+    std::int64_t d = 0;
+    for (int r = 0; r < kNumDropReasons; ++r) d += loop.validator().drops(static_cast<DropReason>(r));
+    return d;
+  }());
+  const std::int64_t unread = loop.validator().accepted() - loop.ticksWithNewState() - loop.statesSuperseded();
+  EXPECT_GE(unread, 0);
+  EXPECT_LE(unread, 1);
+  // Bounded stack: measured ~7.5 KB; the budget is generous (sanitizers move frames around, so
+  // only the plain build is held to it).
+  EXPECT_GT(stack.highWaterBytes(), 0u);
+#ifndef BIPED_SANITIZER_BUILD
+  EXPECT_LT(stack.highWaterBytes(), 32u * 1024u);
+#endif
   EXPECT_GE(static_cast<double>(t.ticks()), 0.97 * expected);
   EXPECT_LE(static_cast<double>(t.ticks()), 1.01 * expected + 1);
   EXPECT_LE(static_cast<double>(t.missed()), 0.05 * expected);  // generous: shared machine, no RT priority
