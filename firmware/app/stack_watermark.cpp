@@ -23,6 +23,9 @@ void StackWatermark::paint() { paintBelow(low_, high_); }
 BIPED_NO_SANITIZE std::size_t StackWatermark::highWaterBytes() const {
   if (low_ == 0) return 0;
   // The stack grows down: the first byte from the bottom that lost the pattern is the deepest use.
+  // The painted region belongs to paintBelow()'s dead frame: its address is kept as an integer and
+  // turned back into a pointer only here, for this volatile read; the lost provenance is intended.
+  // NOLINTNEXTLINE(performance-no-int-to-ptr): deliberate read of dead stack, not an optimizable path.
   const volatile unsigned char* p = reinterpret_cast<const volatile unsigned char*>(low_);
   std::size_t untouched = 0;
   while (untouched < kPaintBytes && p[untouched] == kPattern) ++untouched;

@@ -62,7 +62,7 @@ class Args {
       out = fallback;
       return true;
     }
-    if (!parseNumber(values_.at(name), out)) return fail("option '--" + name + "': '" + values_.at(name) + "' is not a finite number");
+    if (!parseNumber(values_.at(name), out)) return failNotFinite(name, values_.at(name));
     return true;
   }
 
@@ -75,7 +75,7 @@ class Args {
       const std::size_t comma = text.find(',', start);
       const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
       double v = 0.0;
-      if (!parseNumber(item, v)) return fail("option '--" + name + "': '" + item + "' is not a finite number");
+      if (!parseNumber(item, v)) return failNotFinite(name, item);
       out.push_back(v);
       if (comma == std::string::npos) break;
       start = comma + 1;
@@ -116,6 +116,10 @@ class Args {
   bool fail(const std::string& message) {
     error_ = message;
     return false;
+  }
+  // The message is built here, once, when parsing stops (not per item of numberList's loop).
+  bool failNotFinite(const std::string& name, const std::string& text) {
+    return fail("option '--" + name + "': '" + text + "' is not a finite number");
   }
 
   std::vector<OptionSpec> specs_;

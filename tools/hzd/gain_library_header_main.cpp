@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<GaitParameters> gaits;
+  gaits.reserve(tables.size());
   for (const auto& t : tables) gaits.push_back(t.gait);
   const std::uint64_t hash = gaitLibraryHash(gaits.data(), static_cast<int>(gaits.size()));
 

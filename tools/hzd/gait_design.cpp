@@ -107,37 +107,38 @@ std::vector<double> convertDegree(const std::vector<double>& x, int from_degree,
   return y;
 }
 
-DesignResult evaluateDesign(const DesignSettings& cfg, const std::vector<double>& x) {
+DesignResult evaluateDesign(const DesignSettings& settings, const std::vector<double>& x) {
   DesignResult r;
   r.x = x;
-  fillConstraintReport(r, cfg);
+  fillConstraintReport(r, settings);
   return r;
 }
 
-DesignResult designGait(const DesignSettings& cfg, const std::vector<double>& x0, std::ostream* progress) {
+DesignResult designGait(const DesignSettings& settings, const std::vector<double>& x0, std::ostream* progress) {
   const auto start = std::chrono::steady_clock::now();
   DesignResult result;
   result.x = x0;
-  const int n = 2 * cfg.intervals + 1;
-  const int num_constraints = static_cast<int>(evaluateConstraints<double>(evaluateOrbit<double>(x0.data(), cfg), cfg).g.size());
+  const int n = 2 * settings.intervals + 1;
+  const int num_constraints =
+      static_cast<int>(evaluateConstraints<double>(evaluateOrbit<double>(x0.data(), settings), settings).g.size());
   std::vector<double> lambda(num_constraints, 0.0);
   double mu = 10.0;
   double previous_violation = 1e300;
   double previous_cost = 1e300;
 
-  for (int outer = 1; outer <= cfg.max_outer_iterations; ++outer) {
+  for (int outer = 1; outer <= settings.max_outer_iterations; ++outer) {
     ceres::Problem::Options problem_options;
     ceres::Problem problem(problem_options);
-    auto* functor = new GaitResidual{&cfg, &lambda, mu, n, num_constraints, simpsonWeights(n)};
+    auto* functor = new GaitResidual{&settings, &lambda, mu, n, num_constraints, simpsonWeights(n)};
     auto* cost_function = new ceres::DynamicAutoDiffCostFunction<GaitResidual, kStride>(functor);
     cost_function->AddParameterBlock(static_cast<int>(result.x.size()));
     cost_function->SetNumResiduals(6 * n + num_constraints);
     problem.AddResidualBlock(cost_function, nullptr, result.x.data());
-    setBounds(problem, result.x.data(), cfg.degree);
+    setBounds(problem, result.x.data(), settings.degree);
 
     ceres::Solver::Options options;
     options.linear_solver_type = ceres::DENSE_QR;
-    options.max_num_iterations = cfg.max_inner_iterations;
+    options.max_num_iterations = settings.max_inner_iterations;
     options.function_tolerance = 1e-12;
     options.gradient_tolerance = 1e-12;
     options.parameter_tolerance = 1e-12;
@@ -148,7 +149,7 @@ DesignResult designGait(const DesignSettings& cfg, const std::vector<double>& x0
     result.ceres_iterations += static_cast<int>(summary.iterations.size());
     result.outer_iterations = outer;
 
-    fillConstraintReport(result, cfg);
+    fillConstraintReport(result, settings);
     for (int i = 0; i < num_constraints; ++i) lambda[i] = std::max(0.0, lambda[i] + mu * result.constraints.g[i]);
     if (progress) {
       *progress << "  outer " << outer << ": mu " << mu << ", cost " << result.orbit.cost_u2 / result.orbit.shape.step_length

@@ -41,7 +41,7 @@ GaitTable makeGaitTable(const DesignSettings& settings, const DesignResult& desi
     const double m = -design.constraints.g[i];
     margin[k] = margin.count(k) ? std::min(margin[k], m) : m;
   }
-  for (const auto& [k, m] : margin) t.margins.push_back({constraintName(static_cast<ConstraintKind>(k)), m});
+  for (const auto& [k, m] : margin) t.margins.emplace_back(constraintName(static_cast<ConstraintKind>(k)), m);
   return t;
 }
 

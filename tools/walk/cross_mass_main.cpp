@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     }
   };
   std::vector<std::thread> threads;
+  threads.reserve(static_cast<std::size_t>(jobs));
   for (int j = 0; j < static_cast<int>(jobs); ++j) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
 
