@@ -9,6 +9,7 @@
 #include "gait_library.h"
 #include "hzd/closed_loop_check.h"
 #include "hzd/gait_table.h"
+#include "support/sanitizer_scale.h"
 
 namespace biped {
 namespace {
@@ -75,7 +76,10 @@ TEST(GainLibrary, EveryGaitIsImpactInvariant) {
 
 TEST(GainLibrary, StoredMultipliersAreRecomputed) {
   const std::vector<hzd::GaitTable> tables = storedTables();
-  for (const hzd::GaitTable& t : tables) {
+  // Sanitizer builds: the lightest, the middle and the heaviest gait (each takes tens of seconds there).
+  const int stride = test::kSanitizerBuild ? 4 : 1;
+  for (std::size_t i = 0; i < tables.size(); i += stride) {
+    const hzd::GaitTable& t = tables[i];
     const hzd::DesignResult d = hzd::evaluateDesign(t.settings, t.design_variables);
     EXPECT_TRUE(d.feasible) << t.gait.nominal_payload_kg << " kg: violation " << d.max_violation;
     EXPECT_NEAR(d.orbit.multiplier, t.restricted_multiplier, 1e-9);

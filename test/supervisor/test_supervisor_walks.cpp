@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "gait_library.h"
+#include "support/sanitizer_scale.h"
 #include "walk/walk_session.h"
 
 namespace biped {
@@ -71,16 +72,16 @@ TEST(SupervisorWalk, OutOfRangePayloadSaturatesAtTheEdge) {
 
 TEST(SupervisorWalk, RandomSwitchingDoesNotFall) {
   walk::WalkOptions o;
-  o.steps = 300;
+  o.steps = test::scaledCount(300, 40, 7);
   o.payload = plant::PayloadSchedule(0.123);
   o.supervisor.mode = SupervisorMode::kRandom;
   o.supervisor.random_seed = 7;
   const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
   EXPECT_FALSE(r.fell) << r.fall_reason;
-  EXPECT_EQ(r.steps_completed, 300);
+  EXPECT_EQ(r.steps_completed, o.steps);
   int switches = 0;
   for (std::size_t k = 1; k < r.steps.size(); ++k) switches += r.steps[k].controller_index != r.steps[k - 1].controller_index;
-  EXPECT_GT(switches, 200);  // it really does switch
+  EXPECT_GT(switches, 2 * o.steps / 3);  // it really does switch
 }
 
 TEST(SupervisorWalk, BracketReadaptsToPayloadChanges) {

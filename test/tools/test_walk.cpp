@@ -5,20 +5,22 @@
 
 #include "gait_library.h"
 #include "support/json_probe.h"
+#include "support/sanitizer_scale.h"
 #include "walk/walk_session.h"
 
 namespace biped {
 namespace {
 
 TEST(Walk, EveryControllerWalks20StepsAtItsNominalMass) {
+  const int steps = test::scaledCount(20, 4);
   for (int r = 0; r < gains::kGaitCount; ++r) {
     walk::WalkOptions o;
-    o.steps = 20;
+    o.steps = steps;
     o.controller = r;
     o.payload = plant::PayloadSchedule(gains::kGaits[r].nominal_payload_kg);
     const walk::WalkResult res = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
     EXPECT_FALSE(res.fell) << "controller " << r << ": " << res.fall_reason;
-    EXPECT_EQ(res.steps_completed, 20);
+    EXPECT_EQ(res.steps_completed, steps);
     ASSERT_FALSE(res.steps.empty());
     const walk::StepReport& last = res.steps.back();
     std::printf("controller %d: %.3f J/step, %.4f m, %.4f s, fixed-point distance %.2e (firmware, 1 kHz)\n", r,
@@ -31,7 +33,7 @@ TEST(Walk, EveryControllerWalks20StepsAtItsNominalMass) {
 TEST(Walk, IdealControlStaysOnTheFixedPoint) {
   for (int r : {0, gains::kGaitCount - 1}) {
     walk::WalkOptions o;
-    o.steps = 20;
+    o.steps = test::scaledCount(20, 4);
     o.controller = r;
     o.mode = walk::ControlMode::kIdeal;
     o.payload = plant::PayloadSchedule(gains::kGaits[r].nominal_payload_kg);
