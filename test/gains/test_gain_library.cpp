@@ -76,8 +76,8 @@ TEST(GainLibrary, EveryGaitIsImpactInvariant) {
 
 TEST(GainLibrary, StoredMultipliersAreRecomputed) {
   const std::vector<hzd::GaitTable> tables = storedTables();
-  // Sanitizer builds: the lightest, the middle and the heaviest gait (each takes tens of seconds there).
-  const int stride = test::kSanitizerBuild ? 4 : 1;
+  // Sanitizer builds: the lightest and the heaviest gait (each takes over a minute there).
+  const std::size_t stride = test::kSanitizerBuild ? tables.size() - 1 : 1;
   for (std::size_t i = 0; i < tables.size(); i += stride) {
     const hzd::GaitTable& t = tables[i];
     const hzd::DesignResult d = hzd::evaluateDesign(t.settings, t.design_variables);
