@@ -77,7 +77,7 @@ TEST(GainLibrary, EveryGaitIsImpactInvariant) {
 TEST(GainLibrary, StoredMultipliersAreRecomputed) {
   const std::vector<hzd::GaitTable> tables = storedTables();
   // Sanitizer builds: the lightest and the heaviest gait (each takes over a minute there).
-  const std::size_t stride = test::kSanitizerBuild ? tables.size() - 1 : 1;
+  const std::size_t stride = test::kSanitizerBuild && tables.size() > 1 ? tables.size() - 1 : 1;
   for (std::size_t i = 0; i < tables.size(); i += stride) {
     const hzd::GaitTable& t = tables[i];
     const hzd::DesignResult d = hzd::evaluateDesign(t.settings, t.design_variables);
