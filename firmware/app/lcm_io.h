@@ -37,6 +37,8 @@ class LcmStateReceiver {
   void handle(const void* data, std::uint32_t size, std::int64_t received_ns);
   // Messages handled so far, valid or not: received = validator accepted + drops.
   std::int64_t received() const { return received_.load(std::memory_order_relaxed); }
+  // The receive thread (valid after start()), for its scheduling.
+  std::thread::native_handle_type threadHandle() { return thread_.native_handle(); }
 
  private:
   static void onMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* self);

@@ -37,4 +37,25 @@ RealtimeReport setupRealtime(bool request, int cpu, int priority) {
   return r;
 }
 
+std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int loop_priority) {
+  std::string text = "receive thread";
+  if (cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(cpu, &set);
+    const int rc = pthread_setaffinity_np(thread, sizeof set, &set);
+    text += rc == 0 ? " on CPU " + std::to_string(cpu) : " CPU affinity refused (" + std::string(std::strerror(rc)) + ")";
+  }
+  if (request_fifo) {
+    sched_param p{};
+    p.sched_priority = loop_priority - 1;
+    const int rc = pthread_setschedparam(thread, SCHED_FIFO, &p);
+    text += rc == 0 ? " SCHED_FIFO priority " + std::to_string(p.sched_priority)
+                    : " SCHED_FIFO refused (" + std::string(std::strerror(rc)) + ")";
+  } else {
+    text += " default scheduling";
+  }
+  return text;
+}
+
 }  // namespace biped

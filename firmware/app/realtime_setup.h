@@ -1,6 +1,8 @@
 // Asks for SCHED_FIFO, mlockall and CPU affinity, and reports plainly which of them it got.
 #pragma once
 
+#include <pthread.h>
+
 #include <string>
 
 namespace biped {
@@ -11,5 +13,11 @@ struct RealtimeReport {
 };
 
 RealtimeReport setupRealtime(bool request_fifo_and_lock, int cpu, int priority = 80);
+
+// The LCM receive thread: on the loop's CPU (when pinned) and, with request_fifo, SCHED_FIFO one
+// below the loop. Without it, ordinary load on that core delays states by tens of ms (a soak under
+// load saw 28 safe-mode entries, 12% of states superseded and 73 lost in the socket buffer).
+// Returns what it got, for the start-up line.
+std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int loop_priority = 80);
 
 }  // namespace biped
