@@ -18,10 +18,16 @@ namespace biped {
 enum class FirmwareMode : std::int8_t { kWaiting = 0, kWalking = 1, kSafe = 2 };
 enum class SafeAction : std::int8_t { kZeroTorque = 0, kDamping = 1 };
 
+// Default staleness limits. Timed loop: 20 ms, 20 ticks at 1 kHz. Lockstep: simulated time only
+// advances when the plant steps, so a wall-clock gap says nothing about the robot and a busy
+// machine (a plant preempted for 20 ms) must not look like a dead plant.
+inline constexpr double kTimedStaleMs = 20.0;
+inline constexpr double kLockstepStaleMs = 500.0;
+
 struct FirmwareConfig {
   SupervisorConfig supervisor;
   int initial_controller = 0;
-  double stale_ms = 20.0;
+  double stale_ms = kTimedStaleMs;
   int reentry_ticks = 10;
   SafeAction safe_action = SafeAction::kZeroTorque;
   double damping_Nms = 2.0;

@@ -29,7 +29,7 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
   using namespace biped;
   const LoopTiming& t = loop.timing();
   o << "{\n  \"rate_hz\": " << cfg.rate_hz << ",\n  \"clock\": \"" << (cfg.clock == ClockMode::kTimed ? "timed" : "lockstep")
-    << "\",\n  \"realtime\": \"" << rt << "\",\n  \"ticks\": " << t.ticks() << ",\n  \"missed_deadlines\": " << t.missed()
+    << "\",\n  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks() << ",\n  \"missed_deadlines\": " << t.missed()
     << ",\n  \"wakeup_latency_us\": {\"min\": " << t.latency().min << ", \"avg\": " << t.latency().avg()
     << ", \"p50\": " << t.latencyHistogram().percentile(50) << ", \"p99\": " << t.latencyHistogram().percentile(99)
     << ", \"max\": " << t.latency().max << "},\n  \"exec_time_us\": {\"min\": " << t.execution().min
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
                   {"clock", true, "timed (hard timed loop, default) or lockstep (one tick per state)", "MODE"},
                   {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
                   {"cpu", true, "pin the loop to this CPU", "N"},
-                  {"stale-ms", true, "no valid state this long puts the firmware in safe mode (default 20)", "MS"},
+                  {"stale-ms", true, "no valid state this long puts the firmware in safe mode (default 20; 500 with --clock lockstep)", "MS"},
                   {"safe-mode", true, "zero (zero torque, default) or damping (u = -2 qd on fresh states)", "ACTION"},
                   {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
                   {"controller", true, "initial library controller (default 0)", "R"},
@@ -80,7 +80,9 @@ int main(int argc, char** argv) {
   cfg.channel_prefix = args.string("channel-prefix");
   double cpu = -1, controller = 0, dwell = 1;
   if (!args.number("rate-hz", 1000, cfg.rate_hz) || !args.number("cpu", -1, cpu) ||
-      !args.number("stale-ms", 20, cfg.firmware.stale_ms) || !args.number("controller", 0, controller) ||
+      !args.number("stale-ms", args.string("clock", "timed") == "lockstep" ? kLockstepStaleMs : kTimedStaleMs,
+                   cfg.firmware.stale_ms) ||
+      !args.number("controller", 0, controller) ||
       !args.number("dwell-steps", 1, dwell) || !args.number("duration", 0, cfg.duration_s))
     return usageError(args.error());
   if (cfg.rate_hz < 500 || cfg.rate_hz > 5000) return usageError("--rate-hz must be within [500, 5000]");
