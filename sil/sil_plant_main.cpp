@@ -216,6 +216,10 @@ int main(int argc, char** argv) {
   std::vector<std::uint8_t> buf(4096);
   std::int64_t states_sent = 0;  // every state message put on the bus
   int state_len = 0;  // the last state as published (buf), for a lockstep re-send
+  auto sendState = [&](const std::uint8_t* data, int len) {
+    ++states_sent;
+    lcm_publish(lcm, state_ch.c_str(), data, static_cast<unsigned>(len));
+  };
   auto publishState = [&](std::int64_t seq) {
     bool faulted = false;
     const SensedState s = sensor.apply(plant.sense(), seq, faulted);
@@ -249,17 +253,14 @@ int main(int argc, char** argv) {
       held_message.assign(buf.begin(), buf.begin() + n);
       return;
     }
-    ++states_sent;
-    lcm_publish(lcm, state_ch.c_str(), buf.data(), static_cast<unsigned>(n));
+    sendState(buf.data(), n);
     if (!held_message.empty()) {  // the older state arrives after the newer one
-      ++states_sent;
-      lcm_publish(lcm, state_ch.c_str(), held_message.data(), static_cast<unsigned>(held_message.size()));
+      sendState(held_message.data(), static_cast<int>(held_message.size()));
       held_message.clear();
     }
     if (d.duplicate) {
       ++duplicated;
-      ++states_sent;
-      lcm_publish(lcm, state_ch.c_str(), buf.data(), static_cast<unsigned>(n));
+      sendState(buf.data(), n);
     }
   };
   auto publishTruth = [&](std::int64_t seq) {
@@ -302,8 +303,7 @@ int main(int argc, char** argv) {
         // A firmware that was restarted never saw the state we published: send it again (the
         // same bytes, same seq; a live firmware drops the copy as a repeated seq).
         if (!faults_on && monoNs() >= resend_at && state_len > 0) {
-          ++states_sent;
-          lcm_publish(lcm, state_ch.c_str(), buf.data(), static_cast<unsigned>(state_len));
+          sendState(buf.data(), state_len);
           ++republished;
           resend_at += static_cast<std::int64_t>(republish_ms * 1e6);
         }

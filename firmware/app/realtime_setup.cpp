@@ -10,15 +10,23 @@
 #include <cstring>
 
 namespace biped {
+namespace {
+
+cpu_set_t onlyCpu(int cpu) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return set;
+}
+
+}  // namespace
 
 RealtimeReport setupRealtime(bool request, int cpu, int priority) {
   RealtimeReport r;
   // The default 50 us timer slack of normal threads would add itself to every wake-up.
   prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
   if (cpu >= 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
+    const cpu_set_t set = onlyCpu(cpu);
     r.pinned = sched_setaffinity(0, sizeof set, &set) == 0;
     r.text += r.pinned ? "pinned to CPU " + std::to_string(cpu) : "CPU " + std::to_string(cpu) + " affinity refused (" + std::strerror(errno) + ")";
   } else {
@@ -40,9 +48,7 @@ RealtimeReport setupRealtime(bool request, int cpu, int priority) {
 std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int loop_priority) {
   std::string text = "receive thread";
   if (cpu >= 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(cpu, &set);
+    const cpu_set_t set = onlyCpu(cpu);
     const int rc = pthread_setaffinity_np(thread, sizeof set, &set);
     text += rc == 0 ? " on CPU " + std::to_string(cpu) : " CPU affinity refused (" + std::string(std::strerror(rc)) + ")";
   }
