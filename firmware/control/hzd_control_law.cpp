@@ -8,13 +8,6 @@
 
 namespace biped {
 
-Vec6<double> torqueLimits() {
-  Vec6<double> l;
-  l << params::kLegTorqueLimit_Nm, params::kLegTorqueLimit_Nm, params::kLegTorqueLimit_Nm, params::kLegTorqueLimit_Nm,
-      params::kArmTorqueLimit_Nm, params::kArmTorqueLimit_Nm;
-  return l;
-}
-
 ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd) {
   return hzdControl(gait, q, qd, computeDynamicsTerms<double>(q, qd));
 }
@@ -47,7 +40,8 @@ ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, cons
 
   const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(decoupling);
   out.valid = llt.info() == Eigen::Success && std::abs(lu.determinant()) > 1e-12;
-  out.u_unsaturated = out.valid ? Vec6<double>(lu.solve(v - lf2)) : Vec6<double>::Zero();
+  out.friction = nominalJointFriction(qd);
+  out.u_unsaturated = out.valid ? Vec6<double>(lu.solve(v - lf2) + out.friction) : Vec6<double>::Zero();
   const Vec6<double> limit = torqueLimits();
   out.u = out.u_unsaturated.cwiseMax(-limit).cwiseMin(limit);
   out.saturated = (out.u != out.u_unsaturated);

@@ -1,16 +1,20 @@
 // The HZD controller Gamma_r (paper eq. 5): input-output linearization of the virtual
 // constraints y = q_a - hd(theta), u = (LgLf h)^-1 (v - Lf^2 h), v = -kp y - kd ydot, computed with
-// the model at the controller's nominal payload; torques saturated at the actuator limits.
+// the model at the controller's nominal payload. That is the joint torque; the motors are commanded
+// that plus the model's nominal joint friction at the measured rates (friction compensation),
+// saturated at the actuator limits.
 #pragma once
 
 #include "control/gait.h"
+#include "model/actuators.h"
 #include "model/dynamics.h"
 
 namespace biped {
 
 struct ControlOutput {
-  Vec6<double> u;           // saturated torques, model order (stance hip, stance knee, ...)
+  Vec6<double> u;           // saturated motor torques, model order (stance hip, stance knee, ...)
   Vec6<double> u_unsaturated;
+  Vec6<double> friction;    // the nominal friction compensated at these rates (u - friction drives the joints)
   Vec6<double> y, dy;       // outputs and their rates
   double s;                 // normalized phase
   bool saturated;
@@ -21,8 +25,5 @@ ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, cons
 // The same with the model terms at (q, qd) already computed (shared with the estimators).
 ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd,
                          const DynamicsTerms<double>& terms);
-
-// Per-joint torque limits, model order.
-Vec6<double> torqueLimits();
 
 }  // namespace biped

@@ -43,7 +43,8 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
   last_time_ = sensed.time_s;
   const DynamicsTerms<double> terms = computeDynamicsTerms<double>(t.q, t.qd);
   t.control = hzdControl(library_[active_], t.q, t.qd, terms);
-  supervisor_.update(terms, t.qd, t.control.u, dt);
+  // The estimators predict with the joint torque: the motor command less the friction it compensates.
+  supervisor_.update(terms, t.qd, t.control.u - t.control.friction, dt);
   t.command = tracker_.toPhysical(t.control.u);
   t.active_index = active_;
   t.step = steps_;

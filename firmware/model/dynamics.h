@@ -1,10 +1,15 @@
-// Single-support dynamics, stance toe pinned: M(q,p) qdd + h(q,qd,p) = B u.
+// Single-support dynamics, stance toe pinned: M(q,p) qdd + h(q,qd,p) = B tau, tau the joint
+// torques (the motors' torque minus joint friction, model/actuators.h).
 // The payload p (kg, a point mass at the hand) enters affinely: M = M0 + p M1, h = h0 + p h1,
 // with M1 = Jh^T Jh and h1 = Jh^T (Jh-dot qd) + g Jh_z^T, Jh the hand's linear Jacobian.
+// M0 carries the reflected rotor inertia N^2 J on the six actuated (relative) coordinates: a
+// rotor spins at N times its joint's relative rate, so it adds 1/2 N^2 J qd_i^2 of kinetic energy
+// (the rotor's share of its housing link's rotation is neglected, as is usual for N >> 1).
 #pragma once
 
 #include <Eigen/Cholesky>
 
+#include "model/actuators.h"
 #include "model/link_space_dynamics.h"
 
 namespace biped {
@@ -20,10 +25,19 @@ template <typename S> struct DynamicsTerms {
   Vec7<S> G(double p) const { return G0 + p * G1; }
 };
 
-template <typename S> DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t) {
+// Adds the reflected rotor inertia to the actuated coordinates' diagonal. rotor_scale is 1 for the
+// robot; the gait design's continuation (hzd-design --rotor-scale) walks it up from 0.
+template <typename Matrix> void addRotorInertia(Matrix& M, double rotor_scale) {
+  using S = typename Matrix::Scalar;
+  const Vec6<double> j = reflectedRotorInertia();
+  for (int c = 0; c < kNumActuated; ++c) M(c, c) += S(rotor_scale * j[c]);
+}
+
+template <typename S> DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t, double rotor_scale = 1.0) {
   const MassDistribution& d = pinnedMassDistribution();
   DynamicsTerms<S> out;
   out.M0 = distributionMassMatrix<S>(d.K, d.link_inertia, t);
+  addRotorInertia(out.M0, rotor_scale);
   out.G0 = distributionGravity<S>(d.first_moment, t);
   out.h0 = distributionVelocityProduct<S>(d.K, t) + out.G0;
   out.hand_jacobian = pointJacobian<S>(pinned::kHand, t);
@@ -33,8 +47,9 @@ template <typename S> DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t
   return out;
 }
 
-template <typename S> DynamicsTerms<S> computeDynamicsTerms(const Vec7<S>& q, const Vec7<S>& qd) {
-  return computeDynamicsTerms<S>(LinkTrig<S>(q, qd));
+template <typename S>
+DynamicsTerms<S> computeDynamicsTerms(const Vec7<S>& q, const Vec7<S>& qd, double rotor_scale = 1.0) {
+  return computeDynamicsTerms<S>(LinkTrig<S>(q, qd), rotor_scale);
 }
 
 // B: the six actuated coordinates come first, the torso pitch is unactuated.
@@ -70,7 +85,7 @@ inline PointCoefficients centerOfMassCoefficients(double p) {
   return c;
 }
 
-// Accelerations only (no reaction), for integrators.
+// Accelerations only (no reaction), for integrators. u: joint torques (friction already taken off).
 template <typename S> Vec7<S> forwardDynamics(const Vec7<S>& q, const Vec7<S>& qd, const Vec6<S>& u, double p) {
   const DynamicsTerms<S> d = computeDynamicsTerms<S>(q, qd);
   return d.M(p).llt().solve(inputForce<S>(u) - d.h(p));
@@ -81,7 +96,7 @@ template <typename S> struct StanceSolution {
   Vec2<S> ground_reaction;  // force of the ground on the stance toe (x, z), N
 };
 
-// Accelerations and the stance-foot ground reaction for input u, the toe held pinned.
+// Accelerations and the stance-foot ground reaction for joint torques u, the toe held pinned.
 // The reaction is Newton's law for the whole robot: F = m (a_com + g e_z).
 template <typename S>
 StanceSolution<S> solveStance(const Vec7<S>& q, const Vec7<S>& qd, const Vec6<S>& u, double p) {

@@ -28,10 +28,11 @@ inline MassDistribution hipMassDistributionWithPayload(double p) {
   return d;
 }
 
-template <typename S> ExtendedTerms<S> computeExtendedTerms(const LinkTrig<S>& t, double p) {
+template <typename S> ExtendedTerms<S> computeExtendedTerms(const LinkTrig<S>& t, double p, double rotor_scale = 1.0) {
   const MassDistribution d = hipMassDistributionWithPayload(p);
   ExtendedTerms<S> e;
   e.M.template topLeftCorner<7, 7>() = distributionMassMatrix<S>(d.K, d.link_inertia, t);
+  addRotorInertia(e.M, rotor_scale);  // the rotors' momentum takes part in the impact
   // Coupling with the hip translation: sum_b m_b J_b^T, J_b's hip block being the identity.
   Vec7<S> cx, cz;
   for (int l = 0; l < kNumLinks; ++l) {
@@ -82,9 +83,10 @@ template <typename S> struct ImpactResult {
 
 // Rigid, perfectly inelastic impact of the swing toe; the old stance toe is released.
 // Solves M_e (qd+ - qd-) = E^T F, E qd+ = 0 with E the swing toe's extended Jacobian.
-template <typename S> ImpactResult<S> impactMap(const Vec7<S>& q, const Vec7<S>& qd, double p) {
+template <typename S>
+ImpactResult<S> impactMap(const Vec7<S>& q, const Vec7<S>& qd, double p, double rotor_scale = 1.0) {
   const LinkTrig<S> t(q, qd);
-  const ExtendedTerms<S> e = computeExtendedTerms<S>(t, p);
+  const ExtendedTerms<S> e = computeExtendedTerms<S>(t, p, rotor_scale);
   const Vec9<S> v_pre = extendedVelocity<S>(t, qd);
   const Mat29<S> E = extendedPointJacobian<S>(hip_relative::kSwingToe, t);
 

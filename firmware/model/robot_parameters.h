@@ -3,11 +3,22 @@
 //
 // Legs and torso: RABBIT's identified parameters (Westervelt, Buche, Grizzle, IJRR 2004, Table 1;
 // Chevallereau et al., IEEE CSM 2003). Arm: this project's choice (the paper's reference [29]
-// publishes no numbers), see docs/model.md. Rotor inertia and joint friction are left out of the
-// canonical model on purpose.
+// publishes no numbers), see docs/model.md. Actuators (reflected rotor inertia, nominal joint
+// friction) are part of the canonical model: the firmware knows its gears. What it cannot know
+// (true friction, body errors) lives in the plant only (sil/ode, robot profiles).
 #pragma once
 
 namespace biped {
+
+struct ActuatorParameters {
+  double gear_ratio;
+  double rotor_inertia_kgm2;  // motor side
+  double coulomb_Nm;          // nominal joint friction, at the joint
+  double viscous_Nms;         // per rad/s, at the joint
+  double torque_limit_Nm;     // at the joint
+  // Reflected at the joint: N^2 J (kg m^2), added on the joint's coordinate of M.
+  constexpr double reflectedInertia() const { return gear_ratio * gear_ratio * rotor_inertia_kgm2; }
+};
 
 struct LinkParameters {
   double mass_kg;
@@ -33,11 +44,18 @@ inline constexpr double kShoulderAboveHip_m = 0.50;
 inline constexpr double kPayloadMin_kg = 0.0;
 inline constexpr double kPayloadMax_kg = 0.400;
 
-// Actuators (RABBIT: peak 150 N m at hips and knees; arm: project choice).
-inline constexpr double kLegTorqueLimit_Nm = 150.0;
-inline constexpr double kArmTorqueLimit_Nm = 30.0;
-inline constexpr double kGearRatio = 50.0;             // documented; not in the canonical model
-inline constexpr double kRotorInertia_kgm2 = 3.32e-4;  // documented; not in the canonical model
+// Actuators. Hips and knees: RABBIT's (Chevallereau et al. 2003: gear ratio 50, rotor inertia
+// 3.32e-4 kg m^2, 0.83 kg m^2 reflected; peak 150 N m). Arm: project choice (docs/model.md), gear
+// 100, rotor 1.8e-5 kg m^2 (0.18 reflected), 30 N m. Nominal friction: project choice for this
+// class of harmonic/planetary drive (docs/model.md): 1.5 N m Coulomb and 0.3 N m s/rad viscous at
+// hips and knees, 0.2 N m and 0.05 N m s/rad at the arm.
+inline constexpr ActuatorParameters kLegActuator{50.0, 3.32e-4, 1.5, 0.3, 150.0};
+inline constexpr ActuatorParameters kArmActuator{100.0, 1.8e-5, 0.2, 0.05, 30.0};
+inline constexpr double kLegTorqueLimit_Nm = kLegActuator.torque_limit_Nm;
+inline constexpr double kArmTorqueLimit_Nm = kArmActuator.torque_limit_Nm;
+// Coulomb friction uses a smooth sign, tanh(qd / this): smooth for the design's derivatives and
+// the integrators, and within 1% of the full value above 2.6 times this rate.
+inline constexpr double kFrictionSmoothing_radps = 0.05;
 
 // Joint ranges (model coordinates, radians; see docs/model.md for signs).
 // Knees flex positively and may not hyperextend.

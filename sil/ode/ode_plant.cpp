@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "model/actuators.h"
 #include "model/robot_parameters.h"
 #include "ode/coulomb_bound.h"
 #include "ode/robot_measurement.h"
@@ -15,10 +16,7 @@ namespace {
 constexpr int kMaxFrictionIterations = 8;
 constexpr double kFrictionConeTolerance = 1e-3;
 
-double torqueLimit(int physical_joint) {
-  return physical_joint == kShoulderJoint || physical_joint == kElbowJoint ? params::kArmTorqueLimit_Nm
-                                                                           : params::kLegTorqueLimit_Nm;
-}
+double torqueLimit(int physical_joint) { return actuatorOf(physical_joint).torque_limit_Nm; }
 
 }  // namespace
 
@@ -26,7 +24,7 @@ OdePlant::OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step)
     : options_(options), payload_at_step_(std::move(payload_at_step)) {
   if (!(options_.dt_s > 0.0)) throw std::invalid_argument("OdePlant: dt_s must be positive");
   if (!payload_at_step_) payload_at_step_ = [](int) { return 0.0; };
-  robot_ = std::make_unique<ode::OdeRobot>();
+  robot_ = std::make_unique<ode::OdeRobot>(options_.truth_errors);
   contact_ = std::make_unique<ode::GroundContact>(
       ode::ContactSurface{options_.contact_erp, options_.contact_cfm, options_.dt_s});
   dWorldSetContactSurfaceLayer(robot_->world(), options_.contact_surface_layer_m);
@@ -143,8 +141,7 @@ bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, cons
   for (int iteration = 0;; ++iteration) {
     const double bound[2] = {coulomb[kLeftLeg].bound(), coulomb[kRightLeg].bound()};
     contact_->update(*robot_, in_contact, s, bound);
-    for (int p = 0; p < kNumPhysicalJoints; ++p)
-      dJointAddHingeTorque(robot_->hinge(p), torque[p]);  // +u on the child, -u on the parent
+    driveJoints(torque, s);
     const int ok = options_.use_quickstep ? dWorldQuickStep(robot_->world(), s) : dWorldStep(robot_->world(), s);
     if (ok == 0) {
       fail("ODE world step failed (memory)");
@@ -159,6 +156,28 @@ bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, cons
     }
     if (coulomb_ok || iteration == kMaxFrictionIterations) return true;
     robot_->restore(friction_snapshot_);
+  }
+}
+
+// The actuators, joint by joint. The rotor (reflected inertia J = N^2 J_rotor) turns with its
+// joint's relative rate w, so the joint's motion obeys J (w' - w) / s = tau - lambda, tau the motor
+// torque less friction and lambda the torque the rotor passes to the links. That is a hinge motor
+// constraint of ODE, solved with the rest: target rate w + s tau / J, unbounded force, and
+// constraint force mixing s / J (ODE solves J v' = c - CFM lambda for a motor row: see
+// sil/ode/README.md). Implicit, so it is stable at any rotor inertia, and the rotors take part in
+// impacts as the model's impact map has them. Friction (smooth Coulomb plus viscous) is explicit,
+// from the rate at the start of the step.
+void OdePlant::driveJoints(const double torque[kNumPhysicalJoints], double s) {
+  const PlantTruthErrors& e = options_.truth_errors;
+  for (int p = 0; p < kNumPhysicalJoints; ++p) {
+    const ActuatorParameters& a = actuatorOf(p);
+    const double rate = ode::jointRate(*robot_, p);
+    const double tau = e.torque_constant_scale[p] * torque[p] - jointFriction<double>(a, rate, e.friction_scale[p]);
+    const double inertia = a.reflectedInertia();
+    dJointID hinge = robot_->hinge(p);
+    dJointSetHingeParam(hinge, dParamFMax, dInfinity);
+    dJointSetHingeParam(hinge, dParamVel, rate + s * tau / inertia);
+    dJointSetHingeParam(hinge, dParamCFM, s / inertia);
   }
 }
 

@@ -59,6 +59,7 @@ class OdePlant final : public Plant {
   bool integrate(const double torque[kNumPhysicalJoints], double h, Vec7<double>& pre_q, Vec7<double>& pre_qd,
                  double& swing_landing);
   bool worldStep(const double torque[kNumPhysicalJoints], double s, const bool in_contact[2]);
+  void driveJoints(const double torque[kNumPhysicalJoints], double s);
   void accumulate(const double torque[kNumPhysicalJoints], const double rate_before[kNumPhysicalJoints], double h,
                   bool touchdown_substep);
   void checkFailures();

@@ -3,7 +3,21 @@
 
 #include <functional>
 
+#include "io/sensed_state.h"
+
 namespace biped::sim {
+
+// The robot as it is: what differs from the firmware's canonical model (the parameter table with
+// its actuators) and the firmware cannot know. All 1: the plant is the canonical model. Filled by
+// the robot profiles (--robot, sil/ode/README.md); indices are physical joints and ODE bodies.
+inline constexpr int kNumRobotBodies = 7;  // torso, left femur, left tibia, right femur, right tibia, upper arm, forearm
+struct PlantTruthErrors {
+  double friction_scale[kNumPhysicalJoints] = {1, 1, 1, 1, 1, 1};         // true / nominal friction (Coulomb and viscous)
+  double torque_constant_scale[kNumPhysicalJoints] = {1, 1, 1, 1, 1, 1};  // delivered / commanded torque
+  double mass_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};
+  double inertia_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};     // about the body's own COM
+  double com_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};         // COM distance from the proximal joint
+};
 
 struct OdePlantOptions {
   // Integration step of dWorldStep / dWorldQuickStep. 0.1 ms: ten substeps per 1 kHz control tick,
@@ -42,6 +56,9 @@ struct OdePlantOptions {
   // Height of the stance toe at reset. 0: on the ground (the plant interface's post-impact start);
   // positive values start the robot in flight, at rest at the toe, for dynamics tests.
   double initial_toe_height_m = 0.0;
+
+  // Plant-only errors (robot profiles); the default is the robot exactly as the model describes it.
+  PlantTruthErrors truth_errors;
 
   // Step records kept for steps() (the first this many; 0 keeps all). Long real-time runs set it so
   // the plant's memory stays flat; stepsCompleted() still counts every step.

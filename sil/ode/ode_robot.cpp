@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "model/body_points.h"
 #include "model/planar_kinematics.h"
@@ -38,16 +39,22 @@ Vec2<double> pointFromToe(const PointCoefficients& from_hip, const LinkTrig<doub
 
 }  // namespace
 
-OdeRobot::OdeRobot() {
+OdeRobot::OdeRobot(const PlantTruthErrors& errors) {
+  for (int b = 0; b < kNumRobotBodies; ++b) com_scale_[b] = errors.com_scale[b];
   ensureOdeInitialized();
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  if (threading_ == nullptr) throw std::runtime_error("dThreadingAllocateSelfThreadedImplementation failed");
   world_ = dWorldCreate();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, 0, 0, -params::kGravity);
   // Joint constraint stabilization: ODE's double-precision defaults (ERP 0.2, CFM 1e-10).
 
   for (auto& b : bodies_) b = dBodyCreate(world_);
   for (const BodyDescription& d : kBodies) {
-    const double inertia = d.link == kForearm ? d.inertia_kgm2 - kPayloadBodyInertia_kgm2 : d.inertia_kgm2;
-    setPointMassAndInertia(body(partOfLink(d.link, kLeftLeg)), d.mass_kg, inertia);
+    const int part = static_cast<int>(partOfLink(d.link, kLeftLeg));
+    const double table_inertia = d.inertia_kgm2 * errors.inertia_scale[part];
+    const double inertia = d.link == kForearm ? table_inertia - kPayloadBodyInertia_kgm2 : table_inertia;
+    setPointMassAndInertia(body(static_cast<Part>(part)), d.mass_kg * errors.mass_scale[part], inertia);
   }
   setPayloadMass(0.0);
 
@@ -91,6 +98,10 @@ OdeRobot::OdeRobot() {
 
 OdeRobot::~OdeRobot() {
   if (world_) dWorldDestroy(world_);  // destroys the bodies and the (non-group) joints
+  if (threading_) {
+    dThreadingImplementationShutdownProcessing(threading_);
+    dThreadingFreeImplementation(threading_);
+  }
 }
 
 void OdeRobot::placeBody(Part part, double x, double z, double phi, double vx, double vz, double omega) {
@@ -113,8 +124,14 @@ void OdeRobot::place(const Vec7<double>& q, const Vec7<double>& qd, Leg stance, 
     const Vec2<double> v = pointVelocity<double>(c, t);  // the stance toe is at rest
     placeBody(part, toe_x + p[0], toe_z + p[1], phi[link], v[0], v[1], t.omega[link]);
   };
-  for (const BodyDescription& d : kBodies) put(partOfLink(d.link, stance), d.com_from_hip, d.link);
+  for (const BodyDescription& d : kBodies) put(partOfLink(d.link, stance), comFromHip(d, stance), d.link);
   put(Part::kPayload, hip_relative::kHand, kForearm);  // rigidly carried by the forearm
+}
+
+PointCoefficients OdeRobot::comFromHip(const BodyDescription& d, Leg stance) const {
+  PointCoefficients c = d.com_from_hip;
+  c.c[d.link] *= com_scale_[static_cast<int>(partOfLink(d.link, stance))];  // the link's own share: its COM distance
+  return c;
 }
 
 void OdeRobot::setPayloadMass(double kg) {

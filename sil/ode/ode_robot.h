@@ -8,11 +8,14 @@
 #pragma once
 
 #include <ode/ode.h>
+#include <ode/threading_impl.h>
 
 #include <array>
 
 #include "io/sensed_state.h"
+#include "model/body_points.h"
 #include "model/coordinates.h"
+#include "ode/ode_plant_options.h"
 
 namespace biped::sim::ode {
 
@@ -31,7 +34,9 @@ inline constexpr double kMinPayloadBodyMass_kg = 1e-6;
 
 class OdeRobot {
  public:
-  OdeRobot();
+  // The bodies of the parameter table, each body's mass, inertia and COM distance scaled by the
+  // plant's truth errors (all 1: the table).
+  explicit OdeRobot(const PlantTruthErrors& errors = PlantTruthErrors{});
   ~OdeRobot();
   OdeRobot(const OdeRobot&) = delete;
   OdeRobot& operator=(const OdeRobot&) = delete;
@@ -71,7 +76,15 @@ class OdeRobot {
 
  private:
   void placeBody(Part part, double x, double z, double phi, double vx, double vz, double omega);
+  // Where a body's centre of mass is (from the hip), with its COM error.
+  PointCoefficients comFromHip(const BodyDescription& d, Leg stance) const;
 
+  std::array<double, kNumRobotBodies> com_scale_{};
+
+  // Each world has its own (single-threaded) threading implementation: a world without one shares
+  // ODE's process-wide built-in implementation, whose job list is not thread-safe, so two threads
+  // stepping their own worlds at once corrupted it (ODE's threading_impl.h says so).
+  dThreadingImplementationID threading_ = nullptr;
   dWorldID world_ = nullptr;
   std::array<dBodyID, kNumParts> bodies_{};
   std::array<dJointID, kNumPhysicalJoints> hinges_{};

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "control/stance_tracker.h"
+#include "model/actuators.h"
 #include "model/robot_parameters.h"
 
 namespace biped::sim::ode {
@@ -85,6 +86,11 @@ double mechanicalEnergy(const OdeRobot& robot) {
     const double iyy = m.I[1 * 4 + 1];
     e += 0.5 * m.mass * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + 0.5 * iyy * w[1] * w[1] +
          m.mass * params::kGravity * p[2];
+  }
+  // The rotors spin with their joints' relative rates (reflected inertia, model/actuators.h).
+  for (int j = 0; j < kNumPhysicalJoints; ++j) {
+    const double rate = jointRate(robot, j);
+    e += 0.5 * actuatorOf(j).reflectedInertia() * rate * rate;
   }
   return e;
 }

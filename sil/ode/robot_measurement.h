@@ -25,8 +25,8 @@ void modelState(const OdeRobot& robot, Leg stance, Vec7<double>& q, Vec7<double>
 // Encoders, IMU pitch, contact switches (given), time.
 SensedState sensedState(const OdeRobot& robot, double time_s, const bool foot_contact[2]);
 
-// Sum over the bodies (payload included) of translational and rotational kinetic energy plus
-// m g z (zero at the ground).
+// Sum over the bodies (payload included) of translational and rotational kinetic energy, the
+// rotors' kinetic energy, and m g z (zero at the ground).
 double mechanicalEnergy(const OdeRobot& robot);
 
 // False if any body position, orientation or velocity is NaN or infinite.

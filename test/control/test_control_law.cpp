@@ -33,14 +33,16 @@ TEST(ControlLaw, ProducesTheCommandedOutputDynamics) {
   const ControlOutput c = hzdControl(g, q, qd);
   ASSERT_TRUE(c.valid);
   ASSERT_FALSE(c.saturated);
-  // Apply u to the model at the nominal payload and differentiate y twice numerically.
+  // Apply u to the model at the nominal payload (the joints get it less the nominal friction it
+  // compensates) and differentiate y twice numerically.
   const double p = g.nominal_payload_kg;
   auto outputs = [&](const Vec7<double>& qq) {
     const double theta = stanceLegAngle<double>(qq);
     return Vec6<double>(qq.head<6>() - desiredOutputs(g, theta).hd);
   };
   const DynamicsTerms<double> d = computeDynamicsTerms<double>(q, qd);
-  const Vec7<double> qdd = d.M(p).llt().solve(inputForce<double>(c.u) - d.h(p));
+  EXPECT_LT((c.friction - nominalJointFriction(qd)).cwiseAbs().maxCoeff(), 1e-15);
+  const Vec7<double> qdd = d.M(p).llt().solve(inputForce<double>(Vec6<double>(c.u - nominalJointFriction(qd))) - d.h(p));
   const double e = 1e-4;
   auto at = [&](double t) { return Vec7<double>(q + qd * t + 0.5 * qdd * t * t); };
   const Vec6<double> ydd = (outputs(at(e)) - 2 * outputs(at(0)) + outputs(at(-e))) / (e * e);

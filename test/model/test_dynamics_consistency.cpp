@@ -21,6 +21,14 @@ double bodyKineticEnergy(const Vec7<double>& q, const Vec7<double>& qd, double p
     T += 0.5 * b.mass_kg * v.squaredNorm() + 0.5 * b.inertia_kgm2 * t.omega[b.link] * t.omega[b.link];
   }
   T += 0.5 * p * pointVelocity<double>(pinned::kHand, t).squaredNorm();
+  // Each rotor spins at N times the relative rate of the two links its joint connects.
+  auto rotor = [&](const ActuatorParameters& a, LinkId child, LinkId parent) {
+    const double w = a.gear_ratio * (t.omega[child] - t.omega[parent]);
+    return 0.5 * a.rotor_inertia_kgm2 * w * w;
+  };
+  T += rotor(params::kLegActuator, kStanceFemur, kTorso) + rotor(params::kLegActuator, kStanceTibia, kStanceFemur) +
+       rotor(params::kLegActuator, kSwingFemur, kTorso) + rotor(params::kLegActuator, kSwingTibia, kSwingFemur) +
+       rotor(params::kArmActuator, kUpperArm, kTorso) + rotor(params::kArmActuator, kForearm, kUpperArm);
   return T;
 }
 

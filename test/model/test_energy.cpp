@@ -84,5 +84,22 @@ TEST(Energy, PowerBalanceWithTorques) {
   }
 }
 
+// The rotors are in M (so in T) and nominal joint friction is the only joint torque: T + V falls
+// by exactly the friction's work, which is never positive.
+TEST(Energy, JointFrictionDissipatesExactlyItsWork) {
+  test::StateSampler sampler(13);
+  const TorqueLaw friction_only = [](double, const Vec7<double>&, const Vec7<double>& qd) {
+    return Vec6<double>(-nominalJointFriction(qd));
+  };
+  for (int n = 0; n < 2; ++n) {
+    test::RandomState s = sampler.next();
+    s.qd *= 0.5;
+    const double balance = worstRelativeBalance(s, 0.2 * n, friction_only);
+    std::printf("friction only, state %d: worst relative |dE - W| %.3e\n", n, balance);
+    EXPECT_LT(balance, 1e-6);
+    for (int i = 0; i < kNumActuated; ++i) EXPECT_LE(friction_only(0.0, s.q, s.qd)[i] * s.qd[i], 0.0);
+  }
+}
+
 }  // namespace
 }  // namespace biped

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <thread>
+#include <vector>
 
 #include <Eigen/Cholesky>
 
@@ -114,8 +116,12 @@ TEST(OdePlant, InitialAccelerationsMatchTheFlightModel) {
   }
 }
 
+// Without joint friction, the bodies and the rotors (implicit hinge-motor rows) keep T + V; with
+// the nominal friction, T + V falls by the friction's work (integrated here from the joint rates).
 TEST(OdePlant, PassiveFlightConservesEnergy) {
-  OdePlant plant(inFlight(1.0), constantPayload(0.2));
+  OdePlantOptions frictionless = inFlight(1.0);
+  for (double& f : frictionless.truth_errors.friction_scale) f = 0.0;
+  OdePlant plant(frictionless, constantPayload(0.2));
   plant.reset(fixedPointQ(), fixedPointQd(), kLeftLeg);
   const double e0 = plant.mechanicalEnergy();
   double worst = 0.0;
@@ -130,6 +136,24 @@ TEST(OdePlant, PassiveFlightConservesEnergy) {
   std::printf("flight 0.3 s: E0 = %.6f J, worst |E - E0| = %.3e J (%.2e relative)\n", e0, worst, worst / std::abs(e0));
   EXPECT_LE(worst, 1e-3 * std::abs(e0));
   EXPECT_EQ(plant.stepsCompleted(), 0);
+
+  OdePlant with_friction(inFlight(1.0), constantPayload(0.2));
+  with_friction.reset(fixedPointQ(), fixedPointQd(), kLeftLeg);
+  double friction_work = 0.0;  // midpoint rule over 0.1 ms substeps
+  while (with_friction.time() < 0.3 - 1e-9) {
+    const SensedState before = with_friction.sense();
+    with_friction.advanceHeld(zero, 1e-4);
+    const SensedState after = with_friction.sense();
+    for (int j = 0; j < kNumPhysicalJoints; ++j) {
+      const double w = 0.5 * (before.joint_velocity[j] + after.joint_velocity[j]);
+      friction_work += jointFriction<double>(actuatorOf(j), w) * w * 1e-4;
+    }
+  }
+  const double lost = e0 - with_friction.mechanicalEnergy();
+  std::printf("flight 0.3 s with nominal friction: lost %.4f J, friction work %.4f J\n", lost, friction_work);
+  EXPECT_GT(lost, 0.0);
+  // The frictionless run's drift (ODE's integration) bounds what else can differ.
+  EXPECT_NEAR(lost, friction_work, 0.02 * friction_work + worst);
 }
 
 struct WalkRun {
@@ -191,9 +215,11 @@ TEST(OdePlant, WalksWithTheFirmwareController) {
               "wall %.2f s for %.2f s simulated (%.3f s/s)\n",
               window, length, duration, gains::kGaits[0].step_duration_s, energy, min_fz, max_ratio, clearance,
               (x - star).norm() / star.norm(), r.wall_s, plant.time(), r.wall_s / plant.time());
-  EXPECT_GE(length, 0.30);
-  EXPECT_LE(length, 0.38);
-  EXPECT_NEAR(duration, gains::kGaits[0].step_duration_s, 0.1 * gains::kGaits[0].step_duration_s);
+  // The gait's own step: the old stance toe's distance behind the new one at the fixed point.
+  const double table_length =
+      -pointPosition<double>(pinned::kSwingToe, LinkTrig<double>(fixedPointQ(), Vec7<double>::Zero()))[0];
+  EXPECT_NEAR(length, table_length, 2e-3 * table_length);
+  EXPECT_NEAR(duration, gains::kGaits[0].step_duration_s, 2e-3 * gains::kGaits[0].step_duration_s);
   EXPECT_GT(min_fz, 0.0);
   EXPECT_LT(max_ratio, plant.options().friction_mu);
 
@@ -229,6 +255,40 @@ TEST(OdePlant, PayloadChangesWhenAStepStarts) {
   for (int k = 0; k < 4; ++k) EXPECT_EQ(plant.steps()[k].k, k);
 }
 
+// Each world has its own threading implementation, so worlds step in parallel threads. Before,
+// two threads stepping their own worlds corrupted ODE's shared built-in job list and aborted
+// within the first steps; here two walks of 8 steps (about 70,000 substeps each) run at once and
+// each gives, to the bit, what the same walk gives alone.
+TEST(OdePlant, WorldsStepInParallelThreads) {
+  const int kSteps = 8;
+  auto walkAlone = [&](int controller, double payload, std::vector<StepRecord>& out) {
+    OdePlant plant(OdePlantOptions{}, constantPayload(payload));
+    const WalkRun r = walk(plant, kSteps, controller);
+    EXPECT_FALSE(r.fell) << r.reason;
+    out = plant.steps();
+  };
+  std::vector<StepRecord> alone_a, alone_b, parallel_a, parallel_b;
+  walkAlone(0, 0.0, alone_a);
+  walkAlone(8, 0.4, alone_b);
+  const auto start = std::chrono::steady_clock::now();
+  std::thread a([&] { walkAlone(0, 0.0, parallel_a); });
+  std::thread b([&] { walkAlone(8, 0.4, parallel_b); });
+  a.join();
+  b.join();
+  std::printf("two ODE walks of %d steps in two threads: %.2f s wall\n", kSteps,
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  ASSERT_EQ(parallel_a.size(), alone_a.size());
+  ASSERT_EQ(parallel_b.size(), alone_b.size());
+  for (std::size_t k = 0; k < alone_a.size(); ++k) {
+    EXPECT_EQ(parallel_a[k].energy_J, alone_a[k].energy_J) << "step " << k;
+    EXPECT_EQ(parallel_a[k].length_m, alone_a[k].length_m) << "step " << k;
+  }
+  for (std::size_t k = 0; k < alone_b.size(); ++k) {
+    EXPECT_EQ(parallel_b[k].energy_J, alone_b[k].energy_J) << "step " << k;
+    EXPECT_EQ(parallel_b[k].duration_s, alone_b[k].duration_s) << "step " << k;
+  }
+}
+
 TEST(OdePlant, QuickStepWalksToo) {
   OdePlantOptions o;
   o.use_quickstep = true;
@@ -241,27 +301,28 @@ TEST(OdePlant, QuickStepWalksToo) {
   EXPECT_NEAR(last.duration_s, gains::kGaits[0].step_duration_s, 0.1 * gains::kGaits[0].step_duration_s);
 }
 
-// The gait needs |f_x| / f_z up to ~0.46 at the stance toe. With mu = 0.3 the toe slides a few
-// millimetres each step with the friction force on the cone; with mu = 0.2 it slides away.
+// The gait needs |f_x| / f_z up to ~0.35 at the stance toe and ~0.51 at impact. With mu = 0.35
+// the toe slides a few millimetres each step with the friction force on the cone; with mu = 0.3
+// it slides away.
 TEST(OdePlant, CoulombFrictionLimitsTheStanceFoot) {
   {
     OdePlantOptions o;
-    o.friction_mu = 0.3;
+    o.friction_mu = 0.35;
     OdePlant plant(o, constantPayload(0.0));
     const WalkRun r = walk(plant, 3);
     ASSERT_FALSE(r.fell) << r.reason;
     for (const StepRecord& s : plant.steps()) {
-      EXPECT_LE(s.max_friction_ratio, 0.3 * (1 + 2e-3)) << "step " << s.k;
-      EXPECT_GE(s.max_friction_ratio, 0.3 * (1 - 2e-3)) << "step " << s.k;  // it did slide
+      EXPECT_LE(s.max_friction_ratio, 0.35 * (1 + 2e-3)) << "step " << s.k;
+      EXPECT_GE(s.max_friction_ratio, 0.35 * (1 - 2e-3)) << "step " << s.k;  // it did slide
     }
   }
   OdePlantOptions o;
-  o.friction_mu = 0.2;
+  o.friction_mu = 0.3;
   OdePlant plant(o, constantPayload(0.0));
   const WalkRun r = walk(plant, 3);
   ASSERT_TRUE(r.fell);
   EXPECT_NE(r.reason.find("slip"), std::string::npos) << r.reason;
-  std::printf("mu 0.2: \"%s\" at %.3f s\n", r.reason.c_str(), plant.failure().time_s);
+  std::printf("mu 0.3: \"%s\" at %.3f s\n", r.reason.c_str(), plant.failure().time_s);
 }
 
 TEST(OdePlant, RejectsANonFiniteCommand) {

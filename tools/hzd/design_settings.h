@@ -17,6 +17,9 @@ struct DesignSettings {
   double min_touchdown_speed_mps = 0.05;  // swing toe's downward speed at touchdown
   double min_theta_rate = 0.2;          // rad/s, keeps the phase strictly increasing
   double torque_reference_Nm = 10.0;    // scales the cost residuals
+  // Share of the reflected rotor inertia in the design's model: 1 for the robot; smaller values
+  // only for the continuation that brings a rotor-free gait to the robot (hzd-design --rotor-scale).
+  double rotor_scale = 1.0;
   int max_outer_iterations = 12;        // augmented Lagrangian updates
   int max_inner_iterations = 200;       // Ceres iterations per update
   double constraint_tolerance = 1e-6;   // scaled violation accepted as feasible

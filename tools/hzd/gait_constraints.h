@@ -48,10 +48,7 @@ template <typename S> struct ConstraintValues {
 template <typename S> ConstraintValues<S> evaluateConstraints(const OrbitEvaluation<S>& ev, const DesignSettings& cfg) {
   ConstraintValues<S> c;
   const S force_scale(100.0);
-  const Vec6<double> limits = (Vec6<double>() << params::kLegTorqueLimit_Nm, params::kLegTorqueLimit_Nm,
-                               params::kLegTorqueLimit_Nm, params::kLegTorqueLimit_Nm, params::kArmTorqueLimit_Nm,
-                               params::kArmTorqueLimit_Nm)
-                                  .finished();
+  const Vec6<double> limits = torqueLimits();
   const int n = static_cast<int>(ev.samples.size());
   for (int j = 0; j < n; ++j) {
     const OrbitSample<S>& smp = ev.samples[j];

@@ -82,7 +82,7 @@ std::vector<double> defaultInitialGuess(int degree) {
   x[kTorsoMinus] = 0.1;
   x[kShoulderMinus] = -0.6;
   x[kElbowMinus] = -1.0;
-  const GaitShape<double> g = buildShape<double>(x.data(), degree, 0.0);
+  const GaitShape<double> g = buildShape<double>(x.data(), degree, 0.0, 1.0);
   for (int k = 2; k < degree; ++k) {
     const double f = static_cast<double>(k) / degree;
     for (int i = 0; i < kNumActuated; ++i) {
@@ -97,7 +97,7 @@ std::vector<double> defaultInitialGuess(int degree) {
 std::vector<double> convertDegree(const std::vector<double>& x, int from_degree, int to_degree) {
   if (from_degree == to_degree) return x;
   // Sample the old curves at the new control points' Greville abscissae; keep the impact.
-  const GaitShape<double> g = buildShape<double>(x.data(), from_degree, 0.0);
+  const GaitShape<double> g = buildShape<double>(x.data(), from_degree, 0.0, 1.0);
   std::vector<double> y(numDesignVariables(to_degree), 0.0);
   std::copy(x.begin(), x.begin() + kImpactVariables, y.begin());
   for (int k = 2; k < to_degree; ++k) {

@@ -6,7 +6,8 @@
 // zeta = sigma^2 / 2 obeys d zeta / d theta = I(theta) kappa(theta), I = (M dq/dtheta)_6.
 // One step maps zeta- to zeta-' = delta^2 zeta- + K, K = integral of I kappa; the impact scales
 // sigma by delta. The periodic orbit is zeta-* = K / (1 - delta^2) and the restricted Poincare
-// multiplier is delta^2.
+// multiplier is delta^2. Joint friction acts only on the actuated coordinates, so it leaves the
+// zero dynamics alone and only adds to the motor torques.
 #pragma once
 
 #include <cmath>
@@ -51,7 +52,7 @@ template <typename S> struct OrbitEvaluation {
 };
 
 // Builds the Bezier coefficients and the impact from the design variables.
-template <typename S> GaitShape<S> buildShape(const S* x, int degree, double payload) {
+template <typename S> GaitShape<S> buildShape(const S* x, int degree, double payload, double rotor_scale) {
   using std::acos;
   using std::cos;
   using std::sin;
@@ -91,14 +92,14 @@ template <typename S> GaitShape<S> buildShape(const S* x, int degree, double pay
   for (int i = 0; i < kNumActuated; ++i) qd[i] = m * (g.alpha[i][degree] - g.alpha[i][degree - 1]) / span;
   qd[kTorsoPitch] = S(1.0) - qd[kStanceHip] - S(0.5) * qd[kStanceKnee];
 
-  g.impact = impactMap<S>(q, qd, payload);
+  g.impact = impactMap<S>(q, qd, payload, rotor_scale);
   const S dtheta_plus = stanceLegAngle<S>(g.impact.qd_post);
   for (int i = 0; i < kNumActuated; ++i) {
     g.alpha[i][0] = g.impact.q_post[i];
     g.alpha[i][1] = g.alpha[i][0] + span / m * g.impact.qd_post[i] / dtheta_plus;
   }
-  const DynamicsTerms<S> pre = computeDynamicsTerms<S>(q, qd);
-  const DynamicsTerms<S> post = computeDynamicsTerms<S>(g.impact.q_post, g.impact.qd_post);
+  const DynamicsTerms<S> pre = computeDynamicsTerms<S>(q, qd, rotor_scale);
+  const DynamicsTerms<S> post = computeDynamicsTerms<S>(g.impact.q_post, g.impact.qd_post, rotor_scale);
   const S sigma_minus = (pre.M(payload) * qd)[kTorsoPitch];
   const S sigma_plus = (post.M(payload) * g.impact.qd_post)[kTorsoPitch];
   g.delta = sigma_plus / sigma_minus;
@@ -123,7 +124,7 @@ template <typename S> void configurationAt(const GaitShape<S>& g, const S& s, Ve
 template <typename S> OrbitEvaluation<S> evaluateOrbit(const S* x, const DesignSettings& cfg) {
   using std::sqrt;
   OrbitEvaluation<S> ev;
-  ev.shape = buildShape<S>(x, cfg.degree, cfg.payload_kg);
+  ev.shape = buildShape<S>(x, cfg.degree, cfg.payload_kg, cfg.rotor_scale);
   const GaitShape<S>& g = ev.shape;
   const double p = cfg.payload_kg;
   const int n = 2 * cfg.intervals + 1;
@@ -140,7 +141,7 @@ template <typename S> OrbitEvaluation<S> evaluateOrbit(const S* x, const DesignS
     smp.theta = g.theta_plus + smp.s * span;
     Vec7<S> a, b;
     configurationAt<S>(g, smp.s, smp.q, a, b);
-    const DynamicsTerms<S> t = computeDynamicsTerms<S>(smp.q, a);  // rates for unit theta rate
+    const DynamicsTerms<S> t = computeDynamicsTerms<S>(smp.q, a, cfg.rotor_scale);  // rates for unit theta rate
     mass[j] = t.M(p);
     gravity[j] = t.G(p);
     velocity_product[j] = t.h(p) - gravity[j];  // C(q, a) a
@@ -179,7 +180,8 @@ template <typename S> OrbitEvaluation<S> evaluateOrbit(const S* x, const DesignS
     smp.qd = a * smp.dtheta;
     smp.qdd = a * smp.ddtheta + b * w2;
     const Vec7<S> generalized = mass[j] * smp.qdd + velocity_product[j] * w2 + gravity[j];
-    smp.u = generalized.template head<kNumActuated>();
+    // Motor torques: the joint torques plus the nominal friction the control law compensates.
+    smp.u = generalized.template head<kNumActuated>() + nominalJointFriction(smp.qd);
     const LinkTrig<S> trig(smp.q, smp.qd);
     Vec2<S> a_com = pointJacobian<S>(com, trig) * smp.qdd + pointBiasAcceleration<S>(com, trig);
     a_com[1] += S(params::kGravity);

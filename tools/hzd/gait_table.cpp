@@ -127,6 +127,10 @@ void writeGaitTable(std::ostream& o, const GaitTable& t) {
     << ", \"min_speed_mps\": " << json::number(s.min_speed_mps) << ", \"max_speed_mps\": " << json::number(s.max_speed_mps)
     << ", \"max_restricted_multiplier\": " << json::number(s.max_restricted_multiplier)
     << ", \"min_liftoff_speed_mps\": " << json::number(s.min_liftoff_speed_mps)
+    << ", \"min_touchdown_speed_mps\": " << json::number(s.min_touchdown_speed_mps)
+    << ", \"min_theta_rate\": " << json::number(s.min_theta_rate)
+    << ", \"torque_reference_Nm\": " << json::number(s.torque_reference_Nm)
+    << ", \"rotor_scale\": " << json::number(s.rotor_scale)
     << ", \"max_outer_iterations\": " << s.max_outer_iterations << ", \"max_inner_iterations\": " << s.max_inner_iterations
     << ", \"constraint_tolerance\": " << json::number(s.constraint_tolerance) << "}}\n";
   o << "}\n";
@@ -180,6 +184,13 @@ bool readGaitTable(const std::string& path, GaitTable& t, std::string& error) {
   t.settings.max_speed_mps = opt["max_speed_mps"].number();
   t.settings.max_restricted_multiplier = opt["max_restricted_multiplier"].number();
   t.settings.min_liftoff_speed_mps = opt["min_liftoff_speed_mps"].number();
+  // Recorded since the actuators joined the model; older tables used today's defaults.
+  const DesignSettings defaults;
+  auto optional = [&opt](const char* key, double fallback) { return opt.has(key) ? opt[key].number() : fallback; };
+  t.settings.min_touchdown_speed_mps = optional("min_touchdown_speed_mps", defaults.min_touchdown_speed_mps);
+  t.settings.min_theta_rate = optional("min_theta_rate", defaults.min_theta_rate);
+  t.settings.torque_reference_Nm = optional("torque_reference_Nm", defaults.torque_reference_Nm);
+  t.settings.rotor_scale = optional("rotor_scale", 0.0);  // tables without it were designed without rotors
   t.settings.max_outer_iterations = static_cast<int>(opt["max_outer_iterations"].number());
   t.settings.max_inner_iterations = static_cast<int>(opt["max_inner_iterations"].number());
   t.settings.constraint_tolerance = opt["constraint_tolerance"].number();

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
                   {"min-speed", true, "average speed band, lower end (default 0.6)", "M/S"},
                   {"max-speed", true, "average speed band, upper end (default 0.9)", "M/S"},
                   {"min-normal-force", true, "stance normal force floor (default 100)", "N"},
+                  {"rotor-scale", true,
+                   "share of the reflected rotor inertia in the design model, in [0, 1] (default 1: the robot); "
+                   "below 1 only as a continuation step, written but not checked on the reference plant",
+                   "F"},
                   {"source-revision", true, "recorded in the table (tools/make-gain-library passes git's)", "REV"},
                   {"quiet", false, "no progress output", ""},
                   {"help", false, "show this help", ""}});
@@ -35,7 +39,8 @@ int main(int argc, char** argv) {
       "impact-invariant, periodic and exponentially stable, within the contact, clearance, torque,\n"
       "joint and speed constraints, with minimal integral |u|^2 dt per metre. Then checks the\n"
       "full-order closed loop on the reference plant and writes the gain table.\n"
-      "Exit codes: 0 designed and verified, 1 infeasible or unstable (table still written), 2 usage.";
+      "Exit codes: 0 designed and verified (a continuation step: designed), 1 infeasible or unstable\n"
+      "(table still written), 2 usage.";
   if (!args.parse(argc, argv)) return usageError(args.error());
   if (args.has("help")) {
     std::cout << args.usage("hzd-design", summary);
@@ -48,7 +53,8 @@ int main(int argc, char** argv) {
       !args.number("intervals", 20, intervals) || !args.number("kp", gains.kp, gains.kp) ||
       !args.number("kd", gains.kd, gains.kd) || !args.number("min-speed", cfg.min_speed_mps, cfg.min_speed_mps) ||
       !args.number("max-speed", cfg.max_speed_mps, cfg.max_speed_mps) ||
-      !args.number("min-normal-force", cfg.min_normal_force_N, cfg.min_normal_force_N))
+      !args.number("min-normal-force", cfg.min_normal_force_N, cfg.min_normal_force_N) ||
+      !args.number("rotor-scale", cfg.rotor_scale, cfg.rotor_scale))
     return usageError(args.error());
   if (!args.has("payload-kg") && !args.has("repeat")) return usageError("--payload-kg is required");
   if (!args.has("out")) return usageError("--out is required");
@@ -59,6 +65,7 @@ int main(int argc, char** argv) {
     return usageError("--intervals must be an integer in [4, 200]");
   if (gains.kp <= 0 || gains.kd <= 0) return usageError("--kp and --kd must be positive");
   if (cfg.min_speed_mps >= cfg.max_speed_mps) return usageError("--min-speed must be below --max-speed");
+  if (!(cfg.rotor_scale >= 0.0 && cfg.rotor_scale <= 1.0)) return usageError("--rotor-scale must be within [0, 1]");
   cfg.degree = static_cast<int>(degree);
   cfg.intervals = static_cast<int>(intervals);
   std::ostream* progress = args.has("quiet") ? nullptr : &std::cerr;
@@ -89,7 +96,9 @@ int main(int argc, char** argv) {
       return 1;
     }
     const double payload = cfg.payload_kg;
+    const double rotor_scale = cfg.rotor_scale;
     cfg = recorded.settings;
+    if (args.has("rotor-scale")) cfg.rotor_scale = rotor_scale;
     cfg.payload_kg = args.has("payload-kg") ? payload : recorded.gait.nominal_payload_kg;
     gains = recorded.gains;
     x0 = recorded.initial_design_variables;
@@ -102,8 +111,14 @@ int main(int argc, char** argv) {
     *progress << "hzd-design: " << (design.feasible ? "feasible" : "INFEASIBLE") << " after " << design.outer_iterations
               << " updates, " << design.ceres_iterations << " LM iterations, " << design.seconds << " s; checking closed loop\n";
   const GaitParameters gait = hzd::makeGaitParameters(design.orbit, cfg.payload_kg, gains);
-  const hzd::ClosedLoopCheck check =
-      hzd::checkClosedLoop(gait, Eigen::Map<const hzd::PostImpactState>(gait.fixed_point), cfg.payload_kg);
+  // The reference plant is the robot (full rotors): a continuation step's gait is not checked on it.
+  const bool continuation_step = cfg.rotor_scale != 1.0;
+  hzd::ClosedLoopCheck check;
+  if (continuation_step) {
+    check.failure = "not checked: continuation step (rotor scale " + std::to_string(cfg.rotor_scale) + ")";
+  } else {
+    check = hzd::checkClosedLoop(gait, Eigen::Map<const hzd::PostImpactState>(gait.fixed_point), cfg.payload_kg);
+  }
   hzd::GaitTable table = hzd::makeGaitTable(cfg, design, gains, check);
   table.source_revision = args.string("source-revision", "unknown");
   table.warm_start = warm;
@@ -123,5 +138,5 @@ int main(int argc, char** argv) {
               << (check.ok ? "stable" : "NOT VERIFIED: " + check.failure) << ")\n"
               << "hzd-design: wrote " << args.string("out") << "\n";
   }
-  return design.feasible && check.ok ? 0 : 1;
+  return design.feasible && (check.ok || continuation_step) ? 0 : 1;
 }

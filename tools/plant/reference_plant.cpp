@@ -26,8 +26,8 @@ void ReferencePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg st
 }
 
 ReferencePlant::State ReferencePlant::derivative(const State& x, const ModelTorqueLaw& law) const {
-  const Vec6<double> u = law(x.q, x.qd);
-  const Vec7<double> qdd = forwardDynamics<double>(x.q, x.qd, u, current_.payload_kg);
+  const Vec6<double> u = law(x.q, x.qd);  // motor torques; the joints get them less friction
+  const Vec7<double> qdd = forwardDynamics<double>(x.q, x.qd, Vec6<double>(u - nominalJointFriction(x.qd)), current_.payload_kg);
   double power = 0.0;
   for (int i = 0; i < kNumActuated; ++i) power += std::abs(u[i] * x.qd[i]);
   return {x.qd, qdd, power, u.squaredNorm()};
@@ -93,7 +93,8 @@ void ReferencePlant::substep(const ModelTorqueLaw& law, double h) {
 
 void ReferencePlant::checkStep(const ModelTorqueLaw& law) {
   const Vec6<double> u = law(q_, qd_);
-  const StanceSolution<double> s = solveStance<double>(q_, qd_, u, current_.payload_kg);
+  const StanceSolution<double> s =
+      solveStance<double>(q_, qd_, Vec6<double>(u - nominalJointFriction(qd_)), current_.payload_kg);
   const double fx = s.ground_reaction[0], fz = s.ground_reaction[1];
   current_.min_normal_force_N = std::min(current_.min_normal_force_N, fz);
   if (fz > 0.0) current_.max_friction_ratio = std::max(current_.max_friction_ratio, std::abs(fx) / fz);

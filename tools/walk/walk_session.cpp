@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <memory>
-#include <mutex>
 #include <cmath>
 #include <ostream>
 
@@ -32,13 +31,7 @@ void writeTraceRow(std::ostream& out, double time, const WalkingController::Tick
 
 }  // namespace
 
-// Debian's ODE 0.16 aborted when two threads stepped their own worlds at once (campaign --jobs 2):
-// ODE walks within one process are serialized; reference-plant walks still run in parallel.
-std::mutex g_ode_walks;
-
 WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& o, std::ostream* trace) {
-  std::unique_lock<std::mutex> ode_lock(g_ode_walks, std::defer_lock);
-  if (o.plant == "ode") ode_lock.lock();
   const auto start = std::chrono::steady_clock::now();
   WalkResult result;
   result.plant = o.plant;
