@@ -88,3 +88,11 @@ if(BIPED_SANITIZE)
     PASS_REGULAR_EXPRESSION "\\[==========\\] [0-9]+ tests? from [0-9]+ test suites? ran"
     FAIL_REGULAR_EXPRESSION "ThreadSanitizer|AddressSanitizer|LeakSanitizer|runtime error|loop-thread allocations [1-9]")
 endif()
+
+# The campaign engine (tools/campaign-engine) on tiny dwell campaigns, Dask on 127.0.0.1 only.
+foreach(engine_test workers resume kill external)
+  add_test(NAME engine_${engine_test}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_campaign_engine.py ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR} ${engine_test})
+  set_tests_properties(engine_${engine_test} PROPERTIES LABELS integration TIMEOUT 300)
+endforeach()

@@ -30,10 +30,13 @@ struct CampaignOptions {
   std::string json_path, markdown_path;
 };
 
+// The step the plant really integrates with (ODE's is fixed; --plant-dt is for the reference plant).
+double plantStep(const CampaignOptions& c) { return c.plant == "ode" ? 1e-4 : c.plant_dt; }
+
 walk::WalkOptions baseWalk(const CampaignOptions& c, double payload, int steps) {
   walk::WalkOptions o;
   o.plant = c.plant;
-  o.plant_dt_s = c.plant == "ode" ? 1e-4 : c.plant_dt;
+  o.plant_dt_s = plantStep(c);
   o.payload = plant::PayloadSchedule(payload);
   o.steps = steps;
   return o;
@@ -72,6 +75,14 @@ bool writeOutputs(const CampaignOptions& c, const std::string& json, const std::
   return true;
 }
 
+// The dwell walk's switching seed comes from its own mass, so a walk gives the same result in any
+// list of masses or shard (whole grams: 999 + g, as the full 1:1:400 list numbered them before).
+std::uint64_t dwellSeed(double mass_kg) {
+  const long long ug = std::llround(mass_kg * 1e9);  // micrograms: robust to the g -> kg rounding
+  if (ug % 1000000 == 0) return static_cast<std::uint64_t>(999 + ug / 1000000);
+  return 1000000000ULL + static_cast<std::uint64_t>(ug);
+}
+
 int runDwell(const CampaignOptions& c) {
   const int steps = c.steps > 0 ? c.steps : 100;
   const int n = static_cast<int>(c.masses_kg.size());
@@ -80,26 +91,35 @@ int runDwell(const CampaignOptions& c) {
   parallelFor(n, c.jobs, [&](int i) {
     walk::WalkOptions o = baseWalk(c, c.masses_kg[i], steps);
     o.supervisor.mode = SupervisorMode::kRandom;
-    o.supervisor.random_seed = 1000 + static_cast<std::uint64_t>(i);
+    o.supervisor.random_seed = dwellSeed(c.masses_kg[i]);
     results[i] = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
     progress.tick(results[i].fell ? "FALL at " + std::to_string(c.masses_kg[i]) + " kg: " + results[i].fall_reason : "");
   });
   const double seconds = progress.elapsed();
   int falls = 0, total_steps = 0, switches = 0;
-  std::ostringstream fall_list;
+  std::ostringstream fall_list, walks;
   for (int i = 0; i < n; ++i) {
+    int own_switches = 0;
     falls += results[i].fell;
     total_steps += results[i].steps_completed;
     for (std::size_t k = 1; k < results[i].steps.size(); ++k)
-      switches += results[i].steps[k].controller_index != results[i].steps[k - 1].controller_index;
+      own_switches += results[i].steps[k].controller_index != results[i].steps[k - 1].controller_index;
+    switches += own_switches;
     if (results[i].fell) fall_list << " " << c.masses_kg[i] * 1000 << " g (" << results[i].fall_reason << ")";
+    walks << (i ? ",\n" : "") << "    {\"mass_kg\": " << json::number(c.masses_kg[i])
+          << ", \"seed\": " << dwellSeed(c.masses_kg[i]) << ", \"steps\": " << results[i].steps_completed
+          << ", \"switches\": " << own_switches << ", \"fell\": " << (results[i].fell ? "true" : "false")
+          << ", \"fall_reason\": " << json::quoted(results[i].fall_reason) << "}";
   }
   std::ostringstream j, md;
-  j << "{\n  \"campaign\": \"dwell\",\n  \"masses\": " << n << ",\n  \"steps_per_mass\": " << steps
-    << ",\n  \"total_steps\": " << total_steps << ",\n  \"controller_switches\": " << switches << ",\n  \"falls\": " << falls
-    << ",\n  \"wall_seconds\": " << json::number(seconds) << ",\n  \"steps_per_second\": " << json::number(total_steps / seconds)
-    << ",\n  \"jobs\": " << c.jobs << ",\n  \"plant_dt_s\": " << json::number(c.plant_dt) << ",\n  \"library_hash\": \""
-    << std::hex << gains::kLibraryHash << std::dec << "\"\n}\n";
+  j << "{\n  \"campaign\": \"dwell\",\n  \"plant\": " << json::quoted(c.plant) << ",\n  \"masses\": " << n
+    << ",\n  \"steps_per_mass\": " << steps << ",\n  \"total_steps\": " << total_steps
+    << ",\n  \"controller_switches\": " << switches << ",\n  \"falls\": " << falls
+    << ",\n  \"wall_seconds\": " << json::number(seconds)
+    << ",\n  \"steps_per_second\": " << json::number(total_steps / seconds) << ",\n  \"jobs\": " << c.jobs
+    << ",\n  \"plant_dt_s\": " << json::number(plantStep(c)) << ",\n  \"library_hash\": \"" << std::hex
+    << gains::kLibraryHash << std::dec << "\",\n  \"walks\": [\n"
+    << walks.str() << "\n  ]\n}\n";
   char line[256];
   md << "### Dwell time N_d = 1: random switching on the " << c.plant << " plant\n\n| masses | steps each | total steps | switches | falls | steps/s (" << c.jobs
      << " jobs) |\n|---|---|---|---|---|---|\n";
@@ -131,8 +151,9 @@ int runConvergence(const CampaignOptions& c) {
     progress.tick("");
   });
   std::ostringstream j, md;
-  j << "{\n  \"campaign\": \"convergence\",\n  \"steps\": " << steps << ",\n  \"library_hash\": \"" << std::hex
-    << gains::kLibraryHash << std::dec << "\",\n  \"modes\": {\n";
+  j << "{\n  \"campaign\": \"convergence\",\n  \"plant\": " << json::quoted(c.plant)
+    << ",\n  \"plant_dt_s\": " << json::number(plantStep(c)) << ",\n  \"steps\": " << steps
+    << ",\n  \"library_hash\": \"" << std::hex << gains::kLibraryHash << std::dec << "\",\n  \"modes\": {\n";
   md << "### Convergence on the " << c.plant << " plant: every true mass, each supervisor mode (" << steps << " steps)\n\n"
      << "| mode | masses | falls | settled by step 4 | final within 25 g | both | worst final error g | mean settle step | misses (settle > 4 or error > 25 g) |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
@@ -213,8 +234,9 @@ int runEnergy(const CampaignOptions& c) {
     return e;
   };
   std::ostringstream j, md;
-  j << "{\n  \"campaign\": \"energy\",\n  \"steps\": " << steps << ",\n  \"library_hash\": \"" << std::hex << gains::kLibraryHash
-    << std::dec << "\",\n  \"runs\": [\n";
+  j << "{\n  \"campaign\": \"energy\",\n  \"plant\": " << json::quoted(c.plant)
+    << ",\n  \"plant_dt_s\": " << json::number(plantStep(c)) << ",\n  \"steps\": " << steps
+    << ",\n  \"library_hash\": \"" << std::hex << gains::kLibraryHash << std::dec << "\",\n  \"runs\": [\n";
   for (int job = 0; job < nv * nm; ++job) {
     const walk::WalkResult& r = results[job];
     j << "    {\"variant\": " << json::quoted(name(job / nm)) << ", \"mass_kg\": " << json::number(c.masses_kg[job % nm])
@@ -302,7 +324,8 @@ bool parseMasses(const std::string& spec, std::vector<double>& out) {
   std::istringstream in(spec);
   if (spec.find(':') != std::string::npos) {
     if (!(in >> a >> c1 >> s >> c2 >> b) || c1 != ':' || c2 != ':' || s <= 0 || b < a) return false;
-    for (double g = a; g <= b + 1e-9; g += s) out.push_back(g * 1e-3);
+    // a + k s, not a running sum: the k-th mass must not depend on rounding in the ones before.
+    for (int k = 0; a + k * s <= b + 1e-9; ++k) out.push_back((a + k * s) * 1e-3);
     return !out.empty();
   }
   std::string item;
