@@ -34,4 +34,8 @@ project_require(GTest_FOUND "GoogleTest" "libgtest-dev")
 find_package(benchmark CONFIG QUIET)
 project_require(benchmark_FOUND "Google Benchmark" "libbenchmark-dev")
 
+# JSON reading in tools/ and sil/ only (never the firmware: the layering test checks).
+find_package(nlohmann_json 3.11 CONFIG QUIET)
+project_require(nlohmann_json_FOUND "nlohmann-json" "nlohmann-json3-dev")
+
 find_package(Threads REQUIRED)

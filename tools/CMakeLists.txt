@@ -15,8 +15,9 @@ target_link_libraries(model-eval PRIVATE tools_common project_warnings)
 add_library(reference_plant STATIC plant/reference_plant.cpp)
 target_link_libraries(reference_plant PUBLIC tools_common biped_control sil_common PRIVATE project_warnings)
 
-add_library(hzd_design STATIC hzd/gait_design.cpp hzd/closed_loop_check.cpp hzd/gait_table.cpp common/json_value.cpp)
-target_link_libraries(hzd_design PUBLIC tools_common reference_plant biped_control Ceres::ceres PRIVATE project_warnings)
+add_library(hzd_design STATIC hzd/gait_design.cpp hzd/closed_loop_check.cpp hzd/gait_table.cpp)
+target_link_libraries(hzd_design PUBLIC tools_common reference_plant biped_control Ceres::ceres
+                      PRIVATE nlohmann_json::nlohmann_json project_warnings)
 
 add_executable(hzd-design hzd/hzd_design_main.cpp)
 target_link_libraries(hzd-design PRIVATE hzd_design project_warnings)

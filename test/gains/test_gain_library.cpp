@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "control/gait_hash.h"
 #include "control/phase.h"
@@ -93,6 +95,33 @@ TEST(GainLibrary, StoredMultipliersAreRecomputed) {
     EXPECT_NEAR(c.spectral_radius, t.spectral_radius, 1e-4);
     EXPECT_LT(c.spectral_radius, 1.0);
   }
+}
+
+// The reader names the file and what is wrong instead of reading a missing field as zero.
+TEST(GainLibrary, BrokenTablesAreRefusedWithTheReason) {
+  std::ifstream in(std::string(GAINS_DIR) + "/gait_200g.json");
+  std::stringstream whole;
+  whole << in.rdbuf();
+  const std::string good = whole.str();
+  const std::string path = testing::TempDir() + "broken_gait.json";
+  auto readAfter = [&](const std::string& from, const std::string& to, std::string& error) {
+    std::string text = good;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+    std::ofstream(path) << text;
+    hzd::GaitTable t;
+    return hzd::readGaitTable(path, t, error);
+  };
+  std::string error;
+  ASSERT_TRUE(readAfter("", "", error)) << error;
+  EXPECT_FALSE(readAfter("\"kd\"", "\"kd_renamed\"", error));
+  EXPECT_NE(error.find("broken_gait.json"), std::string::npos) << error;
+  EXPECT_NE(error.find("kd"), std::string::npos) << error;
+  EXPECT_FALSE(readAfter("\"feasible\": true", "\"feasible\": \"yes\"", error));
+  EXPECT_NE(error.find("boolean"), std::string::npos) << error;
+  EXPECT_FALSE(readAfter("{", "[", error));
+  EXPECT_NE(error.find("broken_gait.json"), std::string::npos) << error;
 }
 
 }  // namespace

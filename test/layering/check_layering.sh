@@ -4,8 +4,8 @@
 set -euo pipefail
 root=${1:?usage: check_layering.sh SOURCE_DIR}
 status=0
-if grep -rnE '#include\s*[<"](ceres/|ode/|plant/|sil/|hzd/|walk/|common/json)' "$root/firmware"; then
-  echo "layering: firmware/ must not include plants, design tools, ODE or Ceres" >&2
+if grep -rnE '#include\s*[<"](ceres/|ode/|plant/|sil/|hzd/|walk/|common/json|nlohmann/)' "$root/firmware"; then
+  echo "layering: firmware/ must not include plants, design tools, ODE, Ceres or a JSON library" >&2
   status=1
 fi
 if grep -rnE 'payload_schedule|PayloadSchedule|ReferencePlant|dWorld|plant_truth|PlantTruth' "$root/firmware"; then

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#include "common/json_value.h"
+#include "common/json_read.h"
 #include "common/json_writer.h"
 
 namespace biped::hzd {
@@ -136,36 +136,38 @@ void writeGaitTable(std::ostream& o, const GaitTable& t) {
   o << "}\n";
 }
 
-bool readGaitTable(const std::string& path, GaitTable& t, std::string& error) {
-  json::Value v;
-  if (!json::readFile(path, v, error)) return false;
-  if (v["format"].string() != "biped-gait-table/1") {
-    error = path + ": not a gait table (format '" + v["format"].string() + "')";
+namespace {
+
+bool readTable(const std::string& path, const nlohmann::json& v, GaitTable& t, std::string& error) {
+  const std::string format = v.value("format", "");
+  if (format != "biped-gait-table/1") {
+    error = path + ": not a gait table (format '" + format + "')";
     return false;
   }
   t = GaitTable{};
   GaitParameters& g = t.gait;
-  g.nominal_payload_kg = v["nominal_payload_kg"].number();
-  g.degree = static_cast<int>(v["bezier_degree"].number());
+  g.nominal_payload_kg = v.at("nominal_payload_kg").get<double>();
+  g.degree = v.at("bezier_degree").get<int>();
   if (g.degree < 1 || g.degree > kMaxBezierDegree) {
     error = path + ": bad bezier_degree";
     return false;
   }
   const char* names[kNumActuated] = {"stance_hip", "stance_knee", "swing_hip", "swing_knee", "shoulder", "elbow"};
   for (int i = 0; i < kNumActuated; ++i) {
-    const std::vector<double> a = v["bezier_coefficients"][names[i]].numbers();
+    const std::vector<double> a = v.at("bezier_coefficients").at(names[i]).get<std::vector<double>>();
     if (static_cast<int>(a.size()) != g.degree + 1) {
       error = path + ": bezier_coefficients." + names[i] + " has the wrong length";
       return false;
     }
     std::copy(a.begin(), a.end(), g.alpha[i]);
   }
-  g.theta_plus = v["theta_plus_rad"].number();
-  g.theta_minus = v["theta_minus_rad"].number();
-  g.kp = v["feedback_gains"]["kp"].number();
-  g.kd = v["feedback_gains"]["kd"].number();
-  g.step_duration_s = v["step_duration_s"].number();
-  const std::vector<double> fq = v["fixed_point_post_impact"]["q"].numbers(), fqd = v["fixed_point_post_impact"]["qd"].numbers();
+  g.theta_plus = v.at("theta_plus_rad").get<double>();
+  g.theta_minus = v.at("theta_minus_rad").get<double>();
+  g.kp = v.at("feedback_gains").at("kp").get<double>();
+  g.kd = v.at("feedback_gains").at("kd").get<double>();
+  g.step_duration_s = v.at("step_duration_s").get<double>();
+  const std::vector<double> fq = v.at("fixed_point_post_impact").at("q").get<std::vector<double>>(),
+                            fqd = v.at("fixed_point_post_impact").at("qd").get<std::vector<double>>();
   if (fq.size() != kNumCoords || fqd.size() != kNumCoords) {
     error = path + ": fixed_point_post_impact needs 7 + 7 numbers";
     return false;
@@ -175,48 +177,61 @@ bool readGaitTable(const std::string& path, GaitTable& t, std::string& error) {
   t.gains = FeedbackGains{g.kp, g.kd};
   t.settings.payload_kg = g.nominal_payload_kg;
   t.settings.degree = g.degree;
-  const json::Value& opt = v["tool"]["options"];
-  t.settings.intervals = static_cast<int>(opt["intervals"].number());
-  t.settings.min_normal_force_N = opt["min_normal_force_N"].number();
-  t.settings.max_friction_ratio = opt["max_friction_ratio"].number();
-  t.settings.swing_clearance_m = opt["swing_clearance_m"].number();
-  t.settings.min_speed_mps = opt["min_speed_mps"].number();
-  t.settings.max_speed_mps = opt["max_speed_mps"].number();
-  t.settings.max_restricted_multiplier = opt["max_restricted_multiplier"].number();
-  t.settings.min_liftoff_speed_mps = opt["min_liftoff_speed_mps"].number();
+  const nlohmann::json& opt = v.at("tool").at("options");
+  t.settings.intervals = opt.at("intervals").get<int>();
+  t.settings.min_normal_force_N = opt.at("min_normal_force_N").get<double>();
+  t.settings.max_friction_ratio = opt.at("max_friction_ratio").get<double>();
+  t.settings.swing_clearance_m = opt.at("swing_clearance_m").get<double>();
+  t.settings.min_speed_mps = opt.at("min_speed_mps").get<double>();
+  t.settings.max_speed_mps = opt.at("max_speed_mps").get<double>();
+  t.settings.max_restricted_multiplier = opt.at("max_restricted_multiplier").get<double>();
+  t.settings.min_liftoff_speed_mps = opt.at("min_liftoff_speed_mps").get<double>();
   // Recorded since the actuators joined the model; older tables used today's defaults.
   const DesignSettings defaults;
-  auto optional = [&opt](const char* key, double fallback) { return opt.has(key) ? opt[key].number() : fallback; };
+  auto optional = [&opt](const char* key, double fallback) { return opt.value(key, fallback); };
   t.settings.min_touchdown_speed_mps = optional("min_touchdown_speed_mps", defaults.min_touchdown_speed_mps);
   t.settings.min_theta_rate = optional("min_theta_rate", defaults.min_theta_rate);
   t.settings.torque_reference_Nm = optional("torque_reference_Nm", defaults.torque_reference_Nm);
   t.settings.rotor_scale = optional("rotor_scale", 0.0);  // tables without it were designed without rotors
-  t.settings.max_outer_iterations = static_cast<int>(opt["max_outer_iterations"].number());
-  t.settings.max_inner_iterations = static_cast<int>(opt["max_inner_iterations"].number());
-  t.settings.constraint_tolerance = opt["constraint_tolerance"].number();
+  t.settings.max_outer_iterations = opt.at("max_outer_iterations").get<int>();
+  t.settings.max_inner_iterations = opt.at("max_inner_iterations").get<int>();
+  t.settings.constraint_tolerance = opt.at("constraint_tolerance").get<double>();
   if (t.settings.intervals < 2) {
     error = path + ": tool.options.intervals missing or too small";
     return false;
   }
-  t.design_variables = v["design_variables"].numbers();
-  t.initial_design_variables = v["initial_design_variables"].numbers();
-  t.feasible = v["feasible"].boolean();
-  t.closed_loop_ok = v["closed_loop_ok"].boolean();
-  t.restricted_multiplier = v["poincare"]["restricted_multiplier"].number();
-  t.spectral_radius = v["poincare"]["full_order_spectral_radius"].number();
+  t.design_variables = v.at("design_variables").get<std::vector<double>>();
+  t.initial_design_variables = v.at("initial_design_variables").get<std::vector<double>>();
+  t.feasible = v.at("feasible").get<bool>();
+  t.closed_loop_ok = v.at("closed_loop_ok").get<bool>();
+  t.restricted_multiplier = v.at("poincare").at("restricted_multiplier").get<double>();
+  t.spectral_radius = v.at("poincare").at("full_order_spectral_radius").get<double>();
   t.step_duration_s = g.step_duration_s;
-  t.step_length_m = v["step_length_m"].number();
-  t.speed_mps = v["speed_mps"].number();
-  t.energy_per_step_J = v["energy_per_step_J"].number();
-  t.cost_of_transport = v["cost_of_transport"].number();
-  t.u2_per_meter = v["design_cost_u2_per_m"].number();
-  t.source_revision = v["tool"]["source_revision"].string();
-  t.warm_start = v["tool"]["warm_start"].string();
+  t.step_length_m = v.at("step_length_m").get<double>();
+  t.speed_mps = v.at("speed_mps").get<double>();
+  t.energy_per_step_J = v.at("energy_per_step_J").get<double>();
+  t.cost_of_transport = v.at("cost_of_transport").get<double>();
+  t.u2_per_meter = v.at("design_cost_u2_per_m").get<double>();
+  t.source_revision = v.at("tool").at("source_revision").get<std::string>();
+  t.warm_start = v.at("tool").at("warm_start").get<std::string>();
   if (static_cast<int>(t.design_variables.size()) != numDesignVariables(g.degree)) {
     error = path + ": design_variables has the wrong length for degree " + std::to_string(g.degree);
     return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool readGaitTable(const std::string& path, GaitTable& t, std::string& error) {
+  nlohmann::json v;
+  if (!json::readFile(path, v, error)) return false;
+  try {
+    return readTable(path, v, t, error);
+  } catch (const nlohmann::json::exception& e) {  // a missing key or a value of the wrong type
+    error = path + ": " + e.what();
+    return false;
+  }
 }
 
 }  // namespace biped::hzd
