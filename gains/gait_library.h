@@ -9,7 +9,7 @@ namespace biped::gains {
 
 inline constexpr int kGaitCount = 9;
 inline constexpr std::uint64_t kLibraryHash = 0xdb20efc2dee9a27bull;
-inline constexpr const char* kLibrarySourceRevision = "a06e919-dirty";
+inline constexpr const char* kLibrarySourceRevision = "c548193";
 
 // Sorted by nominal payload; index r is controller r.
 inline constexpr GaitParameters kGaits[kGaitCount] = {
