@@ -168,7 +168,10 @@ SensedState ReferencePlant::sense() const {
   s.torso_pitch = q_[kTorsoPitch];
   s.torso_pitch_rate = qd_[kTorsoPitch];
   s.foot_contact[stance_] = true;
-  s.foot_contact[otherLeg(stance_)] = swingToe(q_)[1] <= 1e-9;
+  // A swing toe touches only at or below the plane: that is where its impact is applied. (A
+  // tolerance here once reported contact a hair above the plane, before the impact: the firmware
+  // then relabelled its legs a tick early and the robot fell, at 327 g on the reference plant.)
+  s.foot_contact[otherLeg(stance_)] = swingToe(q_)[1] <= 0.0;
   return s;
 }
 
