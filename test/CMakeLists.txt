@@ -92,7 +92,7 @@ if(BIPED_SANITIZE)
 endif()
 
 # The campaign engine (tools/campaign-engine) on tiny dwell campaigns, Dask on 127.0.0.1 only.
-foreach(engine_test workers resume kill external)
+foreach(engine_test workers kinds resume kill external)
   add_test(NAME engine_${engine_test}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_campaign_engine.py ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR} ${engine_test})

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Integration tests of tools/campaign-engine on real, tiny dwell campaigns (reference plant).
-Usage: test_campaign_engine.py ROOT BUILD_DIR workers|resume|kill|external"""
+Usage: test_campaign_engine.py ROOT BUILD_DIR workers|kinds|resume|kill|external"""
 import json
 import os
 import signal
@@ -72,6 +72,25 @@ def test_workers(tmp):
     with open(direct, encoding="utf-8") as f:
         whole = {k: v for k, v in json.load(f).items() if k not in ("wall_seconds", "steps_per_second", "jobs")}
     check(whole == merged, "the merged shards differ from one campaign process over all the masses")
+
+
+def test_kinds(tmp):
+    """Convergence and energy: shards merged from 2 workers, shuffled, equal one campaign process."""
+    for kind, args in (("convergence", ["--masses-g", "0,160,330", "--steps", "4", "--modes", "bracket,binary"]),
+                       ("energy", ["--masses-g", "120,310", "--steps", "3", "--modes", "bracket,bank9"])):
+        out = f"{tmp}/{kind}"
+        cmd = [ENGINE, kind, *args, "--build-dir", BUILD, "--out", out, "--workers", "2", "--walks-per-shard", "1", "--shuffle", "3"]
+        print("+ " + " ".join(cmd), flush=True)
+        p = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        print(p.stdout, end="")
+        check(p.returncode == 0, f"{kind}: engine exited {p.returncode}: {p.stderr[-2000:]}")
+        direct = os.path.join(tmp, f"{kind}.json")
+        subprocess.run([CAMPAIGN, kind, *args, "--jobs", "2", "--json", direct], stdout=subprocess.DEVNULL, check=True)
+        with open(direct, encoding="utf-8") as f:
+            whole = json.load(f)
+        merged = json.loads(merged_bytes(out))
+        check(run_info(out)["shards"] > 1, f"{kind}: one shard only")
+        check(whole == merged, f"{kind}: merged shards differ from one campaign process")
 
 
 def test_resume(tmp):
@@ -169,7 +188,7 @@ def test_external(tmp):
                 p.kill()
 
 
-TESTS = {"workers": test_workers, "resume": test_resume, "kill": test_kill, "external": test_external}
+TESTS = {"workers": test_workers, "kinds": test_kinds, "resume": test_resume, "kill": test_kill, "external": test_external}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory(prefix="engine-test-") as tmp:
