@@ -21,6 +21,8 @@ target_link_libraries(gain_library INTERFACE biped_model)
 add_library(firmware_app STATIC
   app/input_validator.cpp
   app/firmware_core.cpp
+  app/trip_monitor.cpp
+  app/telemetry.cpp
   app/loop_timing.cpp
   app/lcm_io.cpp
   app/firmware_loop.cpp
@@ -31,3 +33,8 @@ target_link_libraries(firmware_app PUBLIC biped_control lcmtypes_cpp Threads::Th
 
 add_executable(firmware app/firmware_main.cpp)
 target_link_libraries(firmware PRIVATE firmware_app gain_library project_warnings)
+
+# firmware-arm: sends arm/disarm requests to a running firmware (docs/safety.md).
+add_executable(firmware-arm app/arm_main.cpp)
+target_include_directories(firmware-arm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(firmware-arm PRIVATE lcmtypes_cpp project_warnings)

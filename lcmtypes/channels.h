@@ -9,6 +9,8 @@ inline constexpr const char* kCommand = "COMMAND";                 // motor_comm
 inline constexpr const char* kPlantTruth = "PLANT_TRUTH";          // plant_truth_t, plant -> harness only
 inline constexpr const char* kSupervisorStatus = "SUPERVISOR_STATUS";  // supervisor_status_t
 inline constexpr const char* kLoopTiming = "LOOP_TIMING";          // loop_timing_t
+inline constexpr const char* kArm = "ARM";                         // arm_command_t, operator -> firmware
+inline constexpr const char* kStepDecision = "STEP_DECISION";      // step_decision_t, firmware -> harness
 
 // Default bus: multicast that never leaves the host.
 inline constexpr const char* kDefaultUrl = "udpm://239.255.76.67:7667?ttl=0";

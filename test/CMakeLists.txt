@@ -60,6 +60,7 @@ project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_con
 
 project_gtest(test_lcm_messages unit firmware/test_lcm_messages.cpp LIBS lcmtypes_cpp)
 project_gtest(test_firmware_input unit firmware/test_firmware_input.cpp LIBS firmware_app gain_library)
+project_gtest(test_firmware_safety unit firmware/test_firmware_safety.cpp LIBS firmware_app gain_library)
 project_gtest(test_stack_watermark unit firmware/test_stack_watermark.cpp LIBS firmware_app)
 
 # Tests that use LCM multicast run inside a private network namespace.

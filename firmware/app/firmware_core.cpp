@@ -1,21 +1,62 @@
 #include "app/firmware_core.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace biped {
 
-FirmwareCore::FirmwareCore(const GaitParameters* library, int count, const FirmwareConfig& config)
-    : config_(config), walking_(library, count, config.supervisor, config.initial_controller) {}
-
-void FirmwareCore::startWalking(const SensedState& s) {
-  const Leg stance = (s.foot_contact[kRightLeg] && !s.foot_contact[kLeftLeg]) ? kRightLeg : kLeftLeg;
-  const int controller = mode_ == FirmwareMode::kWaiting ? config_.initial_controller : walking_.active();
-  walking_.restart(controller, stance);
-  mode_ = FirmwareMode::kWalking;
+const char* firmwareModeName(FirmwareMode m) {
+  switch (m) {
+    case FirmwareMode::kWaiting: return "waiting";
+    case FirmwareMode::kWalking: return "walking";
+    case FirmwareMode::kSafe: return "safe";
+    case FirmwareMode::kRampIn: return "ramp_in";
+  }
+  return "unknown";
 }
 
-MotorCommand FirmwareCore::safeCommand(const ReceivedState* fresh) const {
+FirmwareCore::FirmwareCore(const GaitParameters* library, int count, const FirmwareConfig& config)
+    : config_(config),
+      walking_(library, count, config.supervisor, config.initial_controller),
+      monitor_(config.trips),
+      arm_pending_(config.arm_at_start),
+      arm_standing_(config.arm_at_start) {}
+
+void FirmwareCore::requestArm(std::int64_t now_ns) {
+  if (mode_ == FirmwareMode::kWalking || mode_ == FirmwareMode::kRampIn) {
+    ++arms_ignored_;
+    return;
+  }
+  arm_pending_ = true;
+  arm_expires_ns_ = now_ns + static_cast<std::int64_t>(config_.arm_valid_ms * 1e6);
+}
+
+void FirmwareCore::arm(const ReceivedState& s) {
+  const Leg stance = (s.state.foot_contact[kRightLeg] && !s.state.foot_contact[kLeftLeg]) ? kRightLeg : kLeftLeg;
+  const int controller = armings_ == 0 ? config_.initial_controller : walking_.active();
+  walking_.restart(controller, stance);
+  monitor_.restart(s.state.time_s);
+  ramp_start_s_ = s.state.time_s;
+  mode_ = config_.ramp_ms > 0 ? FirmwareMode::kRampIn : FirmwareMode::kWalking;
+  arm_pending_ = arm_standing_ = false;
+  ++armings_;
+}
+
+void FirmwareCore::trip(Trip t, std::int64_t now_ns) {
+  ++trip_counts_[static_cast<int>(t)];
+  last_trip_ = t;
+  mode_ = FirmwareMode::kSafe;
+  ++safe_entries_;
+  if (t == Trip::kStale) {
+    last_safe_entry_after_ms_ = have_valid_ ? static_cast<double>(now_ns - last_valid_ns_) * 1e-6 : 0.0;
+    max_safe_entry_after_ms_ = std::max(max_safe_entry_after_ms_, last_safe_entry_after_ms_);
+  }
+}
+
+MotorCommand FirmwareCore::safeCommand(bool stale) const {
   MotorCommand c{};
-  if (config_.safe_action == SafeAction::kDamping && fresh != nullptr)
-    for (int j = 0; j < kNumPhysicalJoints; ++j) c.torque[j] = -config_.damping_Nms * fresh->state.joint_velocity[j];
+  if (config_.safe_action == SafeAction::kDamping && !stale)
+    for (int j = 0; j < kNumPhysicalJoints; ++j) c.torque[j] = -config_.damping_Nms * latest_.state.joint_velocity[j];
   return c;
 }
 
@@ -25,44 +66,61 @@ FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t
   if (fresh != nullptr) {
     have_valid_ = true;
     last_valid_ns_ = fresh->received_ns;
-    last_seq_ = fresh->seq;
-    ++consecutive_fresh_;
+    latest_ = *fresh;
   }
   const bool stale = !have_valid_ || static_cast<double>(now_ns - last_valid_ns_) > config_.stale_ms * 1e6;
-  if (stale) consecutive_fresh_ = 0;
-
-  switch (mode_) {
-    case FirmwareMode::kWaiting:
-      if (fresh != nullptr) startWalking(fresh->state);
-      break;
-    case FirmwareMode::kWalking:
-      if (stale) {
-        mode_ = FirmwareMode::kSafe;
-        ++safe_entries_;
-        last_safe_entry_after_ms_ = have_valid_ ? static_cast<double>(now_ns - last_valid_ns_) * 1e-6 : 0.0;
-        if (last_safe_entry_after_ms_ > max_safe_entry_after_ms_) max_safe_entry_after_ms_ = last_safe_entry_after_ms_;
-      }
-      break;
-    case FirmwareMode::kSafe:
-      if (fresh != nullptr && consecutive_fresh_ >= config_.reentry_ticks) startWalking(fresh->state);
-      break;
+  fresh_ticks_ = stale ? 0 : std::min(fresh_ticks_ + 1, std::numeric_limits<std::int64_t>::max() - 1);
+  if (arm_pending_ && !arm_standing_ && now_ns > arm_expires_ns_) {
+    arm_pending_ = false;
+    ++arms_expired_;
   }
-
-  if (mode_ == FirmwareMode::kWalking) {
-    if (fresh != nullptr) {
-      const WalkingController::Tick t = walking_.tick(fresh->state);
-      held_ = t.command;
-      out.touchdown = t.touchdown;
+  const bool armed = mode_ == FirmwareMode::kWalking || mode_ == FirmwareMode::kRampIn;
+  if (armed) {
+    Trip t = pending_fault_;
+    if (disarm_requested_) t = Trip::kDisarm;
+    if (stale) t = Trip::kStale;
+    if (t != Trip::kNone) {
+      out.trip = t;
+      trip(t, now_ns);
     }
+  } else if (arm_pending_ && fresh != nullptr && !stale) {
+    // A state that would trip at once is no state to arm on: the request waits (or expires).
+    Vec7<double> q, qd;
+    StanceTracker probe(fresh->state.foot_contact[kRightLeg] && !fresh->state.foot_contact[kLeftLeg] ? kRightLeg : kLeftLeg);
+    probe.toModel(fresh->state, q, qd);
+    if (monitor_.checkState(fresh->state, q) == Trip::kNone) arm(*fresh);
+  }
+  pending_fault_ = Trip::kNone;
+  disarm_requested_ = false;
+
+  if ((mode_ == FirmwareMode::kWalking || mode_ == FirmwareMode::kRampIn) && fresh != nullptr) {
+    const WalkingController::Tick t = walking_.tick(fresh->state);
+    const Trip tr = monitor_.checkTick(fresh->state, t, walking_.gait(t.active_index));
+    out.touchdown = t.touchdown;
+    if (tr != Trip::kNone) {
+      out.trip = tr;
+      trip(tr, now_ns);
+    } else {
+      double scale = 1.0;
+      if (mode_ == FirmwareMode::kRampIn) {
+        scale = (fresh->state.time_s - ramp_start_s_) / (config_.ramp_ms * 1e-3);
+        if (scale >= 1.0) mode_ = FirmwareMode::kWalking;
+        scale = std::clamp(scale, 0.0, 1.0);
+      }
+      for (int j = 0; j < kNumPhysicalJoints; ++j) held_.torque[j] = scale * t.command.torque[j];
+    }
+  }
+  if (mode_ == FirmwareMode::kWalking || mode_ == FirmwareMode::kRampIn) {
     out.command = held_;  // between fresh states the last command is held
   } else {
-    out.command = safeCommand(fresh);
+    out.command = safeCommand(stale);
+    out.damping = config_.safe_action == SafeAction::kDamping && !stale;
     held_ = MotorCommand{};
   }
   out.mode = mode_;
   out.controller = walking_.active();
   out.mode_changed = mode_ != before;
-  out.state_seq = last_seq_;
+  out.state_seq = latest_.seq;
   return out;
 }
 

@@ -2,9 +2,10 @@
 
 #include <time.h>
 
-#include "biped_lcm/loop_timing_t.hpp"
+#include <algorithm>
+#include <cerrno>
+
 #include "biped_lcm/motor_command_t.hpp"
-#include "biped_lcm/supervisor_status_t.hpp"
 #include "channels.h"
 
 namespace biped {
@@ -12,20 +13,24 @@ namespace biped {
 FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64_t library_hash, const LoopConfig& config)
     : config_(config),
       library_hash_(library_hash),
+      validator_(static_cast<std::int64_t>(config.firmware.stale_ms * 1e6)),
       receiver_(mailbox_, validator_),
       core_(library, count, config.firmware),
       state_channel_(config.channel_prefix + channels::kState),
       command_channel_(config.channel_prefix + channels::kCommand),
-      status_channel_(config.channel_prefix + channels::kSupervisorStatus),
-      timing_channel_(config.channel_prefix + channels::kLoopTiming) {}
+      arm_channel_(config.channel_prefix + channels::kArm) {}
 
 FirmwareLoop::~FirmwareLoop() { stop(); }
 
 bool FirmwareLoop::start(std::string& error) {
-  return publisher_.open(config_.lcm_url, error) && receiver_.start(config_.lcm_url, state_channel_, error);
+  return publisher_.open(config_.lcm_url, error) && telemetry_.start(config_.lcm_url, config_.channel_prefix, error) &&
+         receiver_.start(config_.lcm_url, state_channel_, arm_channel_, error);
 }
 
-void FirmwareLoop::stop() { receiver_.stop(); }
+void FirmwareLoop::stop() {
+  receiver_.stop();
+  telemetry_.stop();
+}
 
 void FirmwareLoop::tickOnce(std::int64_t now_ns) {
   const std::uint64_t v = mailbox_.readIfNewer(mailbox_version_, latest_);
@@ -36,6 +41,17 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
     ++ticks_with_new_state_;
     mailbox_version_ = v;
   }
+  if (const std::int64_t a = receiver_.armRequests(); a != arms_seen_) {
+    arms_seen_ = a;
+    core_.requestArm(now_ns);
+  }
+  if (const std::int64_t d = receiver_.disarmRequests(); d != disarms_seen_) {
+    disarms_seen_ = d;
+    core_.requestDisarm();
+  }
+  if (receiver_.consecutiveReceiveErrors() >= kReceiveErrorTrip) core_.reportFault(Trip::kReceiveError);
+  const int controller_before = core_.walking().active();
+  const bool walking_before = core_.mode() == FirmwareMode::kWalking || core_.mode() == FirmwareMode::kRampIn;
   const FirmwareCore::Output out = core_.tick(fresh ? &latest_ : nullptr, now_ns);
 
   biped_lcm::motor_command_t cmd;
@@ -43,21 +59,53 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
   cmd.utime = now_ns / 1000;
   cmd.state_seq = out.state_seq;
   for (int j = 0; j < kNumPhysicalJoints; ++j) cmd.torque[j] = out.command.torque[j];
-  cmd.mode = out.mode == FirmwareMode::kWalking ? biped_lcm::motor_command_t::MODE_WALK
-             : config_.firmware.safe_action == SafeAction::kDamping ? biped_lcm::motor_command_t::MODE_SAFE_DAMPING
-                                                                      : biped_lcm::motor_command_t::MODE_ZERO_TORQUE;
+  const bool walking = out.mode == FirmwareMode::kWalking || out.mode == FirmwareMode::kRampIn;
+  cmd.mode = walking ? biped_lcm::motor_command_t::MODE_WALK
+             : out.damping ? biped_lcm::motor_command_t::MODE_SAFE_DAMPING
+                           : biped_lcm::motor_command_t::MODE_ZERO_TORQUE;
   cmd.controller_index = static_cast<std::int8_t>(out.controller);
   if (!publisher_.publish(command_channel_.c_str(), cmd)) ++publish_failures_;
 
-  if (out.touchdown || out.mode_changed || now_ns - last_status_ns_ >= 100000000LL) publishStatus(now_ns);
-  if (now_ns - last_timing_ns_ >= 100000000LL) publishTiming(now_ns);
+  // A step started this tick (touchdown, or the first tick after arming): its decision record.
+  if (walking && (out.touchdown || !walking_before)) postDecision(now_ns, latest_, controller_before);
+  if (out.touchdown || out.mode_changed || now_ns - last_status_ns_ >= 100000000LL) postStatus(now_ns);
+  if (now_ns - last_timing_ns_ >= 100000000LL) postTiming(now_ns);
   timing_.addTick();
 }
 
-void FirmwareLoop::publishStatus(std::int64_t now_ns) {
+void FirmwareLoop::postDecision(std::int64_t now_ns, const ReceivedState& s, int previous_controller) {
+  const Supervisor& sup = core_.walking().supervisor();
+  biped_lcm::step_decision_t d{};
+  d.seq = ++decision_seq_;
+  d.utime = now_ns / 1000;
+  d.sensor_time_s = s.state.time_s;
+  d.step = core_.walking().stepsCompleted();
+  d.mode = static_cast<std::int8_t>(sup.config().mode);
+  d.window_closed = sup.windowClosed();
+  const WindowReport& w = sup.lastWindow();
+  d.candidate_count = static_cast<std::int16_t>(w.count);
+  // The nine lowest monitoring signals, best first (selection, no heap).
+  bool taken[kMaxCandidates] = {};
+  for (int slot = 0; slot < 9; ++slot) {
+    int best = -1;
+    for (int i = 0; i < w.count; ++i)
+      if (!taken[i] && (best < 0 || w.monitoring[i] < w.monitoring[best])) best = i;
+    d.candidates_kg[slot] = best >= 0 ? w.candidates_kg[best] : -1.0;
+    d.monitoring[slot] = best >= 0 ? w.monitoring[best] : -1.0;
+    if (best >= 0) taken[best] = true;
+  }
+  d.p_hat_kg = sup.pHat();
+  d.previous_controller = static_cast<std::int8_t>(previous_controller);
+  d.chosen_controller = static_cast<std::int8_t>(core_.walking().active());
+  d.restarts = sup.restarts();
+  if (telemetry_.postDecision(d)) ++decisions_posted_;
+  else ++decisions_dropped_;
+}
+
+void FirmwareLoop::postStatus(std::int64_t now_ns) {
   last_status_ns_ = now_ns;
   const Supervisor& sup = core_.walking().supervisor();
-  biped_lcm::supervisor_status_t s;
+  biped_lcm::supervisor_status_t s{};
   s.seq = ++status_seq_;
   s.utime = now_ns / 1000;
   s.step = core_.walking().stepsCompleted();
@@ -71,7 +119,6 @@ void FirmwareLoop::publishStatus(std::int64_t now_ns) {
   s.restarts = sup.restarts();
   const WindowReport& w = sup.lastWindow();
   s.candidate_count = static_cast<std::int16_t>(w.count);
-  // The nine lowest monitoring signals of the last closed window, best first (selection, no heap).
   bool taken[kMaxCandidates] = {};
   for (int slot = 0; slot < 9; ++slot) {
     int best = -1;
@@ -82,17 +129,22 @@ void FirmwareLoop::publishStatus(std::int64_t now_ns) {
     if (best >= 0) taken[best] = true;
   }
   s.library_hash = static_cast<std::int64_t>(library_hash_);
-  if (!publisher_.publish(status_channel_.c_str(), s)) ++publish_failures_;
+  s.firmware_mode = static_cast<std::int8_t>(core_.mode());
+  s.last_trip = static_cast<std::int8_t>(core_.lastTrip());
+  for (int t = 0; t < kNumTrips; ++t) s.trips[t] = core_.trips(static_cast<Trip>(t));
+  s.armings = core_.armings();
+  telemetry_.postStatus(s);
 }
 
-void FirmwareLoop::publishTiming(std::int64_t now_ns) {
+void FirmwareLoop::postTiming(std::int64_t now_ns) {
   last_timing_ns_ = now_ns;
-  biped_lcm::loop_timing_t t;
+  biped_lcm::loop_timing_t t{};
   t.seq = ++timing_seq_;
   t.utime = now_ns / 1000;
   t.rate_hz = static_cast<std::int32_t>(config_.rate_hz);
   t.ticks = timing_.ticks();
   t.missed_deadlines = timing_.missed();
+  t.overruns = timing_.overruns();
   t.wakeup_latency_us[0] = timing_.latency().min;
   t.wakeup_latency_us[1] = timing_.latency().avg();
   t.wakeup_latency_us[2] = timing_.latency().max;
@@ -103,13 +155,36 @@ void FirmwareLoop::publishTiming(std::int64_t now_ns) {
     std::int64_t c = timing_.latencyHistogram().count(b);
     if (b == 31)
       for (int r = 32; r < Histogram::kBuckets; ++r) c += timing_.latencyHistogram().count(r);
-    t.latency_histogram[b] = static_cast<std::int32_t>(c);
+    t.latency_histogram[b] = c;
   }
   t.valid_states = validator_.accepted();
   for (int r = 0; r < kNumDropReasons; ++r) t.drops[r] = validator_.drops(static_cast<DropReason>(r));
+  t.resyncs = validator_.resyncs();
   t.safe_mode = core_.mode() == FirmwareMode::kSafe;
   t.safe_mode_entries = core_.safeModeEntries();
-  if (!publisher_.publish(timing_channel_.c_str(), t)) ++publish_failures_;
+  for (int r = 0; r < kNumTrips; ++r) t.trips[r] = core_.trips(static_cast<Trip>(r));
+  t.clock_errors = clock_errors_;
+  t.receive_errors = receiver_.receiveErrors();
+  t.telemetry_dropped = decisions_dropped_;
+  telemetry_.postTiming(t);
+}
+
+bool FirmwareLoop::sleepUntil(std::int64_t deadline, const std::atomic<bool>& keep_running) {
+  const timespec ts{static_cast<time_t>(deadline / 1000000000LL), static_cast<long>(deadline % 1000000000LL)};
+  std::int64_t backoff_ns = 1000000;
+  while (keep_running.load(std::memory_order_relaxed)) {
+    const int rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+    if (rc == 0) return true;
+    if (rc == EINTR) continue;
+    // A broken clock: count it, trip, and back off with a relative sleep instead of spinning.
+    ++clock_errors_;
+    core_.reportFault(Trip::kClockError);
+    const timespec pause{0, static_cast<long>(backoff_ns)};
+    nanosleep(&pause, nullptr);
+    backoff_ns = std::min<std::int64_t>(backoff_ns * 2, 100000000);
+    if (monotonicNs() >= deadline) return true;
+  }
+  return false;
 }
 
 void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
@@ -123,10 +198,7 @@ void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
       receiver_.waitForArrival(static_cast<std::int64_t>(config_.firmware.stale_ms * 1e6));
       wake = monotonicNs();
     } else {
-      timespec ts{static_cast<time_t>(deadline / 1000000000LL), static_cast<long>(deadline % 1000000000LL)};
-      while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0 && keep_running.load()) {
-      }
-      if (!keep_running.load()) break;  // woken early by the stop signal: no tick, no latency sample
+      if (!sleepUntil(deadline, keep_running)) break;  // stopped: no tick, no latency sample
       wake = monotonicNs();
       timing_.addWakeup(static_cast<double>(wake - deadline) * 1e-3);
     }
@@ -136,12 +208,24 @@ void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
     if (config_.clock == ClockMode::kTimed) {
       deadline += period;
       if (done > deadline) {
-        timing_.addMissed();
-        while (deadline < done) deadline += period;  // skip, never accumulate a backlog
+        // Every period skipped is a missed deadline; an overrun is a tick whose own execution
+        // ran past the next deadline (a late wake-up is the machine's, not ours).
+        const std::int64_t skipped = (done - deadline) / period + 1;
+        timing_.addMissed(skipped);
+        deadline += skipped * period;  // skip, never accumulate a backlog
+        if (done - wake > period) {
+          timing_.addOverrun();
+          if (++consecutive_overruns_ >= config_.firmware.trips.overrun_ticks) core_.reportFault(Trip::kOverrun);
+        } else {
+          consecutive_overruns_ = 0;
+        }
+      } else {
+        consecutive_overruns_ = 0;
       }
     }
   }
-  publishTiming(monotonicNs());
+  postStatus(monotonicNs());
+  postTiming(monotonicNs());
 }
 
 }  // namespace biped

@@ -1,6 +1,7 @@
 // The firmware process's loop: a hard timed loop on absolute CLOCK_MONOTONIC deadlines (or one
-// tick per received state in lockstep), reading the newest valid state from the mailbox,
-// running FirmwareCore, publishing the command, and status and timing messages.
+// tick per received state in lockstep), reading the newest valid state from the mailbox and the
+// arm requests, running FirmwareCore and publishing the command. Status, timing and step
+// decisions go to the telemetry thread (app/telemetry.h), not onto the bus from here.
 // After start() returns, a tick allocates nothing.
 #pragma once
 
@@ -11,6 +12,7 @@
 #include "app/firmware_core.h"
 #include "app/lcm_io.h"
 #include "app/loop_timing.h"
+#include "app/telemetry.h"
 
 namespace biped {
 
@@ -27,18 +29,27 @@ struct LoopConfig {
 
 class FirmwareLoop {
  public:
+  // Consecutive failing lcm_handle_timeout calls that trip kReceiveError.
+  static constexpr int kReceiveErrorTrip = 3;
+
   FirmwareLoop(const GaitParameters* library, int count, std::uint64_t library_hash, const LoopConfig& config);
   ~FirmwareLoop();
 
-  bool start(std::string& error);  // LCM set up, receive thread running
+  bool start(std::string& error);  // LCM set up, receive and telemetry threads running
   void run(const std::atomic<bool>& keep_running);  // returns at the end of duration or when asked
   void stop();
 
   const LoopTiming& timing() const { return timing_; }
   const InputValidator& validator() const { return validator_; }
   const FirmwareCore& core() const { return core_; }
-  std::int64_t publishFailures() const { return publish_failures_; }
+  const TelemetryPublisher& telemetry() const { return telemetry_; }
+  std::int64_t publishFailures() const { return publish_failures_ + telemetry_.publishFailures(); }
   std::int64_t ticks() const { return timing_.ticks(); }
+  std::int64_t clockErrors() const { return clock_errors_; }
+  std::int64_t receiveErrors() const { return receiver_.receiveErrors(); }
+  std::int64_t decisionsDropped() const { return decisions_dropped_; }
+  std::int64_t decisionsPosted() const { return decisions_posted_; }
+  std::int64_t armRequests() const { return receiver_.armRequests(); }
   // Counters that add up: received = valid + drops; ticks = with + without a new state;
   // valid = ticks with a new state + superseded (+ at most one still unread at the end).
   std::int64_t statesReceived() const { return receiver_.received(); }
@@ -47,10 +58,15 @@ class FirmwareLoop {
   std::int64_t statesSuperseded() const { return states_superseded_; }
   // Runs one tick now (the tests drive the loop by hand).
   void tickOnce(std::int64_t now_ns);
+  // Where the test harness injects raw arm messages without a bus.
+  LcmStateReceiver& receiver() { return receiver_; }
 
  private:
-  void publishStatus(std::int64_t now_ns);
-  void publishTiming(std::int64_t now_ns);
+  void postStatus(std::int64_t now_ns);
+  void postTiming(std::int64_t now_ns);
+  void postDecision(std::int64_t now_ns, const ReceivedState& s, int previous_controller);
+  // Sleeps until the absolute deadline; false if stopped. Errors are counted, backed off, tripped.
+  bool sleepUntil(std::int64_t deadline, const std::atomic<bool>& keep_running);
 
   LoopConfig config_;
   std::uint64_t library_hash_;
@@ -58,16 +74,20 @@ class FirmwareLoop {
   InputValidator validator_;
   LcmStateReceiver receiver_;
   LcmPublisher publisher_;
+  TelemetryPublisher telemetry_;
   FirmwareCore core_;
   LoopTiming timing_;
   std::uint64_t mailbox_version_ = 0;
   ReceivedState latest_{};
-  std::int64_t command_seq_ = 0, status_seq_ = 0, timing_seq_ = 0;
+  std::int64_t arms_seen_ = 0, disarms_seen_ = 0;
+  std::int64_t command_seq_ = 0, status_seq_ = 0, timing_seq_ = 0, decision_seq_ = 0;
   std::int64_t last_status_ns_ = 0, last_timing_ns_ = 0;
-  std::int64_t publish_failures_ = 0;
+  std::int64_t publish_failures_ = 0, clock_errors_ = 0;
+  std::int64_t decisions_posted_ = 0, decisions_dropped_ = 0;
+  int consecutive_overruns_ = 0;
   std::int64_t ticks_with_new_state_ = 0;
   std::int64_t states_superseded_ = 0;  // overwritten in the mailbox before a tick read them
-  std::string state_channel_, command_channel_, status_channel_, timing_channel_;
+  std::string state_channel_, command_channel_, arm_channel_;
 };
 
 }  // namespace biped

@@ -24,12 +24,34 @@ int usageError(const std::string& m) {
   return biped::cli::kExitUsage;
 }
 
+void writeDecisions(std::ostream& o, const biped::FirmwareLoop& loop) {
+  const auto& ds = loop.telemetry().decisions();
+  o << "[";
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    const auto& d = ds[i];
+    o << (i ? ",\n    " : "\n    ") << "{\"step\": " << d.step << ", \"sensor_time_s\": " << d.sensor_time_s
+      << ", \"window_closed\": " << (d.window_closed ? "true" : "false") << ", \"candidate_count\": " << d.candidate_count
+      << ", \"p_hat_kg\": " << d.p_hat_kg << ", \"previous_controller\": " << +d.previous_controller
+      << ", \"chosen_controller\": " << +d.chosen_controller << ", \"restarts\": " << d.restarts << ", \"candidates_kg\": [";
+    for (int k = 0; k < 9; ++k) o << (k ? ", " : "") << d.candidates_kg[k];
+    o << "], \"monitoring\": [";
+    for (int k = 0; k < 9; ++k) o << (k ? ", " : "") << d.monitoring[k];
+    o << "]}";
+  }
+  o << (ds.empty() ? "]" : "\n  ]");
+}
+
 void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::LoopConfig& cfg, const char* rt,
                 const biped::StackWatermark& stack) {
   using namespace biped;
   const LoopTiming& t = loop.timing();
+  const FirmwareCore& core = loop.core();
+  const TripMargins& m = core.monitor().margins();
+  o.precision(10);
   o << "{\n  \"rate_hz\": " << cfg.rate_hz << ",\n  \"clock\": \"" << (cfg.clock == ClockMode::kTimed ? "timed" : "lockstep")
-    << "\",\n  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks() << ",\n  \"missed_deadlines\": " << t.missed()
+    << "\",\n  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks()
+    << ",\n  \"missed_deadlines\": " << t.missed() << ",\n  \"overruns\": " << t.overruns()
+    << ",\n  \"clock_errors\": " << loop.clockErrors() << ",\n  \"receive_errors\": " << loop.receiveErrors()
     << ",\n  \"wakeup_latency_us\": {\"min\": " << t.latency().min << ", \"avg\": " << t.latency().avg()
     << ", \"p50\": " << t.latencyHistogram().percentile(50) << ", \"p99\": " << t.latencyHistogram().percentile(99)
     << ", \"max\": " << t.latency().max << "},\n  \"exec_time_us\": {\"min\": " << t.execution().min
@@ -38,14 +60,28 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
     << "},\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
     << ",\n  \"ticks_with_new_state\": " << loop.ticksWithNewState() << ",\n  \"ticks_without_new_state\": "
     << loop.ticks() - loop.ticksWithNewState() << ",\n  \"states_superseded\": " << loop.statesSuperseded()
+    << ",\n  \"resyncs\": " << loop.validator().resyncs()
     << ",\n  \"loop_stack_high_water_bytes\": " << stack.highWaterBytes() << ",\n  \"drops\": {";
   for (int r = 0; r < kNumDropReasons; ++r)
     o << (r ? ", " : "") << "\"" << dropReasonName(static_cast<DropReason>(r)) << "\": " << loop.validator().drops(static_cast<DropReason>(r));
-  o << "},\n  \"safe_mode_entries\": " << loop.core().safeModeEntries() << ",\n  \"safe_mode_entry_after_ms\": {\"last\": "
-    << loop.core().lastSafeEntryAfterMs() << ", \"max\": " << loop.core().maxSafeEntryAfterMs() << "},\n  \"final_mode\": "
-    << static_cast<int>(loop.core().mode()) << ",\n  \"steps\": " << loop.core().walking().stepsCompleted()
-    << ",\n  \"p_hat_kg\": " << loop.core().walking().supervisor().pHat() << ",\n  \"publish_failures\": " << loop.publishFailures()
-    << "\n}\n";
+  o << "},\n  \"trips\": {";
+  for (int r = 1; r < kNumTrips; ++r)
+    o << (r > 1 ? ", " : "") << "\"" << tripName(static_cast<Trip>(r)) << "\": " << core.trips(static_cast<Trip>(r));
+  o << "},\n  \"last_trip\": \"" << tripName(core.lastTrip()) << "\",\n  \"armings\": " << core.armings()
+    << ",\n  \"arm_requests\": " << loop.armRequests() << ",\n  \"arms_expired\": " << core.armsExpired()
+    << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"trip_margins\": {\"max_torso_pitch_rad\": "
+    << m.max_torso_pitch_rad << ", \"min_hip_height_m\": " << m.min_hip_height_m << ", \"max_phase\": " << m.max_phase
+    << ", \"max_step_time_factor\": " << m.max_step_time_factor << ", \"max_joint_excess_rad\": " << m.max_joint_excess_rad
+    << ", \"max_joint_rate_rad_s\": " << m.max_joint_rate_rad_s << ", \"max_saturated_ms\": " << m.max_saturated_ms
+    << "},\n  \"safe_mode_entries\": " << core.safeModeEntries() << ",\n  \"safe_mode_entry_after_ms\": {\"last\": "
+    << core.lastSafeEntryAfterMs() << ", \"max\": " << core.maxSafeEntryAfterMs() << "},\n  \"final_mode\": "
+    << static_cast<int>(core.mode()) << ",\n  \"final_mode_name\": \"" << firmwareModeName(core.mode())
+    << "\",\n  \"steps\": " << core.walking().stepsCompleted() << ",\n  \"p_hat_kg\": " << core.walking().supervisor().pHat()
+    << ",\n  \"publish_failures\": " << loop.publishFailures() << ",\n  \"telemetry_published\": " << loop.telemetry().published()
+    << ",\n  \"decisions_posted\": " << loop.decisionsPosted() << ",\n  \"decisions_dropped\": " << loop.decisionsDropped()
+    << ",\n  \"decisions\": ";
+  writeDecisions(o, loop);
+  o << "\n}\n";
 }
 
 }  // namespace
@@ -59,7 +95,18 @@ int main(int argc, char** argv) {
                   {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
                   {"cpu", true, "pin the loop to this CPU", "N"},
                   {"stale-ms", true, "no valid state this long puts the firmware in safe mode (default 20; 500 with --clock lockstep)", "MS"},
-                  {"safe-mode", true, "zero (zero torque, default) or damping (u = -2 qd on fresh states)", "ACTION"},
+                  {"safe-mode", true, "damping (default: u = -2 qd while states are fresh, zero torque once stale) or zero", "ACTION"},
+                  {"arm-at-start", false, "arm on the first valid state (the SIL harness; otherwise wait for an ARM request)", ""},
+                  {"ramp-ms", true, "torque ramp-in after arming, sensor time (default 50; 0: none)", "MS"},
+                  {"arm-valid-ms", true, "an arm request not accepted within this expires (default 500)", "MS"},
+                  {"trip-torso-pitch", true, "fall trip: |torso pitch| above this (default 0.7 rad)", "RAD"},
+                  {"trip-hip-height", true, "fall trip: hip height above the stance toe below this (default 0.55 m)", "M"},
+                  {"trip-phase", true, "missed-touchdown trip: phase s above this (default 1.5)", "S"},
+                  {"trip-step-factor", true, "missed-touchdown trip: step time above this x the gait's (default 2)", "X"},
+                  {"trip-joint-margin", true, "joint-position trip: this far beyond a joint limit (default 0.1 rad)", "RAD"},
+                  {"trip-joint-rate", true, "joint-rate trip: |joint rate| above this (default 40 rad/s)", "RAD_S"},
+                  {"trip-saturation-ms", true, "torque-saturation trip: saturated this long (default 100 ms)", "MS"},
+                  {"trip-overruns", true, "overrun trip: this many consecutive loop overruns (default 5)", "N"},
                   {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
                   {"controller", true, "initial library controller (default 0)", "R"},
                   {"dwell-steps", true, "supervisor dwell time in steps (default 1)", "N"},
@@ -71,7 +118,10 @@ int main(int argc, char** argv) {
   if (args.has("help")) {
     std::cout << args.usage("firmware",
                             "Runs the HZD controller library and the adaptive supervisor in a hard timed loop,\n"
-                            "reading STATE and publishing COMMAND, SUPERVISOR_STATUS and LOOP_TIMING over LCM.\n"
+                            "reading STATE and ARM and publishing COMMAND (loop thread), SUPERVISOR_STATUS,\n"
+                            "LOOP_TIMING and STEP_DECISION (telemetry thread) over LCM. Walking starts only when\n"
+                            "armed (--arm-at-start, or build/bin/firmware-arm); after any trip (docs/safety.md) it\n"
+                            "waits in safe mode to be armed again.\n"
                             "Exit codes: 0 clean stop, 1 set-up failure, 2 usage, 4 gain library integrity failure.");
     return 0;
   }
@@ -91,12 +141,32 @@ int main(int argc, char** argv) {
     return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
   if (dwell < 1 || dwell != static_cast<int>(dwell)) return usageError("--dwell-steps must be a positive integer");
   if (cfg.duration_s < 0) return usageError("--duration must be >= 0");
+  TripLimits& tl = cfg.firmware.trips;
+  double overruns = tl.overrun_ticks;
+  if (!args.number("ramp-ms", 50, cfg.firmware.ramp_ms) || !args.number("arm-valid-ms", 500, cfg.firmware.arm_valid_ms) ||
+      !args.number("trip-torso-pitch", tl.max_torso_pitch_rad, tl.max_torso_pitch_rad) ||
+      !args.number("trip-hip-height", tl.min_hip_height_m, tl.min_hip_height_m) ||
+      !args.number("trip-phase", tl.max_phase, tl.max_phase) ||
+      !args.number("trip-step-factor", tl.max_step_time_factor, tl.max_step_time_factor) ||
+      !args.number("trip-joint-margin", tl.joint_range_margin_rad, tl.joint_range_margin_rad) ||
+      !args.number("trip-joint-rate", tl.max_joint_rate_rad_s, tl.max_joint_rate_rad_s) ||
+      !args.number("trip-saturation-ms", tl.saturation_ms, tl.saturation_ms) ||
+      !args.number("trip-overruns", overruns, overruns))
+    return usageError(args.error());
+  if (cfg.firmware.ramp_ms < 0 || cfg.firmware.ramp_ms > 5000) return usageError("--ramp-ms must be in [0, 5000]");
+  if (cfg.firmware.arm_valid_ms <= 0) return usageError("--arm-valid-ms must be > 0");
+  if (tl.max_torso_pitch_rad <= 0 || tl.max_phase <= 1 || tl.max_step_time_factor <= 1 || tl.max_joint_rate_rad_s <= 0 ||
+      tl.saturation_ms <= 0)
+    return usageError("trip limits: --trip-torso-pitch, --trip-joint-rate, --trip-saturation-ms > 0; --trip-phase, --trip-step-factor > 1");
+  if (overruns < 1 || overruns != static_cast<int>(overruns)) return usageError("--trip-overruns must be a positive integer");
+  tl.overrun_ticks = static_cast<int>(overruns);
+  cfg.firmware.arm_at_start = args.has("arm-at-start");
   const std::string clock = args.string("clock", "timed");
   if (clock == "lockstep") cfg.clock = ClockMode::kLockstep;
   else if (clock != "timed") return usageError("--clock must be timed or lockstep");
-  const std::string safe = args.string("safe-mode", "zero");
-  if (safe == "damping") cfg.firmware.safe_action = SafeAction::kDamping;
-  else if (safe != "zero") return usageError("--safe-mode must be zero or damping");
+  const std::string safe = args.string("safe-mode", "damping");
+  if (safe == "zero") cfg.firmware.safe_action = SafeAction::kZeroTorque;
+  else if (safe != "damping") return usageError("--safe-mode must be damping or zero");
   if (!parseSupervisorMode(args.string("supervisor", "bracket").c_str(), cfg.firmware.supervisor.mode) ||
       cfg.firmware.supervisor.mode == SupervisorMode::kRandom)
     return usageError("--supervisor must be off, binary, bracket, bank9 or bank401");

@@ -7,8 +7,9 @@
 namespace biped {
 
 const char* dropReasonName(DropReason r) {
-  static const char* names[kNumDropReasons] = {"decode",       "not_finite", "out_of_range", "stale_time",
-                                               "repeated_seq", "old_seq",    "wrong_size",   "other"};
+  static const char* names[kNumDropReasons] = {"decode",     "not_finite", "out_of_range", "stale_time",
+                                               "repeated_seq", "old_seq",  "wrong_size",   "other",
+                                               "seq_jump",   "utime_jump", "resyncing"};
   return names[static_cast<int>(r)];
 }
 
@@ -39,29 +40,60 @@ bool finite(const SensedState& s) {
 
 }  // namespace
 
+std::int64_t InputValidator::totalDrops() const {
+  std::int64_t d = 0;
+  for (int r = 0; r < kNumDropReasons; ++r) d += drops(static_cast<DropReason>(r));
+  return d;
+}
+
+DropReason InputValidator::ordering(const Last& last, const ReceivedState& s) {
+  if (s.seq == last.seq) return DropReason::kRepeatedSeq;
+  if (s.seq < last.seq) return DropReason::kOldSeq;
+  if (s.utime <= last.utime) return DropReason::kStaleTime;
+  // Accepted seq and utime are positive, so these differences cannot overflow.
+  const std::int64_t wall = s.received_ns > last.received_ns ? s.received_ns - last.received_ns : 0;
+  const std::int64_t seq_step = s.seq - last.seq;
+  if (seq_step > kSeqSlack + wall / kMinPeriodNs) return DropReason::kSeqJump;
+  // seq_step is now bounded by the wall time (a year at 10 kHz is 3e11): the product fits.
+  if (s.utime - last.utime > seq_step * kMaxTickUs + kUtimeSlackUs) return DropReason::kUtimeJump;
+  return DropReason::kOther;
+}
+
+bool InputValidator::resync(const ReceivedState& s) {
+  const Last here{s.seq, s.utime, s.received_ns};
+  if (candidate_count_ > 0 && ordering(candidate_, s) == DropReason::kOther) {
+    ++candidate_count_;
+  } else {
+    candidate_count_ = 1;
+  }
+  candidate_ = here;
+  if (candidate_count_ < kResyncMessages) return false;
+  candidate_count_ = 0;
+  resyncs_.fetch_add(1, std::memory_order_relaxed);
+  return true;
+}
+
 bool InputValidator::accept(const ReceivedState& s) {
   DropReason reason = DropReason::kOther;
-  bool ok = false;
   if (!finite(s.state)) {
     reason = DropReason::kNotFinite;
-  } else if (!inRange(s.state) || s.utime <= 0 || s.utime > kMaxUtime) {
+  } else if (!inRange(s.state) || s.utime <= 0 || s.utime > kMaxUtime || s.seq <= 0) {
     reason = DropReason::kOutOfRange;
-  } else if (have_last_ && s.seq == last_seq_) {
-    reason = DropReason::kRepeatedSeq;
-  } else if (have_last_ && s.seq < last_seq_) {
-    reason = DropReason::kOldSeq;
-  } else if (have_last_ && s.utime <= last_utime_) {
-    reason = DropReason::kStaleTime;
-  } else {
-    ok = true;
+  } else if (have_last_) {
+    reason = ordering(last_, s);
+    const bool stale = s.received_ns - last_.received_ns > resync_after_ns_;
+    if (reason != DropReason::kOther && stale) {
+      reason = resync(s) ? DropReason::kOther : DropReason::kResyncing;
+    } else if (reason == DropReason::kOther) {
+      candidate_count_ = 0;  // the current stream goes on
+    }
   }
-  if (!ok) {
+  if (reason != DropReason::kOther) {
     countDrop(reason);
     return false;
   }
   have_last_ = true;
-  last_seq_ = s.seq;
-  last_utime_ = s.utime;
+  last_ = Last{s.seq, s.utime, s.received_ns};
   accepted_.fetch_add(1, std::memory_order_relaxed);
   return true;
 }

@@ -2,7 +2,9 @@
 
 #include <time.h>
 
+#include <chrono>
 
+#include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 
 namespace biped {
@@ -13,7 +15,8 @@ std::int64_t monotonicNs() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
-bool LcmStateReceiver::start(const std::string& url, const std::string& state_channel, std::string& error) {
+bool LcmStateReceiver::start(const std::string& url, const std::string& state_channel, const std::string& arm_channel,
+                             std::string& error) {
   lcm_ = lcm_create(url.c_str());
   if (lcm_ == nullptr) {
     error = "cannot open LCM at '" + url + "' (for udpm, a multicast route is needed: see README)";
@@ -25,9 +28,23 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
     lcm_ = nullptr;
     return false;
   }
+  if (lcm_subscribe(lcm_, arm_channel.c_str(), &LcmStateReceiver::onArm, this) == nullptr) {
+    error = "cannot subscribe to " + arm_channel;
+    lcm_destroy(lcm_);
+    lcm_ = nullptr;
+    return false;
+  }
   running_ = true;
   thread_ = std::thread([this] {
-    while (running_.load(std::memory_order_relaxed)) lcm_handle_timeout(lcm_, 50);
+    while (running_.load(std::memory_order_relaxed)) {
+      if (lcm_handle_timeout(lcm_, 50) >= 0) {
+        consecutive_errors_.store(0, std::memory_order_relaxed);
+        continue;
+      }
+      receive_errors_.fetch_add(1, std::memory_order_relaxed);
+      consecutive_errors_.fetch_add(1, std::memory_order_relaxed);
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));  // never spin on a broken socket
+    }
   });
   return true;
 }
@@ -41,6 +58,24 @@ void LcmStateReceiver::stop() {
 
 void LcmStateReceiver::onMessage(const lcm_recv_buf_t* rbuf, const char*, void* self) {
   static_cast<LcmStateReceiver*>(self)->handle(rbuf->data, rbuf->data_size, monotonicNs());
+}
+
+void LcmStateReceiver::onArm(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+  static_cast<LcmStateReceiver*>(self)->handleArm(rbuf->data, rbuf->data_size);
+}
+
+void LcmStateReceiver::handleArm(const void* data, std::uint32_t size) {
+  biped_lcm::arm_command_t msg{};
+  const int used = msg.decode(data, 0, static_cast<int>(size));
+  if (used < 0 || static_cast<std::uint32_t>(used) != size) {
+    bad_arms_.fetch_add(1, std::memory_order_relaxed);
+  } else if (msg.action == biped_lcm::arm_command_t::ACTION_ARM) {
+    arm_requests_.fetch_add(1, std::memory_order_release);
+  } else if (msg.action == biped_lcm::arm_command_t::ACTION_DISARM) {
+    disarm_requests_.fetch_add(1, std::memory_order_release);
+  } else {
+    bad_arms_.fetch_add(1, std::memory_order_relaxed);
+  }
 }
 
 void LcmStateReceiver::handle(const void* data, std::uint32_t size, std::int64_t received_ns) {
@@ -74,12 +109,11 @@ void LcmStateReceiver::handle(const void* data, std::uint32_t size, std::int64_t
 }
 
 bool LcmStateReceiver::waitForArrival(std::int64_t timeout_ns) {
-  timespec deadline;
-  clock_gettime(CLOCK_REALTIME, &deadline);  // sem_timedwait takes CLOCK_REALTIME
-  const std::int64_t ns = deadline.tv_nsec + timeout_ns;
-  deadline.tv_sec += static_cast<time_t>(ns / 1000000000LL);
-  deadline.tv_nsec = static_cast<long>(ns % 1000000000LL);
-  if (sem_timedwait(&arrivals_, &deadline) != 0) return false;  // timeout or a signal
+  // sem_clockwait on CLOCK_MONOTONIC: a wall-clock step (NTP, settimeofday) cannot stretch or
+  // cut the wait as it could with sem_timedwait's CLOCK_REALTIME.
+  const std::int64_t until = monotonicNs() + timeout_ns;
+  const timespec deadline{static_cast<time_t>(until / 1000000000LL), static_cast<long>(until % 1000000000LL)};
+  if (sem_clockwait(&arrivals_, CLOCK_MONOTONIC, &deadline) != 0) return false;  // timeout or a signal
   while (sem_trywait(&arrivals_) == 0) {
   }  // coalesce: the mailbox holds only the newest state
   return true;

@@ -1,5 +1,7 @@
 // LCM transport of the firmware. Reception runs on its own thread with its own LCM instance:
-// decode, validate, hand the state to the loop through the mailbox and wake a lockstep loop.
+// decode, validate, hand the state to the loop through the mailbox and wake a lockstep loop;
+// arm/disarm requests are counted into atomics the loop reads. A failing lcm_handle_timeout is
+// counted and backed off (10 ms), never retried hot.
 // Publishing uses a second instance owned by the loop, encoding into a fixed buffer (no heap).
 #pragma once
 
@@ -29,12 +31,19 @@ class LcmStateReceiver {
     sem_destroy(&arrivals_);
   }
   // False (with a message) if LCM cannot be set up on this URL.
-  bool start(const std::string& url, const std::string& state_channel, std::string& error);
+  bool start(const std::string& url, const std::string& state_channel, const std::string& arm_channel, std::string& error);
   void stop();
-  // Lockstep: waits up to timeout_ns for a state to arrive (true if one did).
+  // Lockstep: waits up to timeout_ns (CLOCK_MONOTONIC) for a state to arrive (true if one did).
   bool waitForArrival(std::int64_t timeout_ns);
   // Handles one raw message (also the fuzzing entry point).
   void handle(const void* data, std::uint32_t size, std::int64_t received_ns);
+  // Handles one raw arm_command_t (undecodable ones are counted in badArms()).
+  void handleArm(const void* data, std::uint32_t size);
+  std::int64_t armRequests() const { return arm_requests_.load(std::memory_order_acquire); }
+  std::int64_t disarmRequests() const { return disarm_requests_.load(std::memory_order_acquire); }
+  std::int64_t badArms() const { return bad_arms_.load(std::memory_order_relaxed); }
+  std::int64_t receiveErrors() const { return receive_errors_.load(std::memory_order_relaxed); }
+  int consecutiveReceiveErrors() const { return consecutive_errors_.load(std::memory_order_relaxed); }
   // Messages handled so far, valid or not: received = validator accepted + drops.
   std::int64_t received() const { return received_.load(std::memory_order_relaxed); }
   // The receive thread (valid after start()), for its scheduling.
@@ -42,6 +51,7 @@ class LcmStateReceiver {
 
  private:
   static void onMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
+  static void onArm(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
 
   StateMailbox<ReceivedState>& mailbox_;
   InputValidator& validator_;
@@ -49,6 +59,8 @@ class LcmStateReceiver {
   lcm_t* lcm_ = nullptr;
   std::thread thread_;
   std::atomic<bool> running_{false};
+  std::atomic<std::int64_t> arm_requests_{0}, disarm_requests_{0}, bad_arms_{0}, receive_errors_{0};
+  std::atomic<int> consecutive_errors_{0};
   sem_t arrivals_;
 };
 

@@ -1,5 +1,6 @@
 // Loop statistics as cyclictest reports them: wake-up latency (actual wake minus deadline) and
-// execution time, min/avg/max and 1 us histograms (to 2 ms), plus missed deadlines. Fixed size.
+// execution time, min/avg/max and 1 us histograms (to 2 ms), plus missed deadlines (per skipped
+// period) and overruns. Fixed size; int64 counters last 29 million years at 10 kHz.
 #pragma once
 
 #include <array>
@@ -47,7 +48,8 @@ class LoopTiming {
     exec_.add(us);
     exec_hist_.add(us);
   }
-  void addMissed() { ++missed_; }
+  void addMissed(std::int64_t periods = 1) { missed_ += periods; }
+  void addOverrun() { ++overruns_; }
   void addTick() { ++ticks_; }
 
   const Stat& latency() const { return latency_; }
@@ -55,12 +57,14 @@ class LoopTiming {
   const Histogram& latencyHistogram() const { return latency_hist_; }
   const Histogram& executionHistogram() const { return exec_hist_; }
   std::int64_t missed() const { return missed_; }
+  std::int64_t overruns() const { return overruns_; }
   std::int64_t ticks() const { return ticks_; }
 
  private:
   Stat latency_, exec_;
   Histogram latency_hist_, exec_hist_;
-  std::int64_t missed_ = 0;
+  std::int64_t missed_ = 0;  // periods skipped
+  std::int64_t overruns_ = 0;  // ticks whose execution ran past the next deadline
   std::int64_t ticks_ = 0;
 };
 

@@ -98,39 +98,75 @@ TEST(FirmwareInput, EveryBadStateIsDroppedAndCountedByReason) {
   EXPECT_EQ(latest.seq, 21);  // nothing invalid reached the mailbox
 }
 
-TEST(FirmwareCore, SafeModeAfterStaleAndDocumentedReentry) {
-  FirmwareConfig cfg;
-  cfg.stale_ms = 20;
-  cfg.reentry_ticks = 10;
-  FirmwareCore core(gains::kGaits, gains::kGaitCount, cfg);
-  ReceivedState s;
+ReceivedState received(std::int64_t seq, std::int64_t utime, std::int64_t received_ns) {
+  ReceivedState r;
+  r.seq = seq;
+  r.utime = utime;
+  r.received_ns = received_ns;
+  const biped_lcm::robot_state_t m = validState(1);
+  for (int j = 0; j < 6; ++j) r.state.joint_position[j] = m.joint_position[j];
+  r.state.torso_pitch = m.torso_pitch;
+  r.state.time_s = static_cast<double>(utime) * 1e-6;
+  return r;
+}
+
+// One foreign message mid-stream (seq 2^62, utime 1e14 us) is dropped and counted by its reason;
+// the genuine stream goes on without a gap.
+TEST(InputResync, ForeignStateMidStreamIsDroppedAndTheStreamGoesOn) {
+  InputValidator v(20'000'000);
+  std::int64_t seq = 1, now = 1'000'000'000;
+  for (; seq <= 100; ++seq, now += 1'000'000) ASSERT_TRUE(v.accept(received(seq, seq * 1000, now)));
+  EXPECT_FALSE(v.accept(received(std::int64_t{1} << 62, 100'000'000'000'000, now)));
+  EXPECT_EQ(v.drops(DropReason::kSeqJump), 1);
+  EXPECT_FALSE(v.accept(received(seq, 100'000'000'000'000, now)));  // plausible seq, utime 1e14 us
+  EXPECT_EQ(v.drops(DropReason::kUtimeJump), 1);
+  for (int i = 0; i < 100; ++i, ++seq, now += 1'000'000) EXPECT_TRUE(v.accept(received(seq, seq * 1000, now)));
+  EXPECT_EQ(v.accepted(), 200);
+  EXPECT_EQ(v.resyncs(), 0);
+  // Lost messages are no jump: 500 missing states over 0.5 s are accepted.
+  seq += 500;
+  now += 500'000'000;
+  EXPECT_TRUE(v.accept(received(seq, seq * 1000, now)));
+}
+
+// A restarted publisher (seq back to 1, its clock back to 0) is dropped while the old stream could
+// still be alive, and accepted after stale_ms without a valid state, once it is consistent.
+TEST(InputResync, RestartedPublisherIsAcceptedAfterStaleness) {
+  InputValidator v(20'000'000);
   std::int64_t now = 1'000'000'000;
-  auto state = [&](std::int64_t seq) {
-    const biped_lcm::robot_state_t m = validState(seq);
-    s.seq = m.seq;
-    s.utime = m.utime;
-    s.received_ns = now;
-    s.state.time_s = static_cast<double>(m.utime) * 1e-6;
-    for (int j = 0; j < 6; ++j) s.state.joint_position[j] = m.joint_position[j];
-    s.state.torso_pitch = m.torso_pitch;
-    s.state.foot_contact[0] = true;
-    return &s;
-  };
-  EXPECT_EQ(core.tick(nullptr, now).mode, FirmwareMode::kWaiting);
+  for (std::int64_t seq = 1; seq <= 500; ++seq, now += 1'000'000) ASSERT_TRUE(v.accept(received(seq, seq * 1000, now)));
   std::int64_t seq = 1;
-  for (int i = 0; i < 5; ++i, now += 1'000'000) EXPECT_EQ(core.tick(state(seq++), now).mode, FirmwareMode::kWalking);
-  // States stop: walking continues (command held) until stale_ms, then safe mode with zero torque.
-  const std::int64_t last = now - 1'000'000;
-  FirmwareCore::Output out{};
-  while ((out = core.tick(nullptr, now)).mode == FirmwareMode::kWalking) now += 1'000'000;
-  EXPECT_EQ(out.mode, FirmwareMode::kSafe);
-  EXPECT_NEAR(static_cast<double>(now - last) * 1e-6, 21.0, 1.01);
-  for (double t : out.command.torque) EXPECT_EQ(t, 0.0);
-  EXPECT_EQ(core.safeModeEntries(), 1);
-  // Re-entry only after reentry_ticks consecutive fresh states.
-  for (int i = 1; i < cfg.reentry_ticks; ++i, now += 1'000'000) EXPECT_EQ(core.tick(state(seq++), now).mode, FirmwareMode::kSafe);
-  EXPECT_EQ(core.tick(state(seq++), now).mode, FirmwareMode::kWalking);
-  EXPECT_EQ(core.walking().supervisor().step(), 0);  // the supervisor restarted its search
+  for (; now <= 1'000'000'000 + 499'000'000 + 20'000'000; ++seq, now += 1'000'000) EXPECT_FALSE(v.accept(received(seq, seq * 1000, now)));
+  EXPECT_GT(v.drops(DropReason::kOldSeq), 15);
+  EXPECT_EQ(v.drops(DropReason::kResyncing), 0);
+  // Stale now: the new stream proves itself over kResyncMessages messages, then is the stream.
+  for (int i = 1; i < InputValidator::kResyncMessages; ++i, ++seq, now += 1'000'000)
+    EXPECT_FALSE(v.accept(received(seq, seq * 1000, now)));
+  EXPECT_EQ(v.drops(DropReason::kResyncing), InputValidator::kResyncMessages - 1);
+  EXPECT_TRUE(v.accept(received(seq, seq * 1000, now)));
+  EXPECT_EQ(v.resyncs(), 1);
+  ++seq;
+  now += 1'000'000;
+  EXPECT_TRUE(v.accept(received(seq, seq * 1000, now)));
+}
+
+// After staleness a single foreign message is only a candidate: the genuine stream, coming back,
+// is accepted at once, and a candidate needs consecutive consistent messages.
+TEST(InputResync, OneForeignMessageNeverLocksOutTheStream) {
+  InputValidator v(20'000'000);
+  std::int64_t now = 1'000'000'000;
+  std::int64_t seq = 1;
+  for (; seq <= 50; ++seq, now += 1'000'000) ASSERT_TRUE(v.accept(received(seq, seq * 1000, now)));
+  now += 100'000'000;  // 100 ms of silence
+  EXPECT_FALSE(v.accept(received(std::int64_t{1} << 62, 100'000'000'000'000, now)));
+  EXPECT_EQ(v.drops(DropReason::kResyncing), 1);
+  seq += 100;
+  EXPECT_TRUE(v.accept(received(seq, seq * 1000, now + 1'000'000)));
+  EXPECT_EQ(v.resyncs(), 0);
+  // Foreign messages that do not follow each other never make a stream.
+  now += 100'000'000;
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(v.accept(received((std::int64_t{1} << 40) * (i % 2 ? 1 : 3), 5'000'000'000 * (i + 1), now + i)));
+  EXPECT_EQ(v.resyncs(), 0);
 }
 
 }  // namespace

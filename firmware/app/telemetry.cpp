@@ -1,0 +1,49 @@
+#include "app/telemetry.h"
+
+#include <chrono>
+
+#include "channels.h"
+
+namespace biped {
+
+bool TelemetryPublisher::start(const std::string& url, const std::string& prefix, std::string& error) {
+  if (!publisher_.open(url, error)) return false;
+  status_channel_ = prefix + channels::kSupervisorStatus;
+  timing_channel_ = prefix + channels::kLoopTiming;
+  decision_channel_ = prefix + channels::kStepDecision;
+  running_ = true;
+  // Started before the loop asks for SCHED_FIFO: this thread keeps ordinary priority, below the
+  // loop and the receive thread. It polls: 2 ms is far below the 100 ms status period.
+  thread_ = std::thread([this] {
+    while (running_.load(std::memory_order_relaxed)) {
+      drain();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    drain();
+  });
+  return true;
+}
+
+void TelemetryPublisher::stop() {
+  if (!running_.exchange(false)) return;
+  if (thread_.joinable()) thread_.join();
+}
+
+void TelemetryPublisher::drain() {
+  auto count = [this](bool ok) { (ok ? published_ : failures_).fetch_add(1, std::memory_order_relaxed); };
+  biped_lcm::step_decision_t d;
+  while (decisions_.pop(d)) {
+    count(publisher_.publish(decision_channel_.c_str(), d));
+    if (kept_.size() < kDecisionsKept) kept_.push_back(d);
+  }
+  if (const std::uint64_t v = status_.readIfNewer(status_version_, status_copy_); v != 0) {
+    status_version_ = v;
+    count(publisher_.publish(status_channel_.c_str(), status_copy_));
+  }
+  if (const std::uint64_t v = timing_.readIfNewer(timing_version_, timing_copy_); v != 0) {
+    timing_version_ = v;
+    count(publisher_.publish(timing_channel_.c_str(), timing_copy_));
+  }
+}
+
+}  // namespace biped

@@ -1,0 +1,60 @@
+// Telemetry leaves the control loop here: the loop fills supervisor_status_t and loop_timing_t
+// (plain structs, no encoding) into lock-free slots and step decisions into a ring; a thread at
+// ordinary priority encodes and publishes them. The loop itself only publishes the command.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/lcm_io.h"
+#include "app/spsc_queue.h"
+#include "app/state_mailbox.h"
+#include "biped_lcm/loop_timing_t.hpp"
+#include "biped_lcm/step_decision_t.hpp"
+#include "biped_lcm/supervisor_status_t.hpp"
+
+namespace biped {
+
+class TelemetryPublisher {
+ public:
+  static constexpr std::size_t kDecisionCapacity = 64;  // steps take ~0.5 s: never full in practice
+
+  ~TelemetryPublisher() { stop(); }
+  bool start(const std::string& url, const std::string& prefix, std::string& error);
+  // Publishes what is still in the slots and the ring, then ends the thread.
+  void stop();
+
+  // Loop side: never blocks, never allocates.
+  void postStatus(const biped_lcm::supervisor_status_t& s) { status_.write(s); }
+  void postTiming(const biped_lcm::loop_timing_t& t) { timing_.write(t); }
+  bool postDecision(const biped_lcm::step_decision_t& d) { return decisions_.push(d); }
+
+  // Every decision published, in order (kept by the telemetry thread, for --stats-json; read it
+  // after stop()). At most kDecisionsKept.
+  static constexpr std::size_t kDecisionsKept = 100000;
+  const std::vector<biped_lcm::step_decision_t>& decisions() const { return kept_; }
+
+  std::int64_t published() const { return published_.load(std::memory_order_relaxed); }
+  std::int64_t publishFailures() const { return failures_.load(std::memory_order_relaxed); }
+
+ private:
+  void drain();
+
+  StateMailbox<biped_lcm::supervisor_status_t> status_;
+  StateMailbox<biped_lcm::loop_timing_t> timing_;
+  SpscQueue<biped_lcm::step_decision_t, kDecisionCapacity> decisions_;
+  LcmPublisher publisher_;
+  std::string status_channel_, timing_channel_, decision_channel_;
+  std::uint64_t status_version_ = 0, timing_version_ = 0;
+  biped_lcm::supervisor_status_t status_copy_{};
+  biped_lcm::loop_timing_t timing_copy_{};
+  std::vector<biped_lcm::step_decision_t> kept_;  // telemetry thread only (allocates off the loop)
+  std::atomic<bool> running_{false};
+  std::atomic<std::int64_t> published_{0}, failures_{0};
+  std::thread thread_;
+};
+
+}  // namespace biped
