@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
                   {"trip-hip-height", true, "fall trip: hip height above the stance toe below this (default 0.55 m)", "M"},
                   {"trip-phase", true, "missed-touchdown trip: phase s above this (default 1.5)", "S"},
                   {"trip-step-factor", true, "missed-touchdown trip: step time above this x the gait's (default 2)", "X"},
-                  {"trip-joint-margin", true, "joint-position trip: this far beyond a joint limit (default 0.1 rad)", "RAD"},
+                  {"trip-joint-margin", true, "joint-position trip: this far beyond a joint limit (default 0.2 rad)", "RAD"},
                   {"trip-joint-rate", true, "joint-rate trip: |joint rate| above this (default 40 rad/s)", "RAD_S"},
                   {"trip-saturation-ms", true, "torque-saturation trip: saturated this long (default 100 ms)", "MS"},
                   {"trip-overruns", true, "overrun trip: this many consecutive loop overruns (default 5)", "N"},

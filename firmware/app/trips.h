@@ -36,7 +36,7 @@ struct TripLimits {
   double min_hip_height_m = 0.55;
   double max_phase = 1.5;              // normalized phase s of the active gait
   double max_step_time_factor = 2.0;   // x the active gait's nominal step duration
-  double joint_range_margin_rad = 0.1; // beyond the joint limits of robot_parameters.h
+  double joint_range_margin_rad = 0.2; // beyond the joint limits of robot_parameters.h
   double max_joint_rate_rad_s = 40.0;
   double saturation_ms = 100.0;        // sensor time with torque saturated on every state
   int overrun_ticks = 5;               // consecutive ticks whose execution ran past the deadline

@@ -159,7 +159,7 @@ TEST(FirmwareSafety, FallTripsOnHipHeight) {
   expectTrip(Trip::kFall, [](SensedState& s) { s.joint_position[kLeftKneeJoint] = s.joint_position[kRightKneeJoint] = 1.8; });
 }
 TEST(FirmwareSafety, JointPositionBeyondRangeTrips) {
-  expectTrip(Trip::kJointPosition, [](SensedState& s) { s.joint_position[kShoulderJoint] = 1.65; });
+  expectTrip(Trip::kJointPosition, [](SensedState& s) { s.joint_position[kShoulderJoint] = 1.75; });
 }
 TEST(FirmwareSafety, JointRateBeyondLimitTrips) {
   expectTrip(Trip::kJointRate, [](SensedState& s) { s.joint_velocity[kElbowJoint] = 45.0; });

@@ -9,7 +9,7 @@ trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 display=":$((90 + RANDOM % 9))"
 Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp > /dev/null 2>&1 &
 sleep 1
-"$bin/firmware" --quiet > /dev/null &
+"$bin/firmware" --arm-at-start --quiet > /dev/null &
 "$bin/sil-plant" --mode realtime --steps 40 --quiet > /dev/null &
 sleep 0.5
 DISPLAY=$display "$root/tools/lcm-spy" > "$out/spy.log" 2>&1 &

@@ -3,7 +3,7 @@
 # in one process: the same per-step energy, duration and controller, bit for bit.
 set -euo pipefail
 root=$1; bin=$2; out=$(mktemp -d)
-"$root/tools/sil" --no-build --steps 12 --payload-kg 0.25 --supervisor bracket --log-dir "$out" --json "$out/sil.json" > "$out/sil.log"
+"$root/tools/sil" --no-build --ramp-ms 0 --steps 12 --payload-kg 0.25 --supervisor bracket --log-dir "$out" --json "$out/sil.json" > "$out/sil.log"
 "$bin/walk" --plant ode --supervisor bracket --payload-kg 0.25 --steps 12 --quiet --json "$out/walk.json" > /dev/null
 python3 - "$out/sil.json" "$out/walk.json" <<'PY'
 import json, sys

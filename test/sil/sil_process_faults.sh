@@ -10,7 +10,7 @@ bin=$1; out=$(mktemp -d)
 trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 
 # 1. Plant dies under a running timed firmware.
-"$bin/firmware" --stale-ms 20 --quiet --stats-json "$out/fw1.json" > /dev/null &
+"$bin/firmware" --arm-at-start --stale-ms 20 --quiet --stats-json "$out/fw1.json" > /dev/null &
 fw=$!
 "$bin/sil-plant" --mode realtime --steps 100 --quiet > /dev/null &
 plant=$!
@@ -29,7 +29,7 @@ print(f"plant killed: firmware in safe mode (entries {s['safe_mode_entries']}), 
 PY
 
 # 2. Firmware dies under a lockstep plant.
-"$bin/firmware" --clock lockstep --quiet > /dev/null &
+"$bin/firmware" --clock lockstep --arm-at-start --quiet > /dev/null &
 fw=$!
 sleep 0.3
 set +e
@@ -45,7 +45,7 @@ grep -q "FIRMWARE LOST" "$out/plant2.txt" || { cat "$out/plant2.txt"; exit 1; }
 echo "firmware killed: lockstep plant exit 5, '$(grep -o 'FIRMWARE LOST.*' "$out/plant2.txt")'"
 
 # 2b. Firmware dies under a real-time plant: every later tick runs on zero torque, counted.
-"$bin/firmware" --quiet > /dev/null &
+"$bin/firmware" --arm-at-start --quiet > /dev/null &
 fw=$!
 sleep 0.3
 set +e
@@ -64,7 +64,7 @@ print(f"firmware killed under the real-time plant: {p['stale_command_ticks']} ti
 PY
 
 # 3. Firmware restarted while the lockstep plant waits for its command.
-"$bin/firmware" --clock lockstep --quiet > /dev/null &
+"$bin/firmware" --clock lockstep --arm-at-start --quiet > /dev/null &
 fw=$!
 sleep 0.3
 "$bin/sil-plant" --steps 12 --command-timeout 10 --quiet --json "$out/plant3.json" > "$out/plant3.txt" &
@@ -73,7 +73,7 @@ sleep 1.5
 kill -9 $fw
 wait $fw 2>/dev/null || true
 sleep 0.5
-"$bin/firmware" --clock lockstep --quiet > /dev/null &
+"$bin/firmware" --clock lockstep --arm-at-start --quiet > /dev/null &
 fw=$!
 wait $plant || { cat "$out/plant3.txt"; exit 1; }
 kill -INT $fw

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Inputs that can restart (issue 13), inside a private network namespace, timed firmware against
+# the real-time plant:
+#  1. a foreign state (seq 2^62, utime 1e14 us) published mid-walk: dropped and counted as a seq
+#     jump, the walk goes on to its last step, no trip;
+#  2. the plant killed under the running firmware and a new one started (seq back to 1): the
+#     firmware trips on the stale stream, resynchronizes on the new one, is re-armed with
+#     firmware-arm and walks the new plant's steps.
+# --stale-ms 100: a shared, loaded CI machine stalls best-effort processes for tens of ms.
+set -euo pipefail
+bin=$1; out=$(mktemp -d)
+trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
+
+# 1. A foreign state mid-walk.
+"$bin/firmware" --arm-at-start --stale-ms 100 --quiet --stats-json "$out/fw1.json" > /dev/null &
+fw=$!
+sleep 0.3
+"$bin/sil-plant" --mode realtime --steps 8 --quiet --json "$out/plant1.json" > /dev/null &
+plant=$!
+sleep 2
+"$bin/foreign-state"
+wait $plant || { echo "plant exit $?"; cat "$out/plant1.json"; exit 1; }
+kill -INT $fw
+wait $fw
+python3 - "$out/fw1.json" "$out/plant1.json" <<'PY'
+import json, sys
+s, p = (json.load(open(f)) for f in sys.argv[1:3])
+assert p["steps_completed"] == 8 and not p["fell"], p
+assert s["drops"]["seq_jump"] == 1, s["drops"]
+assert sum(s["trips"].values()) == 0 and s["armings"] == 1, (s["trips"], s["armings"])
+print(f"foreign state mid-walk: dropped as seq_jump ({s['drops']['seq_jump']}), 8/8 steps, no fall, no trip")
+PY
+
+# 2. Plant killed and a new one started under the running firmware.
+"$bin/firmware" --arm-at-start --stale-ms 100 --quiet --stats-json "$out/fw2.json" > /dev/null &
+fw=$!
+sleep 0.3
+"$bin/sil-plant" --mode realtime --steps 1000 --quiet > /dev/null &
+plant=$!
+sleep 2
+kill -9 $plant
+wait $plant 2>/dev/null || true
+sleep 0.5
+"$bin/firmware-arm" --repeat 40 --interval-ms 20 &
+arm=$!
+"$bin/sil-plant" --mode realtime --steps 8 --quiet --json "$out/plant2.json" > /dev/null || { echo "new plant failed"; cat "$out/plant2.json"; exit 1; }
+wait $arm
+kill -INT $fw
+wait $fw
+python3 - "$out/fw2.json" "$out/plant2.json" <<'PY'
+import json, sys
+s, p = (json.load(open(f)) for f in sys.argv[1:3])
+assert p["steps_completed"] == 8 and not p["fell"], p
+assert s["trips"]["stale"] >= 1 and s["resyncs"] == 1 and s["armings"] == 2, (s["trips"], s["resyncs"], s["armings"])
+assert s["steps"] >= 8, s["steps"]
+print(f"plant restarted: stale trip, resync on the new stream (dropped while proving itself: "
+      f"{s['drops']['resyncing']}), re-armed, new plant walked 8/8 steps, no fall")
+PY
