@@ -65,7 +65,8 @@ project_gtest(test_stack_watermark unit firmware/test_stack_watermark.cpp LIBS f
 
 # Tests that use LCM multicast run inside a private network namespace.
 set(NETNS_RUN ${CMAKE_SOURCE_DIR}/tools/netns-run)
-project_gtest_plain(test_firmware_loop firmware/test_firmware_loop.cpp LIBS firmware_app gain_library allocation_counter)
+project_gtest_plain(test_firmware_loop firmware/test_firmware_loop.cpp LIBS firmware_app ode_plant gain_library allocation_counter)
+target_include_directories(test_firmware_loop PRIVATE ${CMAKE_SOURCE_DIR}/sil)
 add_test(NAME firmware_timed_loop COMMAND ${NETNS_RUN} $<TARGET_FILE:test_firmware_loop>)
 set_tests_properties(firmware_timed_loop PROPERTIES LABELS timing RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME sil_lockstep_equivalence COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_lockstep_equivalence.sh
