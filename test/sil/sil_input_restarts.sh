@@ -9,7 +9,8 @@
 # --stale-ms 100: a shared, loaded CI machine stalls best-effort processes for tens of ms.
 set -euo pipefail
 bin=$1; out=$(mktemp -d)
-trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
+# Only the script itself cleans up (a forked subshell that ran this trap removed $out under a later check).
+trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 
 # 1. A foreign state mid-walk.
 "$bin/firmware" --arm-at-start --stale-ms 100 --quiet --stats-json "$out/fw1.json" > /dev/null &

@@ -7,7 +7,8 @@
 #     state, the new firmware answers it and the walk goes on to the last step.
 set -euo pipefail
 bin=$1; out=$(mktemp -d)
-trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
+# Only the script itself cleans up (a forked subshell that ran this trap removed $out under a later check).
+trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 
 # 1. Plant dies under a running timed firmware.
 "$bin/firmware" --arm-at-start --stale-ms 20 --quiet --stats-json "$out/fw1.json" > /dev/null &
