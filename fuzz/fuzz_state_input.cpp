@@ -25,11 +25,18 @@ namespace {
 
 using biped::ReceivedState;
 
+// Armed from the start and re-armed after every trip, so fuzzed states reach the control law.
+biped::FirmwareConfig fuzzConfig() {
+  biped::FirmwareConfig c;
+  c.arm_at_start = true;
+  return c;
+}
+
 struct Pieces {
   biped::StateMailbox<ReceivedState> mailbox;
   biped::InputValidator validator;
   biped::LcmStateReceiver receiver{mailbox, validator};
-  biped::FirmwareCore core{biped::gains::kGaits, biped::gains::kGaitCount, biped::FirmwareConfig{}};
+  biped::FirmwareCore core{biped::gains::kGaits, biped::gains::kGaitCount, fuzzConfig()};
   std::uint64_t version = 0;
   std::int64_t now_ns = 1'000'000'000;
   std::int64_t seq = 0;
@@ -45,6 +52,7 @@ void tickIfFresh(Pieces& p) {
   ReceivedState latest{};
   const std::uint64_t v = p.mailbox.readIfNewer(p.version, latest);
   p.now_ns += 1'000'000;  // 1 kHz
+  if (p.core.mode() == biped::FirmwareMode::kSafe) p.core.requestArm(p.now_ns);
   const biped::FirmwareCore::Output out = p.core.tick(v != 0 ? &latest : nullptr, p.now_ns);
   if (v == 0) return;
   p.version = v;

@@ -54,10 +54,12 @@ int main(int argc, char** argv) {
   int failures = 0;
   for (int i = 0; i < static_cast<int>(repeat); ++i) {
     m.seq = i + 1;
-    m.utime = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    m.utime = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
+                  .count();
     m.encode(buf.data(), 0, static_cast<int>(buf.size()));
     if (lcm_publish(lcm, channel.c_str(), buf.data(), static_cast<unsigned>(buf.size())) != 0) ++failures;
-    if (i + 1 < static_cast<int>(repeat)) std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(interval * 1000)));
+    if (i + 1 < static_cast<int>(repeat))
+      std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>(interval * 1000)));
   }
   lcm_destroy(lcm);
   if (failures) std::fprintf(stderr, "firmware-arm: %d of %d publishes failed\n", failures, static_cast<int>(repeat));

@@ -7,10 +7,14 @@ namespace biped {
 
 const char* firmwareModeName(FirmwareMode m) {
   switch (m) {
-    case FirmwareMode::kWaiting: return "waiting";
-    case FirmwareMode::kWalking: return "walking";
-    case FirmwareMode::kSafe: return "safe";
-    case FirmwareMode::kRampIn: return "ramp_in";
+    case FirmwareMode::kWaiting:
+      return "waiting";
+    case FirmwareMode::kWalking:
+      return "walking";
+    case FirmwareMode::kSafe:
+      return "safe";
+    case FirmwareMode::kRampIn:
+      return "ramp_in";
   }
   return "unknown";
 }
@@ -86,7 +90,8 @@ FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t
   } else if (arm_pending_ && fresh != nullptr && !stale) {
     // A state that would trip at once is no state to arm on: the request waits (or expires).
     Vec7<double> q, qd;
-    StanceTracker probe(fresh->state.foot_contact[kRightLeg] && !fresh->state.foot_contact[kLeftLeg] ? kRightLeg : kLeftLeg);
+    StanceTracker probe(fresh->state.foot_contact[kRightLeg] && !fresh->state.foot_contact[kLeftLeg] ? kRightLeg
+                                                                                                     : kLeftLeg);
     probe.toModel(fresh->state, q, qd);
     if (monitor_.checkState(fresh->state, q) == Trip::kNone) arm(*fresh);
   }

@@ -52,10 +52,10 @@ class FirmwareCore {
     MotorCommand command;
     FirmwareMode mode;
     int controller;
-    bool touchdown;    // a step ended this tick
+    bool touchdown;  // a step ended this tick
     bool mode_changed;
-    Trip trip;         // the trip that fired this tick (kNone mostly)
-    bool damping;      // safe output is damping (else zero torque), when not walking
+    Trip trip;               // the trip that fired this tick (kNone mostly)
+    bool damping;            // safe output is damping (else zero torque), when not walking
     std::int64_t state_seq;  // the state the command answers (0 before the first)
   };
 

@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
                   {"clock", true, "timed (hard timed loop, default) or lockstep (one tick per state)", "MODE"},
                   {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
                   {"cpu", true, "pin the loop to this CPU", "N"},
-                  {"stale-ms", true, "no valid state this long puts the firmware in safe mode (default 20; 500 with --clock lockstep)", "MS"},
+                  {"stale-ms", true, "no valid state this long trips safe mode, and after it a new consistent stream (a restarted publisher) is accepted (default 20; 500 with --clock lockstep)", "MS"},
                   {"safe-mode", true, "damping (default: u = -2 qd while states are fresh, zero torque once stale) or zero", "ACTION"},
                   {"arm-at-start", false, "arm on the first valid state (the SIL harness; otherwise wait for an ARM request)", ""},
                   {"ramp-ms", true, "torque ramp-in after arming, sensor time (default 50; 0: none)", "MS"},

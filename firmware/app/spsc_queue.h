@@ -9,7 +9,8 @@
 
 namespace biped {
 
-template <typename T, std::size_t N> class SpscQueue {
+template <typename T, std::size_t N>
+class SpscQueue {
   static_assert(N >= 2 && (N & (N - 1)) == 0, "capacity: a power of two");
 
  public:

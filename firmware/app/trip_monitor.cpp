@@ -18,8 +18,10 @@ Trip TripMonitor::checkState(const SensedState& s, const Vec7<double>& q_model) 
   const double hip_z = pointPosition(pinned::kHip, LinkTrig<double>(q_model, Vec7<double>::Zero()))[1];
   margins_.max_torso_pitch_rad = std::max(margins_.max_torso_pitch_rad, pitch);
   margins_.min_hip_height_m = std::min(margins_.min_hip_height_m, hip_z);
-  const double lo[kNumPhysicalJoints] = {kHipMin_rad, kKneeMin_rad, kHipMin_rad, kKneeMin_rad, kShoulderMin_rad, kElbowMin_rad};
-  const double hi[kNumPhysicalJoints] = {kHipMax_rad, kKneeMax_rad, kHipMax_rad, kKneeMax_rad, kShoulderMax_rad, kElbowMax_rad};
+  const double lo[kNumPhysicalJoints] = {kHipMin_rad,  kKneeMin_rad,     kHipMin_rad,
+                                         kKneeMin_rad, kShoulderMin_rad, kElbowMin_rad};
+  const double hi[kNumPhysicalJoints] = {kHipMax_rad,  kKneeMax_rad,     kHipMax_rad,
+                                         kKneeMax_rad, kShoulderMax_rad, kElbowMax_rad};
   double excess = -10, rate = 0;
   for (int j = 0; j < kNumPhysicalJoints; ++j) {
     excess = std::max({excess, s.joint_position[j] - hi[j], lo[j] - s.joint_position[j]});

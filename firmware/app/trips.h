@@ -23,9 +23,18 @@ enum class Trip : std::int8_t {
 inline constexpr int kNumTrips = 12;
 
 inline const char* tripName(Trip t) {
-  static const char* names[kNumTrips] = {"none",        "stale",         "fall",        "missed_touchdown",
-                                         "joint_position", "joint_rate", "torque_saturation", "invalid_control",
-                                         "overrun",     "clock_error",   "receive_error", "disarm"};
+  static const char* names[kNumTrips] = {"none",
+                                         "stale",
+                                         "fall",
+                                         "missed_touchdown",
+                                         "joint_position",
+                                         "joint_rate",
+                                         "torque_saturation",
+                                         "invalid_control",
+                                         "overrun",
+                                         "clock_error",
+                                         "receive_error",
+                                         "disarm"};
   const int i = static_cast<int>(t);
   return i >= 0 && i < kNumTrips ? names[i] : "unknown";
 }
@@ -34,12 +43,12 @@ inline const char* tripName(Trip t) {
 struct TripLimits {
   double max_torso_pitch_rad = 0.7;
   double min_hip_height_m = 0.55;
-  double max_phase = 1.5;              // normalized phase s of the active gait
-  double max_step_time_factor = 2.0;   // x the active gait's nominal step duration
-  double joint_range_margin_rad = 0.2; // beyond the joint limits of robot_parameters.h
+  double max_phase = 1.5;               // normalized phase s of the active gait
+  double max_step_time_factor = 2.0;    // x the active gait's nominal step duration
+  double joint_range_margin_rad = 0.2;  // beyond the joint limits of robot_parameters.h
   double max_joint_rate_rad_s = 40.0;
-  double saturation_ms = 100.0;        // sensor time with torque saturated on every state
-  int overrun_ticks = 5;               // consecutive ticks whose execution ran past the deadline
+  double saturation_ms = 100.0;  // sensor time with torque saturated on every state
+  int overrun_ticks = 5;         // consecutive ticks whose execution ran past the deadline
 };
 
 }  // namespace biped

@@ -37,7 +37,8 @@ const std::vector<SensedState>& recordedWalk(double seconds) {
   states.clear();
   sim::OdePlant plant(sim::OdePlantOptions{}, [](int) { return kPayloadKg; });
   const GaitParameters& g = gains::kGaits[0];
-  plant.reset(Eigen::Map<const Vec7<double>>(g.fixed_point), Eigen::Map<const Vec7<double>>(g.fixed_point + 7), kLeftLeg);
+  plant.reset(Eigen::Map<const Vec7<double>>(g.fixed_point), Eigen::Map<const Vec7<double>>(g.fixed_point + 7),
+              kLeftLeg);
   WalkingController c(gains::kGaits, gains::kGaitCount, SupervisorConfig{}, 0);
   for (int i = 0; i < seconds * 1000 && !plant.failure().failed; ++i) {
     SensedState s = plant.sense();
@@ -137,18 +138,19 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
   const double expected = rate_hz * seconds;
   const double period_us = 1e6 / rate_hz;
   const std::int64_t steps = loop.core().walking().stepsCompleted();
-  std::printf("%s at %.0f Hz for %.0f s: %lld ticks + %lld missed periods (expected %.0f), overruns %lld, wake-up latency "
-              "p50/p99/max %.0f/%.0f/%.1f us, exec p50/p99/max %.0f/%.0f/%.1f us; sleeper beside it: %lld wake-ups, "
-              "%lld periods lost, max latency %.1f us; walk: %lld steps, %lld decisions, valid states %lld, superseded %lld; "
-              "loop-thread allocations %llu, loop stack %zu bytes\n",
-              supervisorModeName(mode), rate_hz, seconds, static_cast<long long>(t.ticks()), static_cast<long long>(t.missed()),
-              expected, static_cast<long long>(t.overruns()), t.latencyHistogram().percentile(50),
-              t.latencyHistogram().percentile(99), t.latency().max, t.executionHistogram().percentile(50),
-              t.executionHistogram().percentile(99), t.execution().max, static_cast<long long>(sleeper.wakeups),
-              static_cast<long long>(sleeper.lost_periods), sleeper.max_latency_us, static_cast<long long>(steps),
-              static_cast<long long>(loop.decisionsPosted()), static_cast<long long>(loop.validator().accepted()),
-              static_cast<long long>(loop.statesSuperseded()), static_cast<unsigned long long>(allocations),
-              stack.highWaterBytes());
+  std::printf(
+      "%s at %.0f Hz for %.0f s: %lld ticks + %lld missed periods (expected %.0f), overruns %lld, wake-up latency "
+      "p50/p99/max %.0f/%.0f/%.1f us, exec p50/p99/max %.0f/%.0f/%.1f us; sleeper beside it: %lld wake-ups, "
+      "%lld periods lost, max latency %.1f us; walk: %lld steps, %lld decisions, valid states %lld, superseded %lld; "
+      "loop-thread allocations %llu, loop stack %zu bytes\n",
+      supervisorModeName(mode), rate_hz, seconds, static_cast<long long>(t.ticks()), static_cast<long long>(t.missed()),
+      expected, static_cast<long long>(t.overruns()), t.latencyHistogram().percentile(50),
+      t.latencyHistogram().percentile(99), t.latency().max, t.executionHistogram().percentile(50),
+      t.executionHistogram().percentile(99), t.execution().max, static_cast<long long>(sleeper.wakeups),
+      static_cast<long long>(sleeper.lost_periods), sleeper.max_latency_us, static_cast<long long>(steps),
+      static_cast<long long>(loop.decisionsPosted()), static_cast<long long>(loop.validator().accepted()),
+      static_cast<long long>(loop.statesSuperseded()), static_cast<unsigned long long>(allocations),
+      stack.highWaterBytes());
   EXPECT_EQ(allocations, 0u);
   // Counters add up (the receive thread may still add one state after the last tick).
   EXPECT_EQ(loop.statesReceived(), loop.validator().accepted() + loop.validator().totalDrops());

@@ -156,7 +156,8 @@ TEST(FirmwareSafety, FallTripsOnTorsoPitch) {
 }
 TEST(FirmwareSafety, FallTripsOnHipHeight) {
   // Both knees folded (whichever leg the tracker then calls stance, the hip is 0.42 m up).
-  expectTrip(Trip::kFall, [](SensedState& s) { s.joint_position[kLeftKneeJoint] = s.joint_position[kRightKneeJoint] = 1.8; });
+  expectTrip(Trip::kFall,
+             [](SensedState& s) { s.joint_position[kLeftKneeJoint] = s.joint_position[kRightKneeJoint] = 1.8; });
 }
 TEST(FirmwareSafety, JointPositionBeyondRangeTrips) {
   expectTrip(Trip::kJointPosition, [](SensedState& s) { s.joint_position[kShoulderJoint] = 1.75; });
