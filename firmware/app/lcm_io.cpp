@@ -105,7 +105,10 @@ void LcmStateReceiver::handle(const void* data, std::uint32_t size, std::int64_t
   r.state.foot_contact[1] = msg.foot_contact[1];
   if (!validator_.accept(r)) return;
   mailbox_.write(r);
-  sem_post(&arrivals_);
+  // One pending wake-up is enough (the mailbox holds only the newest state); posting every state
+  // would, in the timed loop that never waits, overflow SEM_VALUE_MAX after 25 days at 1 kHz.
+  int pending = 0;
+  if (sem_getvalue(&arrivals_, &pending) == 0 && pending == 0) sem_post(&arrivals_);
 }
 
 bool LcmStateReceiver::waitForArrival(std::int64_t timeout_ns) {
