@@ -67,12 +67,18 @@ MotorCommand FirmwareCore::safeCommand(bool stale) const {
 FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t now_ns) {
   Output out{};
   const FirmwareMode before = mode_;
+  const std::int64_t cap = static_cast<std::int64_t>(config_.stale_tick_cap_ms * 1e6);
+  const std::int64_t gap = last_tick_ns_ == 0 ? 0 : now_ns - last_tick_ns_;
+  last_tick_ns_ = now_ns;
   if (fresh != nullptr) {
     have_valid_ = true;
     last_valid_ns_ = fresh->received_ns;
     latest_ = *fresh;
+    silent_ns_ = now_ns - fresh->received_ns;
+  } else if (have_valid_) {
+    silent_ns_ += cap > 0 && gap > cap ? cap : gap;
   }
-  const bool stale = !have_valid_ || static_cast<double>(now_ns - last_valid_ns_) > config_.stale_ms * 1e6;
+  const bool stale = !have_valid_ || static_cast<double>(silent_ns_) > config_.stale_ms * 1e6;
   fresh_ticks_ = stale ? 0 : std::min(fresh_ticks_ + 1, std::numeric_limits<std::int64_t>::max() - 1);
   if (arm_pending_ && !arm_standing_ && now_ns > arm_expires_ns_) {
     arm_pending_ = false;

@@ -36,6 +36,11 @@ struct FirmwareConfig {
   SupervisorConfig supervisor;
   int initial_controller = 0;
   double stale_ms = kTimedStaleMs;
+  // Staleness counts the loop's own time only: each tick adds at most this much (0: no cap) to
+  // the silence since the last valid state. A machine stall that froze the loop too (a 20 ms
+  // preemption on a busy host) then does not look like a dead stream; in the timed loop it is
+  // two periods, in lockstep uncapped (the wait for a state is the measure).
+  double stale_tick_cap_ms = 0.0;
   SafeAction safe_action = SafeAction::kDamping;
   double damping_Nms = 2.0;
   double ramp_ms = 50.0;        // torque ramp-in after arming, sensor time
@@ -98,6 +103,7 @@ class FirmwareCore {
   bool have_valid_ = false;
   ReceivedState latest_{};
   std::int64_t last_valid_ns_ = 0;
+  std::int64_t last_tick_ns_ = 0, silent_ns_ = 0;  // loop time without a valid state
   std::int64_t fresh_ticks_ = 0;
   bool arm_pending_ = false, arm_standing_ = false, disarm_requested_ = false;
   std::int64_t arm_expires_ns_ = 0;

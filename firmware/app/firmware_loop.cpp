@@ -10,12 +10,22 @@
 
 namespace biped {
 
+namespace {
+
+FirmwareConfig withStaleCap(const LoopConfig& c) {
+  FirmwareConfig f = c.firmware;
+  if (c.clock == ClockMode::kTimed && f.stale_tick_cap_ms <= 0) f.stale_tick_cap_ms = 2e3 / c.rate_hz;
+  return f;
+}
+
+}  // namespace
+
 FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64_t library_hash, const LoopConfig& config)
     : config_(config),
       library_hash_(library_hash),
       validator_(static_cast<std::int64_t>(config.firmware.stale_ms * 1e6)),
       receiver_(mailbox_, validator_),
-      core_(library, count, config.firmware),
+      core_(library, count, withStaleCap(config)),
       state_channel_(config.channel_prefix + channels::kState),
       command_channel_(config.channel_prefix + channels::kCommand),
       arm_channel_(config.channel_prefix + channels::kArm) {}

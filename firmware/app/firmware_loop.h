@@ -54,6 +54,7 @@ class FirmwareLoop {
   // valid = ticks with a new state + superseded (+ at most one still unread at the end).
   std::int64_t statesReceived() const { return receiver_.received(); }
   std::thread::native_handle_type receiveThread() { return receiver_.threadHandle(); }
+  std::thread::native_handle_type telemetryThread() { return telemetry_.threadHandle(); }
   std::int64_t ticksWithNewState() const { return ticks_with_new_state_; }
   std::int64_t statesSuperseded() const { return states_superseded_; }
   // Runs one tick now (the tests drive the loop by hand).

@@ -64,4 +64,12 @@ std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int
   return text;
 }
 
+std::string setupTelemetryThread(pthread_t thread, int cpu) {
+  if (cpu < 0) return "telemetry thread default scheduling";
+  const cpu_set_t set = onlyCpu(cpu);
+  const int rc = pthread_setaffinity_np(thread, sizeof set, &set);
+  return rc == 0 ? "telemetry thread on CPU " + std::to_string(cpu) + " default scheduling"
+                 : "telemetry thread CPU affinity refused (" + std::string(std::strerror(rc)) + ")";
+}
+
 }  // namespace biped

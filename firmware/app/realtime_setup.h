@@ -20,4 +20,9 @@ RealtimeReport setupRealtime(bool request_fifo_and_lock, int cpu, int priority =
 // Returns what it got, for the start-up line.
 std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int loop_priority = 80);
 
+// The telemetry thread: ordinary scheduling (below the loop and the receive thread), on the loop's
+// CPU when pinned, so the firmware's publishing never lands on a core given to other real-time
+// work (in the SIL, the plant's).
+std::string setupTelemetryThread(pthread_t thread, int cpu);
+
 }  // namespace biped

@@ -37,6 +37,9 @@ class TelemetryPublisher {
   static constexpr std::size_t kDecisionsKept = 100000;
   const std::vector<biped_lcm::step_decision_t>& decisions() const { return kept_; }
 
+  // The telemetry thread (valid after start()), for its CPU affinity.
+  std::thread::native_handle_type threadHandle() { return thread_.native_handle(); }
+
   std::int64_t published() const { return published_.load(std::memory_order_relaxed); }
   std::int64_t publishFailures() const { return failures_.load(std::memory_order_relaxed); }
 

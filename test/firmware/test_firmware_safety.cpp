@@ -135,6 +135,23 @@ TEST(FirmwareSafety, StaleStreamTripsAndLatchesUntilReArmed) {
   EXPECT_EQ(r.core->walking().supervisor().step(), 0);  // the supervisor restarted its search
 }
 
+// A machine stall that froze the loop as well (one 30 ms gap between ticks) is not a dead stream:
+// with the timed loop's cap of two periods per tick, only the loop's own running time counts.
+TEST(FirmwareSafety, AStalledLoopIsNotAStaleStream) {
+  Rig r;
+  r.cfg.stale_tick_cap_ms = 2.0;
+  r.core = std::make_unique<FirmwareCore>(gains::kGaits, gains::kGaitCount, r.cfg);
+  r.armAndWalk();
+  r.now += 30 * kMs;  // the whole machine stalled
+  EXPECT_EQ(r.tick(false).mode, FirmwareMode::kWalking);
+  EXPECT_EQ(r.tick().mode, FirmwareMode::kWalking);  // the stream was there all along
+  // A stream that really stopped still trips after stale_ms of ticks.
+  int ticks = 0;
+  while (r.tick(false).mode == FirmwareMode::kWalking) ASSERT_LT(++ticks, 100);
+  EXPECT_NEAR(ticks, 20, 1);
+  EXPECT_EQ(r.core->lastTrip(), Trip::kStale);
+}
+
 // Each state trip: walking, one state beyond the limit, safe mode latched, counted by name.
 void expectTrip(Trip expected, const std::function<void(SensedState&)>& spoil) {
   Rig r;
