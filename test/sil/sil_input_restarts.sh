@@ -28,7 +28,10 @@ import json, sys
 s, p = (json.load(open(f)) for f in sys.argv[1:3])
 assert p["steps_completed"] == 8 and not p["fell"], p
 assert s["drops"]["seq_jump"] == 1, s["drops"]
-assert sum(s["trips"].values()) == 0 and s["armings"] == 1, (s["trips"], s["armings"])
+# The plant stops publishing after its last step (it waits 100 ms for a last status): one stale
+# trip may follow the walk; nothing else may trip, and it was never re-armed.
+others = {k: v for k, v in s["trips"].items() if v and k != "stale"}
+assert not others and s["trips"]["stale"] <= 1 and s["armings"] == 1, (s["trips"], s["armings"])
 print(f"foreign state mid-walk: dropped as seq_jump ({s['drops']['seq_jump']}), 8/8 steps, no fall, no trip")
 PY
 
