@@ -68,7 +68,8 @@ PY
 "$bin/firmware" --clock lockstep --arm-at-start --quiet > /dev/null &
 fw=$!
 sleep 0.3
-"$bin/sil-plant" --steps 12 --command-timeout 10 --quiet --json "$out/plant3.json" > "$out/plant3.txt" &
+# 40 steps: a lockstep walk runs at up to ~5x real time, and 12 steps could end before the kill.
+"$bin/sil-plant" --steps 40 --command-timeout 10 --quiet --json "$out/plant3.json" > "$out/plant3.txt" &
 plant=$!
 sleep 1.5
 kill -9 $fw
@@ -82,8 +83,8 @@ wait $fw || true
 python3 - "$out/plant3.json" <<'PY'
 import json, sys
 p = json.load(open(sys.argv[1]))
-assert p["steps_completed"] == 12 and not p["fell"] and p["firmware_lost"] is None, p
+assert p["steps_completed"] == 40 and not p["fell"] and p["firmware_lost"] is None, p
 assert p["states_republished"] >= 1 and p["longest_command_wait_s"] > 0.4, p
 print(f"firmware restarted while the plant waited {p['longest_command_wait_s']:.2f} s: "
-      f"state re-sent {p['states_republished']} time(s), 12/12 steps, no fall")
+      f"state re-sent {p['states_republished']} time(s), 40/40 steps, no fall")
 PY
