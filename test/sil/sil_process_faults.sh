@@ -46,7 +46,9 @@ grep -q "FIRMWARE LOST" "$out/plant2.txt" || { cat "$out/plant2.txt"; exit 1; }
 echo "firmware killed: lockstep plant exit 5, '$(grep -o 'FIRMWARE LOST.*' "$out/plant2.txt")'"
 
 # 2b. Firmware dies under a real-time plant: every later tick runs on zero torque, counted.
-"$bin/firmware" --arm-at-start --quiet > /dev/null &
+# --stale-ms 200: a 20-30 ms stall of a loaded VM must not trip (and latch) the firmware before
+# the kill this case is about (a stale trip then fells the robot before 1.5 s: 0 stale ticks).
+"$bin/firmware" --arm-at-start --stale-ms 200 --quiet > /dev/null &
 fw=$!
 sleep 0.3
 set +e
