@@ -7,10 +7,11 @@
 #     state, the new firmware answers it and the walk goes on to the last step.
 set -euo pipefail
 bin=$1; out=$(mktemp -d)
-trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
+# Only the script itself cleans up (a forked subshell that ran this trap removed $out under a later check).
+trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 
 # 1. Plant dies under a running timed firmware.
-"$bin/firmware" --stale-ms 20 --quiet --stats-json "$out/fw1.json" > /dev/null &
+"$bin/firmware" --arm-at-start --stale-ms 20 --quiet --stats-json "$out/fw1.json" > /dev/null &
 fw=$!
 "$bin/sil-plant" --mode realtime --steps 100 --quiet > /dev/null &
 plant=$!
@@ -29,7 +30,7 @@ print(f"plant killed: firmware in safe mode (entries {s['safe_mode_entries']}), 
 PY
 
 # 2. Firmware dies under a lockstep plant.
-"$bin/firmware" --clock lockstep --quiet > /dev/null &
+"$bin/firmware" --clock lockstep --arm-at-start --quiet > /dev/null &
 fw=$!
 sleep 0.3
 set +e
@@ -45,7 +46,9 @@ grep -q "FIRMWARE LOST" "$out/plant2.txt" || { cat "$out/plant2.txt"; exit 1; }
 echo "firmware killed: lockstep plant exit 5, '$(grep -o 'FIRMWARE LOST.*' "$out/plant2.txt")'"
 
 # 2b. Firmware dies under a real-time plant: every later tick runs on zero torque, counted.
-"$bin/firmware" --quiet > /dev/null &
+# --stale-ms 200: a 20-30 ms stall of a loaded VM must not trip (and latch) the firmware before
+# the kill this case is about (a stale trip then fells the robot before 1.5 s: 0 stale ticks).
+"$bin/firmware" --arm-at-start --stale-ms 200 --quiet > /dev/null &
 fw=$!
 sleep 0.3
 set +e
@@ -64,16 +67,17 @@ print(f"firmware killed under the real-time plant: {p['stale_command_ticks']} ti
 PY
 
 # 3. Firmware restarted while the lockstep plant waits for its command.
-"$bin/firmware" --clock lockstep --quiet > /dev/null &
+"$bin/firmware" --clock lockstep --arm-at-start --quiet > /dev/null &
 fw=$!
 sleep 0.3
-"$bin/sil-plant" --steps 12 --command-timeout 10 --quiet --json "$out/plant3.json" > "$out/plant3.txt" &
+# 40 steps: a lockstep walk runs at up to ~5x real time, and 12 steps could end before the kill.
+"$bin/sil-plant" --steps 40 --command-timeout 10 --quiet --json "$out/plant3.json" > "$out/plant3.txt" &
 plant=$!
 sleep 1.5
 kill -9 $fw
 wait $fw 2>/dev/null || true
 sleep 0.5
-"$bin/firmware" --clock lockstep --quiet > /dev/null &
+"$bin/firmware" --clock lockstep --arm-at-start --quiet > /dev/null &
 fw=$!
 wait $plant || { cat "$out/plant3.txt"; exit 1; }
 kill -INT $fw
@@ -81,8 +85,8 @@ wait $fw || true
 python3 - "$out/plant3.json" <<'PY'
 import json, sys
 p = json.load(open(sys.argv[1]))
-assert p["steps_completed"] == 12 and not p["fell"] and p["firmware_lost"] is None, p
+assert p["steps_completed"] == 40 and not p["fell"] and p["firmware_lost"] is None, p
 assert p["states_republished"] >= 1 and p["longest_command_wait_s"] > 0.4, p
 print(f"firmware restarted while the plant waited {p['longest_command_wait_s']:.2f} s: "
-      f"state re-sent {p['states_republished']} time(s), 12/12 steps, no fall")
+      f"state re-sent {p['states_republished']} time(s), 40/40 steps, no fall")
 PY
