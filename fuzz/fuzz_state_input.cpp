@@ -51,7 +51,9 @@ void tickIfFresh(Pieces& p) {
   // The validator let it through: it must be finite (the contract of InputValidator).
   for (int j = 0; j < biped::kNumPhysicalJoints; ++j)
     if (!std::isfinite(latest.state.joint_position[j]) || !std::isfinite(latest.state.joint_velocity[j])) std::abort();
-  if (!std::isfinite(latest.state.torso_pitch) || !std::isfinite(latest.state.torso_pitch_rate)) std::abort();
+  if (!std::isfinite(latest.state.torso_pitch) || !std::isfinite(latest.state.torso_pitch_rate) ||
+      !std::isfinite(latest.state.accel[0]) || !std::isfinite(latest.state.accel[1]))
+    std::abort();
   // A finite, in-range state must never produce a non-finite torque.
   for (int j = 0; j < biped::kNumPhysicalJoints; ++j)
     if (!std::isfinite(out.command.torque[j])) std::abort();
@@ -66,8 +68,10 @@ biped_lcm::robot_state_t plausibleState() {
     s.joint_position[j] = g.fixed_point[order[j]];
     s.joint_velocity[j] = g.fixed_point[kNumCoords + order[j]];
   }
-  s.torso_pitch = g.fixed_point[kTorsoPitch];
-  s.torso_pitch_rate = g.fixed_point[kNumCoords + kTorsoPitch];
+  s.has_joint_velocity = true;
+  s.imu_pitch = g.fixed_point[kTorsoPitch];
+  s.gyro_pitch_rate = g.fixed_point[kNumCoords + kTorsoPitch];
+  s.accel[1] = 9.81;
   s.foot_contact[0] = 1;
   return s;
 }
@@ -100,23 +104,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const int kEncodedSize = kPlausible.getEncodedSize();
   if (size < static_cast<std::size_t>(kEncodedSize)) return 0;
   biped_lcm::robot_state_t s = kPlausible;
-  // Layout: [0,2) mask over 14 doubles (bit set: take the double from the bytes), bit 14: take
-  // seq/utime from the bytes; [2,114) the 14 doubles; [114,116) foot contacts; [116,132) seq, utime.
-  const unsigned mask = static_cast<unsigned>(data[0]) | (static_cast<unsigned>(data[1]) << 8u);
-  double* fields[14];
+  // Layout: [0,3) mask over 16 doubles (bit set: take the double from the bytes), bit 16: take
+  // seq/utime from the bytes, bit 17: no joint velocities (the firmware differentiates);
+  // [3,131) the 16 doubles; [131,133) foot contacts; [133,149) seq, utime.
+  const unsigned mask = static_cast<unsigned>(data[0]) | (static_cast<unsigned>(data[1]) << 8u) |
+                        (static_cast<unsigned>(data[2]) << 16u);
+  double* fields[16];
   for (int j = 0; j < 6; ++j) {
     fields[j] = &s.joint_position[j];
     fields[6 + j] = &s.joint_velocity[j];
   }
-  fields[12] = &s.torso_pitch;
-  fields[13] = &s.torso_pitch_rate;
-  for (int i = 0; i < 14; ++i)
-    if (mask & (1u << i)) *fields[i] = readDouble(data + 2 + 8 * i);
-  s.foot_contact[0] = static_cast<std::int8_t>(data[114]);
-  s.foot_contact[1] = static_cast<std::int8_t>(data[115]);
-  if (mask & (1u << 14)) {
-    s.seq = readInt64(data + 116);
-    s.utime = readInt64(data + 124);
+  fields[12] = &s.imu_pitch;
+  fields[13] = &s.gyro_pitch_rate;
+  fields[14] = &s.accel[0];
+  fields[15] = &s.accel[1];
+  for (int i = 0; i < 16; ++i)
+    if (mask & (1u << i)) *fields[i] = readDouble(data + 3 + 8 * i);
+  s.foot_contact[0] = static_cast<std::int8_t>(data[131]);
+  s.foot_contact[1] = static_cast<std::int8_t>(data[132]);
+  s.has_joint_velocity = (mask & (1u << 17)) == 0;
+  if (mask & (1u << 16)) {
+    s.seq = readInt64(data + 133);
+    s.utime = readInt64(data + 141);
   } else {
     ++p.seq;
     s.seq = p.seq;

@@ -40,8 +40,11 @@ biped_lcm::robot_state_t fixedPointState(int gait, std::int64_t seq, int stance)
     s.joint_position[j] = g.fixed_point[order[j]];
     s.joint_velocity[j] = g.fixed_point[kNumCoords + order[j]];
   }
-  s.torso_pitch = g.fixed_point[kTorsoPitch];
-  s.torso_pitch_rate = g.fixed_point[kNumCoords + kTorsoPitch];
+  s.has_joint_velocity = gait != 4;  // one seed without velocities (the realistic profile's encoders)
+  s.imu_pitch = g.fixed_point[kTorsoPitch];
+  s.gyro_pitch_rate = g.fixed_point[kNumCoords + kTorsoPitch];
+  s.accel[0] = 0.0;
+  s.accel[1] = 9.81;
   s.foot_contact[stance] = 1;
   return s;
 }
@@ -73,13 +76,13 @@ int main(int argc, char** argv) {
     b = static_cast<std::uint8_t>(x >> 24);
   }
   write(dir, "garbage_150", garbage);
-  // Field layout of the second interpretation: mask 0x3fff (all 14 doubles from the bytes), NaN in
-  // the first joint, zeros elsewhere.
-  std::vector<std::uint8_t> fields(140, 0);
+  // Field layout of the second interpretation (fuzz_state_input.cpp): mask 0x00ffff (all 16 doubles
+  // from the bytes), NaN in the first joint, zeros elsewhere.
+  std::vector<std::uint8_t> fields(160, 0);
   fields[0] = 0xff;
-  fields[1] = 0x3f;
+  fields[1] = 0xff;
   const std::uint8_t nan[8] = {0, 0, 0, 0, 0, 0, 0xf8, 0x7f};
-  for (int i = 0; i < 8; ++i) fields[2 + static_cast<std::size_t>(i)] = nan[i];
+  for (int i = 0; i < 8; ++i) fields[3 + static_cast<std::size_t>(i)] = nan[i];
   write(dir, "fields_nan", fields);
   return 0;
 }

@@ -22,7 +22,10 @@
 #include "common/json_writer.h"
 #include "gait_library.h"
 #include "ode/ode_plant.h"
+#include "ode/sensor_truth_source.h"
 #include "payload_schedule.h"
+#include "robot_profile.h"
+#include "sensors/robot_sensors.h"
 #include "sensor_faults.h"
 
 namespace {
@@ -93,7 +96,7 @@ std::int8_t fallCode(const std::string& reason) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  cli::Args args({{"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
+  std::vector<cli::OptionSpec> specs = {{"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
                   {"channel-prefix", true, "prefix of every channel name", "P"},
                   {"payload-kg", true, "fixed true payload (default 0)", "KG"},
                   {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25:0 (step:kg)", "SPEC"},
@@ -125,13 +128,19 @@ int main(int argc, char** argv) {
                   {"republish-ms", true, "lockstep: send the waiting state again this often (default 100)", "MS"},
                   {"json", true, "write the walk report here (walk's format)", "FILE"},
                   {"quiet", false, "no per-step output", ""},
-                  {"help", false, "show this help", ""}});
+                  {"help", false, "show this help", ""}};
+  for (const cli::OptionSpec& o : sim::robotProfileOptionSpecs()) specs.push_back(o);
+  cli::Args args(specs);
   if (!args.parse(argc, argv)) return usageError(args.error());
   if (args.has("help")) {
     std::cout << args.usage("sil-plant", "The ODE plant of the robot on LCM.\n"
                                          "Exit codes: 0 all steps walked, 3 fall, 5 firmware stopped answering, 1 set-up, 2 usage.");
     return 0;
   }
+  sim::RobotProfileOptions robot_options;
+  std::string profile_error;
+  if (!sim::parseRobotProfileOptions(args, robot_options, profile_error)) return usageError(profile_error);
+  const sim::RobotProfile robot = sim::drawRobotProfile(robot_options);
   sim::OdePlantOptions popt;
   double payload = 0, steps = 30, duration = 0, controller = 0, timeout = 2, control_dt = 1e-3, latency = 0;
   sim::SensorFaultOptions faults;
@@ -200,7 +209,8 @@ int main(int argc, char** argv) {
   sim::OdePlant plant(popt, [schedule](int k) { return schedule.massAtStep(k); });
   const GaitParameters& start = gains::kGaits[static_cast<int>(controller)];
   plant.reset(Eigen::Map<const Vec7<double>>(start.fixed_point), Eigen::Map<const Vec7<double>>(start.fixed_point + 7), kLeftLeg);
-  sim::SensorFaults sensor(faults);
+  sim::RobotSensors robot_sensors(robot.sensors, 1.0 / control_dt, robot.sensor_seed);
+  sim::SensorFaults sensor(faults);  // fault injection, on top of the profile's sensors
   sim::TransportFaults bus(tfaults);
   const bool faults_on = bus.any() || faults.nan_dropout_prob > 0 || faults.glitch_tick >= 0 || faults.imu_bias_rad != 0 ||
                          faults.imu_noise_rad > 0;
@@ -222,16 +232,19 @@ int main(int argc, char** argv) {
   };
   auto publishState = [&](std::int64_t seq) {
     bool faulted = false;
-    const SensedState s = sensor.apply(plant.sense(), seq, faulted);
+    const SensedState s = sensor.apply(robot_sensors.sample(sim::sensorTruth(plant)), seq, faulted);
     biped_lcm::robot_state_t m{};
     m.seq = seq;
     m.utime = static_cast<std::int64_t>(std::llround(plant.time() * 1e6)) + 1;  // strictly increasing from 1
+    m.has_joint_velocity = s.has_joint_velocity;
     for (int j = 0; j < kNumPhysicalJoints; ++j) {
       m.joint_position[j] = s.joint_position[j];
-      m.joint_velocity[j] = s.joint_velocity[j];
+      m.joint_velocity[j] = s.has_joint_velocity ? s.joint_velocity[j] : 0.0;
     }
-    m.torso_pitch = s.torso_pitch;
-    m.torso_pitch_rate = s.torso_pitch_rate;
+    m.imu_pitch = s.torso_pitch;
+    m.gyro_pitch_rate = s.torso_pitch_rate;
+    m.accel[0] = s.accel[0];
+    m.accel[1] = s.accel[1];
     m.foot_contact[0] = s.foot_contact[0];
     m.foot_contact[1] = s.foot_contact[1];
     const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
@@ -276,6 +289,25 @@ int main(int argc, char** argv) {
     const Vec2<double> hip = plant.hipPosition();
     t.hip_position[0] = hip[0];
     t.hip_position[1] = hip[1];
+    for (Leg leg : {kLeftLeg, kRightLeg}) {
+      const Vec2<double> f = plant.contactForce(leg);
+      t.contact_force[2 * leg] = f[0];
+      t.contact_force[2 * leg + 1] = f[1];
+    }
+    // What the firmware's estimation must recover, to score it against (robot_sensors.h).
+    const SensedState exact = plant.sense();
+    for (int j = 0; j < kNumPhysicalJoints; ++j) {
+      t.joint_position[j] = exact.joint_position[j];
+      t.joint_velocity[j] = exact.joint_velocity[j];
+    }
+    t.torso_pitch = exact.torso_pitch;
+    t.torso_pitch_rate = exact.torso_pitch_rate;
+    t.gyro_bias = robot_sensors.gyroBias();
+    t.accel_bias[0] = robot_sensors.accelBias()[0];
+    t.accel_bias[1] = robot_sensors.accelBias()[1];
+    t.imu_mounting_offset = robot_sensors.imuOffset();
+    t.foot_contact[0] = exact.foot_contact[0];
+    t.foot_contact[1] = exact.foot_contact[1];
     const int n = t.encode(buf.data(), 0, static_cast<int>(buf.size()));
     lcm_publish(lcm, truth_ch.c_str(), buf.data(), static_cast<unsigned>(n));
   };
@@ -357,7 +389,8 @@ int main(int argc, char** argv) {
                 static_cast<double>(longest_wait_ns) * 1e-9, static_cast<long long>(republished));
   if (args.has("json")) {
     std::ofstream o(args.string("json"));
-    o << "{\n  \"plant\": \"ode\",\n  \"transport\": \"lcm\",\n  \"mode\": " << json::quoted(mode)
+    o << "{\n  \"plant\": \"ode\",\n  \"transport\": \"lcm\",\n  \"robot\": " << sim::robotProfileJson(robot)
+      << ",\n  \"mode\": " << json::quoted(mode)
       << ",\n  \"payload_kg\": " << json::number(schedule.massAtStep(0)) << ",\n  \"payload_schedule\": "
       << json::quoted(schedule.describe()) << ",\n  \"steps_requested\": " << max_steps << ",\n  \"steps_completed\": "
       << plant.stepsCompleted() << ",\n  \"fell\": " << (plant.failure().failed ? "true" : "false") << ",\n  \"fall_reason\": "

@@ -18,6 +18,8 @@ namespace {
 constexpr double kMargin = 0.4;
 constexpr double kMaxJointRate = 60.0;  // rad/s
 constexpr double kMaxTorsoPitch = 1.6;  // rad
+constexpr double kMaxGyroRate = 34.9;   // rad/s: a 2000 deg/s gyro's full scale
+constexpr double kMaxAccel = 156.9;     // m/s^2: a 16 g accelerometer's full scale
 constexpr std::int64_t kMaxUtime = 1'000'000'000'000'000;  // 31 years of sensor time, in us
 
 bool inRange(const SensedState& s) {
@@ -28,13 +30,15 @@ bool inRange(const SensedState& s) {
     if (s.joint_position[j] < lo[j] - kMargin || s.joint_position[j] > hi[j] + kMargin) return false;
     if (std::abs(s.joint_velocity[j]) > kMaxJointRate) return false;
   }
-  return std::abs(s.torso_pitch) <= kMaxTorsoPitch && std::abs(s.torso_pitch_rate) <= kMaxJointRate;
+  return std::abs(s.torso_pitch) <= kMaxTorsoPitch && std::abs(s.torso_pitch_rate) <= kMaxGyroRate &&
+         std::abs(s.accel[0]) <= kMaxAccel && std::abs(s.accel[1]) <= kMaxAccel;
 }
 
 bool finite(const SensedState& s) {
   for (int j = 0; j < kNumPhysicalJoints; ++j)
     if (!std::isfinite(s.joint_position[j]) || !std::isfinite(s.joint_velocity[j])) return false;
-  return std::isfinite(s.torso_pitch) && std::isfinite(s.torso_pitch_rate) && std::isfinite(s.time_s);
+  return std::isfinite(s.torso_pitch) && std::isfinite(s.torso_pitch_rate) && std::isfinite(s.accel[0]) &&
+         std::isfinite(s.accel[1]) && std::isfinite(s.time_s);
 }
 
 }  // namespace

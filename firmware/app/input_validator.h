@@ -1,5 +1,5 @@
 // Validates every state the firmware receives: it must decode, be finite, lie in the joints'
-// physical range, and be newer (sequence and time) than the last accepted one. Each rejection
+// physical range (angles, rates, the gyro's and accelerometer's full scale), and be newer (sequence and time) than the last accepted one. Each rejection
 // is counted by reason; nothing invalid reaches the control loop.
 #pragma once
 

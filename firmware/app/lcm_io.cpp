@@ -64,11 +64,18 @@ void LcmStateReceiver::handle(const void* data, std::uint32_t size, std::int64_t
     r.state.joint_position[j] = msg.joint_position[j];
     r.state.joint_velocity[j] = msg.joint_velocity[j];
   }
-  r.state.torso_pitch = msg.torso_pitch;
-  r.state.torso_pitch_rate = msg.torso_pitch_rate;
+  r.state.has_joint_velocity = msg.has_joint_velocity;
+  r.state.torso_pitch = msg.imu_pitch;  // today's firmware trusts the IMU's own pitch and the gyro
+  r.state.torso_pitch_rate = msg.gyro_pitch_rate;
+  r.state.accel[0] = msg.accel[0];
+  r.state.accel[1] = msg.accel[1];
   r.state.foot_contact[0] = msg.foot_contact[0];
   r.state.foot_contact[1] = msg.foot_contact[1];
+  // Encoders only: velocities by finite differences against the last accepted state, validated
+  // with the rest (an encoder jump gives an implausible rate and is dropped).
+  if (!r.state.has_joint_velocity) velocity_.differentiate(r.state.joint_position, r.utime, r.state.joint_velocity);
   if (!validator_.accept(r)) return;
+  velocity_.commit(r.state.joint_position, r.utime);
   mailbox_.write(r);
   sem_post(&arrivals_);
 }

@@ -14,6 +14,7 @@
 
 #include "app/input_validator.h"
 #include "app/state_mailbox.h"
+#include "estimation/finite_difference_velocity.h"
 
 namespace biped {
 
@@ -45,6 +46,7 @@ class LcmStateReceiver {
 
   StateMailbox<ReceivedState>& mailbox_;
   InputValidator& validator_;
+  FiniteDifferenceVelocity velocity_;  // receive thread only
   std::atomic<std::int64_t> received_{0};  // every message on the state channel
   lcm_t* lcm_ = nullptr;
   std::thread thread_;

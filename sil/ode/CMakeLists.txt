@@ -7,7 +7,8 @@ add_library(ode_plant STATIC
   robot_measurement.cpp
   ground_contact.cpp
   coulomb_bound.cpp
-  ode_plant.cpp)
+  ode_plant.cpp
+  sensor_truth_source.cpp)
 target_include_directories(ode_plant PUBLIC ${CMAKE_SOURCE_DIR}/sil ${CMAKE_SOURCE_DIR}/firmware)
 # ODE's headers are third-party C: never let their warnings fail the build.
 if(ODE_INCLUDE_DIRS)

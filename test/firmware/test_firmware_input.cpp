@@ -25,7 +25,8 @@ biped_lcm::robot_state_t validState(std::int64_t seq) {
   s.joint_position[3] = g.fixed_point[kSwingKnee];
   s.joint_position[4] = g.fixed_point[kShoulder];
   s.joint_position[5] = g.fixed_point[kElbow];
-  s.torso_pitch = g.fixed_point[kTorsoPitch];
+  s.has_joint_velocity = true;  // exact velocities (the ideal profile); zeros here
+  s.imu_pitch = g.fixed_point[kTorsoPitch];
   s.foot_contact[0] = true;
   return s;
 }
@@ -73,7 +74,7 @@ TEST(FirmwareInput, EveryBadStateIsDroppedAndCountedByReason) {
   nan.joint_velocity[2] = std::nan("");
   in.feed(encode(nan));
   biped_lcm::robot_state_t inf = validState(13);
-  inf.torso_pitch = INFINITY;
+  inf.imu_pitch = INFINITY;
   in.feed(encode(inf));
   EXPECT_EQ(in.validator.drops(DropReason::kNotFinite), 2);
 
@@ -112,7 +113,7 @@ TEST(FirmwareCore, SafeModeAfterStaleAndDocumentedReentry) {
     s.received_ns = now;
     s.state.time_s = static_cast<double>(m.utime) * 1e-6;
     for (int j = 0; j < 6; ++j) s.state.joint_position[j] = m.joint_position[j];
-    s.state.torso_pitch = m.torso_pitch;
+    s.state.torso_pitch = m.imu_pitch;
     s.state.foot_contact[0] = true;
     return &s;
   };

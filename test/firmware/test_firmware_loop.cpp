@@ -34,7 +34,8 @@ void feedStates(const std::atomic<bool>& run, const std::string& channel) {
     s.utime = seq * 1000;
     const int order[6] = {kStanceHip, kStanceKnee, kSwingHip, kSwingKnee, kShoulder, kElbow};
     for (int j = 0; j < 6; ++j) s.joint_position[j] = g.fixed_point[order[j]];
-    s.torso_pitch = g.fixed_point[kTorsoPitch];
+    s.has_joint_velocity = true;
+    s.imu_pitch = g.fixed_point[kTorsoPitch];
     s.foot_contact[0] = true;
     const int n = s.encode(buf.data(), 0, static_cast<int>(buf.size()));
     lcm_publish(lcm, channel.c_str(), buf.data(), static_cast<unsigned>(n));

@@ -26,8 +26,11 @@ TEST(LcmMessages, StateAndCommandRoundTrip) {
     s.joint_position[j] = 0.1 * (j + 1) - 0.35;
     s.joint_velocity[j] = -1.5 + j;
   }
-  s.torso_pitch = 0.0625;
-  s.torso_pitch_rate = -0.75;
+  s.has_joint_velocity = true;
+  s.imu_pitch = 0.0625;
+  s.gyro_pitch_rate = -0.75;
+  s.accel[0] = -0.125;
+  s.accel[1] = 9.8125;
   s.foot_contact[1] = true;
   const biped_lcm::robot_state_t d = roundTrip(s);
   EXPECT_EQ(d.seq, 42);
@@ -35,7 +38,11 @@ TEST(LcmMessages, StateAndCommandRoundTrip) {
     EXPECT_EQ(d.joint_position[j], s.joint_position[j]);
     EXPECT_EQ(d.joint_velocity[j], s.joint_velocity[j]);
   }
-  EXPECT_EQ(d.torso_pitch, 0.0625);
+  EXPECT_TRUE(d.has_joint_velocity);
+  EXPECT_EQ(d.imu_pitch, 0.0625);
+  EXPECT_EQ(d.gyro_pitch_rate, -0.75);
+  EXPECT_EQ(d.accel[0], -0.125);
+  EXPECT_EQ(d.accel[1], 9.8125);
   EXPECT_TRUE(d.foot_contact[1]);
   EXPECT_FALSE(d.foot_contact[0]);
 

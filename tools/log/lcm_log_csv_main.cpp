@@ -25,11 +25,14 @@ bool writeRow(const std::string& name, const void* data, int size, std::ostream&
   if (name == biped::channels::kState) {
     robot_state_t m{};
     if (m.decode(data, 0, size) < 0) return false;
-    if (header) o << "seq,utime,q_lhip,q_lknee,q_rhip,q_rknee,q_shoulder,q_elbow,qd_lhip,qd_lknee,qd_rhip,qd_rknee,qd_shoulder,qd_elbow,torso_pitch,torso_pitch_rate,contact_left,contact_right\n";
+    if (header) o << "seq,utime,q_lhip,q_lknee,q_rhip,q_rknee,q_shoulder,q_elbow,has_joint_velocity,qd_lhip,qd_lknee,qd_rhip,qd_rknee,qd_shoulder,qd_elbow,imu_pitch,gyro_pitch_rate,accel_x,accel_z,contact_left,contact_right\n";
     o << m.seq << ',' << m.utime;
     row(o, m.joint_position);
+    o << ',' << +m.has_joint_velocity;
     row(o, m.joint_velocity);
-    o << ',' << m.torso_pitch << ',' << m.torso_pitch_rate << ',' << +m.foot_contact[0] << ',' << +m.foot_contact[1] << '\n';
+    o << ',' << m.imu_pitch << ',' << m.gyro_pitch_rate;
+    row(o, m.accel);
+    o << ',' << +m.foot_contact[0] << ',' << +m.foot_contact[1] << '\n';
   } else if (name == biped::channels::kCommand) {
     motor_command_t m{};
     if (m.decode(data, 0, size) < 0) return false;
@@ -40,9 +43,19 @@ bool writeRow(const std::string& name, const void* data, int size, std::ostream&
   } else if (name == biped::channels::kPlantTruth) {
     plant_truth_t m{};
     if (m.decode(data, 0, size) < 0) return false;
-    if (header) o << "seq,utime,sim_time,payload_kg,fell,fall_reason,stance_leg,steps_completed,hip_x,hip_z\n";
+    if (header)
+      o << "seq,utime,sim_time,payload_kg,fell,fall_reason,stance_leg,steps_completed,hip_x,hip_z,f_left_x,f_left_z,f_right_x,f_right_z,"
+           "q_lhip,q_lknee,q_rhip,q_rknee,q_shoulder,q_elbow,qd_lhip,qd_lknee,qd_rhip,qd_rknee,qd_shoulder,qd_elbow,"
+           "torso_pitch,torso_pitch_rate,gyro_bias,accel_bias_x,accel_bias_z,imu_mounting_offset,contact_left,contact_right\n";
     o << m.seq << ',' << m.utime << ',' << m.sim_time << ',' << m.payload_kg << ',' << +m.fell << ',' << +m.fall_reason << ','
-      << +m.stance_leg << ',' << m.steps_completed << ',' << m.hip_position[0] << ',' << m.hip_position[1] << '\n';
+      << +m.stance_leg << ',' << m.steps_completed;
+    row(o, m.hip_position);
+    row(o, m.contact_force);
+    row(o, m.joint_position);
+    row(o, m.joint_velocity);
+    o << ',' << m.torso_pitch << ',' << m.torso_pitch_rate << ',' << m.gyro_bias;
+    row(o, m.accel_bias);
+    o << ',' << m.imu_mounting_offset << ',' << +m.foot_contact[0] << ',' << +m.foot_contact[1] << '\n';
   } else if (name == biped::channels::kSupervisorStatus) {
     supervisor_status_t m{};
     if (m.decode(data, 0, size) < 0) return false;

@@ -28,10 +28,13 @@ struct CampaignOptions {
   std::vector<SupervisorMode> modes;
   int steps = 0;
   std::string json_path, markdown_path;
+  sim::RobotProfileOptions robot;  // every walk's robot profile
+  int robot_seeds = 1;             // convergence: each walk with seeds robot.seed ... robot.seed + N - 1
 };
 
-walk::WalkOptions baseWalk(const CampaignOptions& c, double payload, int steps) {
+walk::WalkOptions baseWalk(const CampaignOptions& c, double payload, int steps, int seed_index = 0) {
   walk::WalkOptions o;
+  o.robot = sim::drawRobotProfile(c.robot, c.robot.seed + static_cast<std::uint64_t>(seed_index));
   o.plant = c.plant;
   o.plant_dt_s = c.plant == "ode" ? 1e-4 : c.plant_dt;
   o.payload = plant::PayloadSchedule(payload);
@@ -121,19 +124,24 @@ int settleStep(const walk::WalkResult& r) {
 
 int runConvergence(const CampaignOptions& c) {
   const int steps = c.steps > 0 ? c.steps : 10;
-  const int nm = static_cast<int>(c.masses_kg.size()), nmode = static_cast<int>(c.modes.size());
-  std::vector<walk::WalkResult> results(nm * nmode);
-  Progress progress("convergence", nm * nmode);
-  parallelFor(nm * nmode, c.jobs, [&](int job) {
-    walk::WalkOptions o = baseWalk(c, c.masses_kg[job % nm], steps);
-    o.supervisor.mode = c.modes[job / nm];
+  const int nm = static_cast<int>(c.masses_kg.size()), nmode = static_cast<int>(c.modes.size()), ns = c.robot_seeds;
+  // Run (mode m, mass i, seed k) is results[(m * nm + i) * ns + k].
+  std::vector<walk::WalkResult> results(nm * nmode * ns);
+  Progress progress("convergence", nm * nmode * ns);
+  parallelFor(nm * nmode * ns, c.jobs, [&](int job) {
+    walk::WalkOptions o = baseWalk(c, c.masses_kg[(job / ns) % nm], steps, job % ns);
+    o.supervisor.mode = c.modes[job / ns / nm];
     results[job] = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
-    progress.tick("");
+    progress.tick(results[job].fell ? "FALL: " + results[job].fall_reason : "");
   });
   std::ostringstream j, md;
-  j << "{\n  \"campaign\": \"convergence\",\n  \"steps\": " << steps << ",\n  \"library_hash\": \"" << std::hex
+  j << "{\n  \"campaign\": \"convergence\",\n  \"plant\": " << json::quoted(c.plant) << ",\n  \"steps\": " << steps
+    << ",\n  \"robot\": " << json::quoted(c.robot.profile) << ",\n  \"robot_groups\": "
+    << json::quoted(sim::groupNames(c.robot.groups)) << ",\n  \"robot_seeds\": " << ns << ",\n  \"library_hash\": \"" << std::hex
     << gains::kLibraryHash << std::dec << "\",\n  \"modes\": {\n";
-  md << "### Convergence on the " << c.plant << " plant: every true mass, each supervisor mode (" << steps << " steps)\n\n"
+  md << "### Convergence on the " << c.plant << " plant: every true mass, each supervisor mode (" << steps << " steps"
+     << (c.robot.groups ? ", robot groups " + sim::groupNames(c.robot.groups) + ", " + std::to_string(ns) + " seeds" : std::string())
+     << ")\n\n"
      << "| mode | masses | falls | settled by step 4 | final within 25 g | both | worst final error g | mean settle step | misses (settle > 4 or error > 25 g) |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (int m = 0; m < nmode; ++m) {
@@ -142,8 +150,9 @@ int runConvergence(const CampaignOptions& c) {
     std::ostringstream misses;
     int miss_count = 0;
     j << "    " << json::quoted(supervisorModeName(c.modes[m])) << ": [";
-    for (int i = 0; i < nm; ++i) {
-      const walk::WalkResult& r = results[m * nm + i];
+    for (int run = 0; run < nm * ns; ++run) {
+      const int i = run / ns;
+      const walk::WalkResult& r = results[m * nm * ns + run];
       const double p = c.masses_kg[i];
       const int s = settleStep(r);
       const double err = r.steps.empty() ? 1.0 : std::abs(r.steps.back().p_hat_kg - p);
@@ -157,17 +166,21 @@ int runConvergence(const CampaignOptions& c) {
         if (miss_count < 12) misses << (miss_count ? ", " : "") << p * 1000;
         ++miss_count;
       }
-      j << (i ? ", " : "") << "{\"mass_kg\": " << json::number(p) << ", \"settle_step\": " << s << ", \"final_error_kg\": "
+      j << (run ? ", " : "") << "{\"mass_kg\": " << json::number(p) << ", \"robot_seed\": " << c.robot.seed + run % ns
+        << ", \"steps_completed\": " << r.steps_completed << ", \"fall_reason\": " << (r.fell ? json::quoted(r.fall_reason) : "null")
+        << ", \"settle_step\": " << s << ", \"final_error_kg\": "
         << json::number(err) << ", \"fell\": " << (r.fell ? "true" : "false") << ", \"controllers\": [";
       for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << r.steps[k].controller_index;
+      j << "], \"controller_payload_kg\": [";
+      for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << json::number(r.steps[k].controller_payload_kg);
       j << "], \"p_hat_kg\": [";
       for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << json::number(r.steps[k].p_hat_kg);
       j << "]}";
     }
     j << "]" << (m + 1 < nmode ? ",\n" : "\n");
     char line[512];
-    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d | %d | %.1f | %.2f | %s%s |\n", supervisorModeName(c.modes[m]), nm,
-                  falls, settled, close, both, worst * 1000, settle_sum / nm, miss_count ? misses.str().c_str() : "none",
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d | %d | %.1f | %.2f | %s%s |\n", supervisorModeName(c.modes[m]), nm * ns,
+                  falls, settled, close, both, worst * 1000, settle_sum / (nm * ns), miss_count ? misses.str().c_str() : "none",
                   miss_count > 12 ? (" and " + std::to_string(miss_count - 12) + " more").c_str() : "");
     md << line;
   }
@@ -326,7 +339,7 @@ int main(int argc, char** argv) {
     std::cerr << "campaign: unknown campaign '" << kind << "' (dwell, convergence, energy, library)\n";
     return cli::kExitUsage;
   }
-  cli::Args args({{"plant", true, "reference (default) or ode", "NAME"},
+  std::vector<cli::OptionSpec> specs = {{"plant", true, "reference (default) or ode", "NAME"},
                   {"jobs", true, "parallel walks (default 2)", "N"},
                   {"masses-g", true, "true masses: START:STEP:END or a list (defaults: dwell 1:1:400, convergence 0:1:400, energy 100,200,300,400)", "G"},
                   {"modes", true, "supervisor modes, comma-separated (default binary,bracket,bank9,bank401)", "LIST"},
@@ -334,7 +347,10 @@ int main(int argc, char** argv) {
                   {"plant-dt", true, "reference plant step (default 2.5e-4 s)", "S"},
                   {"json", true, "write the results here", "FILE"},
                   {"markdown", true, "write the table here", "FILE"},
-                  {"help", false, "show this help", ""}});
+                  {"robot-seeds", true, "convergence: walk each mass and mode with this many robot seeds, --robot-seed on (default 1)", "N"},
+                  {"help", false, "show this help", ""}};
+  for (const cli::OptionSpec& o : sim::robotProfileOptionSpecs()) specs.push_back(o);
+  cli::Args args(specs);
   if (!args.parse(argc - 1, argv + 1)) {
     std::cerr << "campaign: " << args.error() << "\n";
     return cli::kExitUsage;
@@ -352,6 +368,17 @@ int main(int argc, char** argv) {
   }
   c.jobs = static_cast<int>(jobs);
   c.steps = static_cast<int>(steps);
+  std::string profile_error;
+  double seeds = 1;
+  if (!sim::parseRobotProfileOptions(args, c.robot, profile_error) || !args.number("robot-seeds", 1, seeds)) {
+    std::cerr << "campaign: " << (profile_error.empty() ? args.error() : profile_error) << "\n";
+    return cli::kExitUsage;
+  }
+  if (seeds < 1 || seeds > 100000 || seeds != static_cast<int>(seeds) || (seeds > 1 && kind != "convergence")) {
+    std::cerr << "campaign: --robot-seeds must be a positive integer, and is for the convergence campaign\n";
+    return cli::kExitUsage;
+  }
+  c.robot_seeds = static_cast<int>(seeds);
   const std::string default_masses = kind == "dwell" ? "1:1:400" : kind == "convergence" ? "0:1:400" : "100,200,300,400";
   if (!parseMasses(args.string("masses-g", default_masses), c.masses_kg)) {
     std::cerr << "campaign: bad --masses-g '" << args.string("masses-g") << "'\n";
@@ -370,6 +397,10 @@ int main(int argc, char** argv) {
   c.plant = args.string("plant", "reference");
   if (c.plant != "reference" && c.plant != "ode") {
     std::cerr << "campaign: --plant must be reference or ode\n";
+    return cli::kExitUsage;
+  }
+  if (c.robot.groups != 0 && (c.plant != "ode" || kind == "library")) {
+    std::cerr << "campaign: robot profiles other than ideal need --plant ode (and not the library campaign, which runs both plants)\n";
     return cli::kExitUsage;
   }
   c.json_path = args.string("json");

@@ -18,7 +18,7 @@ int usageError(const std::string& m) {
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"plant", true, "reference (the exact hybrid model; default) or ode (the SIL rigid-body plant)", "NAME"},
+  std::vector<cli::OptionSpec> specs = {{"plant", true, "reference (the exact hybrid model; default) or ode (the SIL rigid-body plant)", "NAME"},
                   {"payload-kg", true, "true payload of the plant (default 0)", "KG"},
                   {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25:0 (step:kg)", "SPEC"},
                   {"steps", true, "steps to walk (default 30)", "N"},
@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
                   {"trace", true, "CSV time series of every active estimator's |e_p| and l_p", "FILE"},
                   {"json", true, "write the per-step report here", "FILE"},
                   {"quiet", false, "no per-step output", ""},
-                  {"help", false, "show this help", ""}});
+                  {"help", false, "show this help", ""}};
+  for (const cli::OptionSpec& spec : sim::robotProfileOptionSpecs()) specs.push_back(spec);
+  cli::Args args(specs);
   const char* summary =
       "Walks the firmware's controller against a plant in one process and reports every step.\n"
       "Exit codes: 0 all steps walked, 3 fall, 2 bad arguments.";
@@ -92,6 +94,11 @@ int main(int argc, char** argv) {
     return usageError("--control-mode ideal runs one fixed controller (no supervisor)");
   o.steps = static_cast<int>(steps);
   o.controller = static_cast<int>(controller);
+  sim::RobotProfileOptions robot;
+  std::string profile_error;
+  if (!sim::parseRobotProfileOptions(args, robot, profile_error)) return usageError(profile_error);
+  if (robot.groups != 0 && o.plant != "ode") return usageError("robot profiles other than ideal need --plant ode");
+  o.robot = sim::drawRobotProfile(robot);
 
   std::ofstream trace_file;
   if (args.has("trace")) {

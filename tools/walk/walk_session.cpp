@@ -5,13 +5,17 @@
 #include <mutex>
 #include <cmath>
 #include <ostream>
+#include <stdexcept>
 
 #include "common/json_writer.h"
 #include "control/hzd_control_law.h"
 #include "control/phase.h"
 #include "control/walking_controller.h"
+#include "estimation/finite_difference_velocity.h"
 #include "ode/ode_plant.h"
+#include "ode/sensor_truth_source.h"
 #include "plant/reference_plant.h"
+#include "sensors/robot_sensors.h"
 
 namespace biped::walk {
 namespace {
@@ -53,6 +57,21 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   std::unique_ptr<sim::OdePlant> ode;
   if (o.plant == "ode") ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k) { return schedule.massAtStep(k); });
   sim::Plant& plant = ode ? static_cast<sim::Plant&>(*ode) : reference;
+  if (!ode && !o.robot.ideal()) throw std::invalid_argument("runWalk: robot profiles other than ideal need the ODE plant");
+  // The robot's sensors, as sil-plant applies them; without joint velocities on the bus, the
+  // firmware's finite differences over the bus time stamps (utime, as sil-plant sets it).
+  sim::RobotSensors sensors(o.robot.sensors, o.rate_hz, o.robot.sensor_seed);
+  FiniteDifferenceVelocity differences;
+  auto sensed = [&]() {
+    if (!ode) return plant.sense();
+    SensedState s = sensors.sample(sim::sensorTruth(*ode));
+    if (!s.has_joint_velocity) {
+      const std::int64_t utime = static_cast<std::int64_t>(std::llround(plant.time() * 1e6)) + 1;
+      differences.differentiate(s.joint_position, utime, s.joint_velocity);
+      differences.commit(s.joint_position, utime);
+    }
+    return s;
+  };
   const GaitParameters& first = library[o.controller];
   plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7), kLeftLeg);
 
@@ -96,13 +115,13 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
       s.monitoring.assign(w.monitoring.begin(), w.monitoring.begin() + w.count);
     };
     while (plant.stepsCompleted() < o.steps && !plant.failure().failed) {
-      const WalkingController::Tick t = controller.tick(plant.sense());
+      const WalkingController::Tick t = controller.tick(sensed());
       if (t.touchdown) record_window(t);
       if (trace) writeTraceRow(*trace, plant.time(), t, controller.supervisor());
       step_controller = t.active_index;
       plant.advanceHeld(t.command, tick);
     }
-    if (!plant.failure().failed) record_window(controller.tick(plant.sense()));  // the last touchdown
+    if (!plant.failure().failed) record_window(controller.tick(sensed()));  // the last touchdown
   }
   result.steps_completed = plant.stepsCompleted();
   result.fell = plant.failure().failed;
@@ -126,6 +145,7 @@ void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r)
       << "  \"payload_kg\": " << json::number(o.payload.massAtStep(0)) << ",\n"
       << "  \"payload_schedule\": " << json::quoted(o.payload.describe()) << ",\n"
       << "  \"supervisor\": " << json::quoted(supervisorModeName(o.supervisor.mode)) << ",\n"
+      << "  \"robot\": " << sim::robotProfileJson(o.robot) << ",\n"
       << "  \"control_mode\": " << json::quoted(o.mode == ControlMode::kIdeal ? "ideal" : "firmware") << ",\n"
       << "  \"rate_hz\": " << json::number(o.rate_hz) << ",\n"
       << "  \"steps_requested\": " << o.steps << ",\n"

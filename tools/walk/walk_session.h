@@ -7,6 +7,7 @@
 
 #include "control/gait.h"
 #include "payload_schedule.h"
+#include "robot_profile.h"
 #include "supervisor/supervisor_config.h"
 
 namespace biped::walk {
@@ -25,6 +26,8 @@ struct WalkOptions {
   double plant_dt_s = 1e-4;
   double friction_mu = 0.8;  // the stance foot slips beyond this ratio
   ControlMode mode = ControlMode::kFirmware;
+  // The robot as it is (ODE plant only): plant errors and sensors; default ideal.
+  sim::RobotProfile robot = sim::drawRobotProfile(sim::RobotProfileOptions{});
   SupervisorConfig supervisor = [] {
     SupervisorConfig c;
     c.mode = SupervisorMode::kOff;

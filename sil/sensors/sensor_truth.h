@@ -1,0 +1,18 @@
+// What the plant knows at a sampling instant: the inputs of the sensor models.
+#pragma once
+
+#include "io/sensed_state.h"
+
+namespace biped::sim {
+
+struct SensorTruth {
+  double time_s = 0.0;
+  double joint_position[kNumPhysicalJoints] = {};
+  double joint_velocity[kNumPhysicalJoints] = {};
+  double torso_pitch = 0.0;       // rad
+  double torso_pitch_rate = 0.0;  // rad/s
+  double imu_velocity[2] = {0.0, 0.0};  // world x, z velocity of the IMU point, m/s
+  bool foot_contact[2] = {false, false};
+};
+
+}  // namespace biped::sim
