@@ -87,3 +87,8 @@ if(BIPED_SANITIZE)
     PASS_REGULAR_EXPRESSION "\\[==========\\] [0-9]+ tests? from [0-9]+ test suites? ran"
     FAIL_REGULAR_EXPRESSION "ThreadSanitizer|AddressSanitizer|LeakSanitizer|runtime error|loop-thread allocations [1-9]")
 endif()
+
+# The robot as it is: sensor models, robot profiles, finite-difference velocities.
+project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_common)
+project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_common)
+project_gtest(test_robot_walks sil sil/test_robot_walks.cpp LIBS walk_session gain_library)

@@ -18,8 +18,8 @@ namespace {
 constexpr double kMargin = 0.4;
 constexpr double kMaxJointRate = 60.0;  // rad/s
 constexpr double kMaxTorsoPitch = 1.6;  // rad
-constexpr double kMaxGyroRate = 34.9;   // rad/s: a 2000 deg/s gyro's full scale
-constexpr double kMaxAccel = 156.9;     // m/s^2: a 16 g accelerometer's full scale
+constexpr double kMaxGyroRate = 35.0;   // rad/s: just beyond a 2000 deg/s gyro's full scale (34.9)
+constexpr double kMaxAccel = 160.0;     // m/s^2: just beyond a 16 g accelerometer's full scale (156.9)
 constexpr std::int64_t kMaxUtime = 1'000'000'000'000'000;  // 31 years of sensor time, in us
 
 bool inRange(const SensedState& s) {

@@ -1,13 +1,16 @@
 // A rate gyro about the pitch axis, sampled at a fixed rate: white noise (per-sample sigma =
 // density * sqrt(rate)), a turn-on bias drawn once, and a bias random walk (per-sample step =
-// walk * sqrt(1 / rate)).
+// walk * sqrt(1 / rate)), saturated at a 2000 deg/s full scale.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
 
 namespace biped::sim {
+
+inline constexpr double kGyroFullScale = 2000.0 * M_PI / 180.0;  // rad/s
 
 class Gyro {
  public:
@@ -18,7 +21,7 @@ class Gyro {
   // The next sample of the true rate; the bias walks before each sample.
   double read(double rate) {
     if (walk_step_ > 0.0) bias_ += walk_step_ * normal_(rng_);
-    return rate + bias_ + (sigma_ > 0.0 ? sigma_ * normal_(rng_) : 0.0);
+    return std::clamp(rate + bias_ + (sigma_ > 0.0 ? sigma_ * normal_(rng_) : 0.0), -kGyroFullScale, kGyroFullScale);
   }
   double bias() const { return bias_; }
   double sigma() const { return sigma_; }

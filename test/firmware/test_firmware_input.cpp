@@ -140,6 +140,65 @@ TEST(FirmwareCore, SafeModeAfterStaleAndDocumentedReentry) {
 namespace biped {
 namespace {
 
+// The raw-sensor fields: the accelerometer and gyro are validated against their full scales, and
+// a state without joint velocities gets finite differences of the encoder angles over the
+// measured time between accepted states.
+TEST(FirmwareInput, ImuFieldsAreValidated) {
+  InputPath in;
+  biped_lcm::robot_state_t s = validState(1);
+  s.accel[1] = std::nan("");
+  in.feed(encode(s));
+  s.seq = 2;
+  s.accel[1] = 9.81;
+  s.accel[0] = 200.0;  // beyond a 16 g accelerometer
+  in.feed(encode(s));
+  s.seq = 3;
+  s.accel[0] = 0.0;
+  s.gyro_pitch_rate = -40.0;  // beyond a 2000 deg/s gyro
+  in.feed(encode(s));
+  s.seq = 4;
+  s.gyro_pitch_rate = INFINITY;
+  in.feed(encode(s));
+  EXPECT_EQ(in.validator.drops(DropReason::kNotFinite), 2);
+  EXPECT_EQ(in.validator.drops(DropReason::kOutOfRange), 2);
+  s.seq = 5;
+  s.gyro_pitch_rate = -0.5;
+  s.accel[0] = 1.5;
+  in.feed(encode(s));
+  ReceivedState latest;
+  ASSERT_NE(in.mailbox.readIfNewer(0, latest), 0u);
+  EXPECT_EQ(latest.state.torso_pitch_rate, -0.5);  // the firmware's pitch rate is the gyro
+  EXPECT_EQ(latest.state.torso_pitch, s.imu_pitch);  // and its pitch the IMU's own
+  EXPECT_EQ(latest.state.accel[0], 1.5);
+}
+
+TEST(FirmwareInput, WithoutJointVelocitiesTheFirmwareDifferentiatesAcceptedStates) {
+  InputPath in;
+  biped_lcm::robot_state_t s = validState(1);
+  s.has_joint_velocity = false;
+  s.joint_velocity[0] = std::nan("");  // not measured: ignored
+  in.feed(encode(s));
+  ReceivedState latest;
+  std::uint64_t v = in.mailbox.readIfNewer(0, latest);
+  ASSERT_NE(v, 0u);
+  for (double x : latest.state.joint_velocity) EXPECT_EQ(x, 0.0);  // nothing to difference yet
+  biped_lcm::robot_state_t bad = s;
+  bad.seq = 2;
+  bad.utime = s.utime + 1000;
+  bad.joint_position[1] += 0.5;  // an encoder jump: 500 rad/s, dropped
+  in.feed(encode(bad));
+  EXPECT_EQ(in.validator.drops(DropReason::kOutOfRange), 1);
+  biped_lcm::robot_state_t next = s;
+  next.seq = 3;
+  next.utime = s.utime + 2000;  // 2 ms after the last accepted state
+  for (int j = 0; j < 6; ++j) next.joint_position[j] += 0.002 * (j + 1);
+  in.feed(encode(next));
+  v = in.mailbox.readIfNewer(v, latest);
+  ASSERT_NE(v, 0u);
+  for (int j = 0; j < 6; ++j) EXPECT_NEAR(latest.state.joint_velocity[j], 1.0 * (j + 1), 1e-9);
+  EXPECT_FALSE(latest.state.has_joint_velocity);
+}
+
 // Found by the fuzzer: timestamps at the ends of int64 overflowed the tick computation.
 TEST(FirmwareInput, ImplausibleTimestampsAreDropped) {
   InputPath in;

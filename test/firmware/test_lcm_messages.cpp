@@ -65,6 +65,29 @@ TEST(LcmMessages, StatusTruthTimingRoundTrip) {
   t.hip_position[0] = 3.5;
   t.contact_force[3] = 300.0;
   EXPECT_EQ(roundTrip(t).hip_position[0], 3.5);
+  for (int j = 0; j < 6; ++j) {
+    t.joint_position[j] = 0.25 * j - 0.5;
+    t.joint_velocity[j] = 1.5 - j;
+  }
+  t.torso_pitch = 0.03125;
+  t.torso_pitch_rate = -0.375;
+  t.gyro_bias = 0.004;
+  t.accel_bias[0] = -0.03;
+  t.accel_bias[1] = 0.045;
+  t.imu_mounting_offset = -0.0175;
+  t.foot_contact[1] = true;
+  const biped_lcm::plant_truth_t dt = roundTrip(t);
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_EQ(dt.joint_position[j], t.joint_position[j]);
+    EXPECT_EQ(dt.joint_velocity[j], t.joint_velocity[j]);
+  }
+  EXPECT_EQ(dt.torso_pitch, 0.03125);
+  EXPECT_EQ(dt.torso_pitch_rate, -0.375);
+  EXPECT_EQ(dt.gyro_bias, 0.004);
+  EXPECT_EQ(dt.accel_bias[0], -0.03);
+  EXPECT_EQ(dt.accel_bias[1], 0.045);
+  EXPECT_EQ(dt.imu_mounting_offset, -0.0175);
+  EXPECT_TRUE(dt.foot_contact[1]);
   EXPECT_EQ(roundTrip(t).contact_force[3], 300.0);
   biped_lcm::loop_timing_t lt{};
   lt.exec_time_us[2] = 12.5;

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The lockstep ODE plant and the firmware binary over LCM walk exactly like `walk --plant ode`
-# in one process: the same per-step energy, duration and controller, bit for bit.
+# in one process: the same per-step energy, duration and controller, bit for bit. Also with the
+# realistic robot profile and the same seed (sensors, finite-difference velocities and all): the
+# profile is deterministic per seed on both paths, and the paths agree.
 set -euo pipefail
 root=$1; bin=$2; out=$(mktemp -d)
 "$root/tools/sil" --no-build --steps 12 --payload-kg 0.25 --supervisor bracket --log-dir "$out" --json "$out/sil.json" > "$out/sil.log"
@@ -16,5 +18,20 @@ for x, y in zip(a["steps"], b["steps"]):
         worst = max(worst, abs(x[key] - y[key]))
 print(f"lockstep over LCM vs in-process: 12 steps, worst difference {worst:.3e}")
 assert worst <= 1e-9, worst
+PY
+robot=(--robot realistic --robot-seed 3)
+"$root/tools/sil" --no-build --steps 8 --payload-kg 0.25 --supervisor bracket "${robot[@]}" --log-dir "$out/r" --json "$out/sil_r.json" > "$out/sil_r.log"
+"$bin/walk" --plant ode --supervisor bracket --payload-kg 0.25 --steps 8 "${robot[@]}" --quiet --json "$out/walk_r.json" > /dev/null
+python3 - "$out/sil_r.json" "$out/walk_r.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["robot"] == b["robot"], (a["robot"], b["robot"])
+assert a["steps_completed"] == b["steps_completed"], (a["steps_completed"], b["steps_completed"])
+assert a["firmware_stats"]["valid_states"] == a["states_sent"], "every state valid"
+for x, y in zip(a["steps"], b["steps"]):
+    assert x["controller_index"] == y["controller_index"], (x["k"], x["controller_index"], y["controller_index"])
+    for key in ("energy_J", "duration_s", "length_m"):
+        assert x[key] == y[key], (x["k"], key, x[key], y[key])
+print(f"realistic robot, seed 3: lockstep over LCM and in-process identical over {a['steps_completed']} steps")
 PY
 rm -rf "$out"
