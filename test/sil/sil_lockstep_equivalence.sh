@@ -34,4 +34,23 @@ for x, y in zip(a["steps"], b["steps"]):
         assert x[key] == y[key], (x["k"], key, x[key], y[key])
 print(f"realistic robot, seed 3: lockstep over LCM and in-process identical over {a['steps_completed']} steps")
 PY
+# lcm-log-csv exports the raw sensors and the truth the estimator will be scored against.
+if [[ -s "$out/r/run.lcmlog" ]]; then
+  mkdir -p "$out/csv"
+  "$bin/lcm-log-csv" "$out/r/run.lcmlog" "$out/csv" > /dev/null
+  python3 - "$out/csv" "$out/sil_r.json" <<'PY'
+import csv, json, sys
+state = list(csv.DictReader(open(sys.argv[1] + "/STATE.csv")))
+truth = list(csv.DictReader(open(sys.argv[1] + "/PLANT_TRUTH.csv")))
+robot = json.load(open(sys.argv[2]))["robot"]
+assert state and truth
+assert all(r["has_joint_velocity"] == "0" for r in state), "realistic: no joint velocities on the bus"
+for key in ("imu_pitch", "gyro_pitch_rate", "accel_x", "accel_z"):
+    assert len({r[key] for r in state}) > 100, key
+offset = float(truth[0]["imu_mounting_offset"])
+assert abs(offset - robot["imu_offset_rad"]) <= 1e-6 * max(1e-3, abs(offset)), (offset, robot["imu_offset_rad"])
+assert all(abs(float(r["gyro_bias"])) <= 0.005 + 1e-3 for r in truth)
+print(f"lcm-log-csv: {len(state)} states, {len(truth)} truth rows, mounting offset {offset:.6f} rad as drawn")
+PY
+fi
 rm -rf "$out"
