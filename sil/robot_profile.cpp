@@ -135,13 +135,13 @@ RobotProfile drawRobotProfile(const RobotProfileOptions& o, std::uint64_t seed) 
   p.sensor_seed = seed;
   const RobotLevels& l = o.levels;
   if (o.groups & kGroupActuators) {
-    drawScales(p.truth.friction_scale, 6, l.friction_error, seed, kFrictionStream);
-    drawScales(p.truth.torque_constant_scale, 6, l.torque_constant_error, seed, kTorqueConstantStream);
+    drawScales(p.truth.friction_scale, kNumPhysicalJoints, l.friction_error, seed, kFrictionStream);
+    drawScales(p.truth.torque_constant_scale, kNumPhysicalJoints, l.torque_constant_error, seed, kTorqueConstantStream);
   }
   if (o.groups & kGroupBodies) {
-    drawScales(p.truth.mass_scale, 7, l.body_error, seed, kMassStream);
-    drawScales(p.truth.inertia_scale, 7, l.body_error, seed, kInertiaStream);
-    drawScales(p.truth.com_scale, 7, l.body_error, seed, kComStream);
+    drawScales(p.truth.mass_scale, kNumRobotBodies, l.body_error, seed, kMassStream);
+    drawScales(p.truth.inertia_scale, kNumRobotBodies, l.body_error, seed, kInertiaStream);
+    drawScales(p.truth.com_scale, kNumRobotBodies, l.body_error, seed, kComStream);
   }
   SensorSettings& s = p.sensors;
   if (o.groups & kGroupEncoders) {

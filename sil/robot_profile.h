@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/cli_args.h"
+#include "ode/ode_plant_options.h"
 #include "sensors/sensor_settings.h"
 
 namespace biped::sim {
@@ -52,20 +53,9 @@ struct RobotProfileOptions {
   RobotLevels levels;
 };
 
-// Per-run draws of the plant's true parameters, as scale factors on the model's table. Physical
-// joint order (left hip, left knee, right hip, right knee, shoulder, elbow); ODE bodies torso,
-// left femur, left tibia, right femur, right tibia, upper arm, forearm.
-struct RobotTruthDraws {
-  double friction_scale[6] = {1, 1, 1, 1, 1, 1};
-  double torque_constant_scale[6] = {1, 1, 1, 1, 1, 1};
-  double mass_scale[7] = {1, 1, 1, 1, 1, 1, 1};
-  double inertia_scale[7] = {1, 1, 1, 1, 1, 1, 1};
-  double com_scale[7] = {1, 1, 1, 1, 1, 1, 1};
-};
-
 struct RobotProfile {
   RobotProfileOptions options;
-  RobotTruthDraws truth;
+  PlantTruthErrors truth;  // the plant's true parameters: OdePlantOptions::truth_errors
   SensorSettings sensors;  // the IMU offset already drawn (imu_offset_fixed)
   std::uint64_t sensor_seed = 1;
   bool ideal() const { return options.groups == 0; }

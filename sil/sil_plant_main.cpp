@@ -142,6 +142,7 @@ int main(int argc, char** argv) {
   if (!sim::parseRobotProfileOptions(args, robot_options, profile_error)) return usageError(profile_error);
   const sim::RobotProfile robot = sim::drawRobotProfile(robot_options);
   sim::OdePlantOptions popt;
+  popt.truth_errors = robot.truth;  // the robot as it is (all 1 for the ideal profile)
   double payload = 0, steps = 30, duration = 0, controller = 0, timeout = 2, control_dt = 1e-3, latency = 0;
   sim::SensorFaultOptions faults;
   if (!args.number("payload-kg", 0, payload) || !args.number("dt", popt.dt_s, popt.dt_s) ||

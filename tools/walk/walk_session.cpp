@@ -46,6 +46,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   sim::OdePlantOptions oopt;
   oopt.dt_s = o.plant_dt_s;
   oopt.friction_mu = o.friction_mu;
+  oopt.truth_errors = o.robot.truth;  // the robot as it is (all 1 for the ideal profile)
   const plant::PayloadSchedule schedule = o.payload;
   std::unique_ptr<sim::OdePlant> ode;
   if (o.plant == "ode") ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k) { return schedule.massAtStep(k); });
