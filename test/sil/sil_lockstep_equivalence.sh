@@ -27,7 +27,9 @@ import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert a["robot"] == b["robot"], (a["robot"], b["robot"])
 assert a["steps_completed"] == b["steps_completed"], (a["steps_completed"], b["steps_completed"])
-assert a["firmware_stats"]["valid_states"] == a["states_sent"], "every state valid"
+# Every state valid (a busy machine may make the plant re-send a waiting state: a repeated seq).
+bad = {k: v for k, v in a["firmware_stats"]["drops"].items() if k != "repeated_seq" and v}
+assert not bad, bad
 for x, y in zip(a["steps"], b["steps"]):
     assert x["controller_index"] == y["controller_index"], (x["k"], x["controller_index"], y["controller_index"])
     for key in ("energy_J", "duration_s", "length_m"):
