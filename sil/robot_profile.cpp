@@ -75,7 +75,10 @@ bool parseRobotProfileOptions(cli::Args& args, RobotProfileOptions& o, std::stri
   if (o.profile == "ideal") o.groups = 0;
   else if (o.profile == "realistic") o.groups = kAllGroups;
   else return (error = "--robot must be ideal or realistic (got '" + o.profile + "')"), false;
-  if (args.has("robot-groups") && !parseGroups(args.string("robot-groups"), o.groups, error)) return false;
+  if (args.has("robot-groups")) {
+    if (!parseGroups(args.string("robot-groups"), o.groups, error)) return false;
+    o.profile = "custom";  // the groups replace the profile's: say so in every report
+  }
   double seed = 1;
   RobotLevels& l = o.levels;
   double bits = l.encoder_bits, latency = l.latency_ticks;

@@ -47,7 +47,7 @@ struct RobotLevels {
 };
 
 struct RobotProfileOptions {
-  std::string profile = "ideal";  // ideal or realistic
+  std::string profile = "ideal";  // ideal, realistic, or custom (--robot-groups given)
   unsigned groups = 0;
   std::uint64_t seed = 1;
   RobotLevels levels;

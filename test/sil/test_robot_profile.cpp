@@ -59,6 +59,7 @@ TEST(RobotProfile, GroupsAloneDrawWhatTheyDrawInRealistic) {
   std::string e;
   ASSERT_TRUE(parse({"--robot", "realistic", "--robot-seed", "9"}, all, e)) << e;
   ASSERT_TRUE(parse({"--robot-groups", "actuators,imu-offset", "--robot-seed", "9"}, alone, e)) << e;
+  EXPECT_EQ(alone.profile, "custom");
   const RobotProfile a = drawRobotProfile(all), b = drawRobotProfile(alone);
   for (int j = 0; j < 6; ++j) EXPECT_EQ(a.truth.friction_scale[j], b.truth.friction_scale[j]);
   EXPECT_EQ(a.sensors.imu_offset_rad, b.sensors.imu_offset_rad);
