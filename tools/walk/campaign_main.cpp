@@ -167,6 +167,7 @@ int runConvergence(const CampaignOptions& c) {
         ++miss_count;
       }
       j << (run ? ", " : "") << "{\"mass_kg\": " << json::number(p) << ", \"robot_seed\": " << c.robot.seed + run % ns
+        << ", \"robot\": " << sim::robotProfileJson(sim::drawRobotProfile(c.robot, c.robot.seed + static_cast<std::uint64_t>(run % ns)))
         << ", \"steps_completed\": " << r.steps_completed << ", \"fall_reason\": " << (r.fell ? json::quoted(r.fall_reason) : "null")
         << ", \"settle_step\": " << s << ", \"final_error_kg\": "
         << json::number(err) << ", \"fell\": " << (r.fell ? "true" : "false") << ", \"controllers\": [";
