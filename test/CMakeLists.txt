@@ -63,16 +63,25 @@ project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_con
 
 project_gtest(test_lcm_messages unit firmware/test_lcm_messages.cpp LIBS lcmtypes_cpp)
 project_gtest(test_firmware_input unit firmware/test_firmware_input.cpp LIBS firmware_app gain_library)
+project_gtest(test_firmware_safety unit firmware/test_firmware_safety.cpp LIBS firmware_app gain_library)
 project_gtest(test_stack_watermark unit firmware/test_stack_watermark.cpp LIBS firmware_app)
 
 # Tests that use LCM multicast run inside a private network namespace.
 set(NETNS_RUN ${CMAKE_SOURCE_DIR}/tools/netns-run)
-project_gtest_plain(test_firmware_loop firmware/test_firmware_loop.cpp LIBS firmware_app gain_library allocation_counter)
+project_gtest_plain(test_firmware_loop firmware/test_firmware_loop.cpp LIBS firmware_app ode_plant gain_library allocation_counter)
+target_include_directories(test_firmware_loop PRIVATE ${CMAKE_SOURCE_DIR}/sil)
 add_test(NAME firmware_timed_loop COMMAND ${NETNS_RUN} $<TARGET_FILE:test_firmware_loop>)
 set_tests_properties(firmware_timed_loop PROPERTIES LABELS timing RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME sil_lockstep_equivalence COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_lockstep_equivalence.sh
                                                ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
+add_executable(foreign-state sil/foreign_state_main.cpp)
+target_link_libraries(foreign-state PRIVATE lcmtypes_cpp project_warnings)
+add_test(NAME sil_input_restarts COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_input_restarts.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_input_restarts PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)
+add_dependencies(test_firmware_loop foreign-state firmware-arm)
+add_test(NAME sil_summary_repeatable COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_summary_repeatable.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(sil_summary_repeatable PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_process_faults COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_process_faults.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_process_faults PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME lcm_spy_under_xvfb COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/lcm_spy_smoke.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)

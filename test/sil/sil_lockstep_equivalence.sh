@@ -5,7 +5,7 @@
 # profile is deterministic per seed on both paths, and the paths agree.
 set -euo pipefail
 root=$1; bin=$2; out=$(mktemp -d)
-"$root/tools/sil" --no-build --steps 12 --payload-kg 0.25 --supervisor bracket --log-dir "$out" --json "$out/sil.json" > "$out/sil.log"
+"$root/tools/sil" --no-build --ramp-ms 0 --steps 12 --payload-kg 0.25 --supervisor bracket --log-dir "$out" --json "$out/sil.json" > "$out/sil.log"
 "$bin/walk" --plant ode --supervisor bracket --payload-kg 0.25 --steps 12 --quiet --json "$out/walk.json" > /dev/null
 python3 - "$out/sil.json" "$out/walk.json" <<'PY'
 import json, sys
@@ -20,7 +20,7 @@ print(f"lockstep over LCM vs in-process: 12 steps, worst difference {worst:.3e}"
 assert worst <= 1e-9, worst
 PY
 robot=(--robot realistic --robot-seed 3)
-"$root/tools/sil" --no-build --steps 8 --payload-kg 0.25 --supervisor bracket "${robot[@]}" --log-dir "$out/r" --json "$out/sil_r.json" > "$out/sil_r.log"
+"$root/tools/sil" --no-build --ramp-ms 0 --steps 8 --payload-kg 0.25 --supervisor bracket "${robot[@]}" --log-dir "$out/r" --json "$out/sil_r.json" > "$out/sil_r.log"
 "$bin/walk" --plant ode --supervisor bracket --payload-kg 0.25 --steps 8 "${robot[@]}" --quiet --json "$out/walk_r.json" > /dev/null
 python3 - "$out/sil_r.json" "$out/walk_r.json" <<'PY'
 import json, sys
