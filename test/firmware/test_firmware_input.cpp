@@ -25,7 +25,8 @@ biped_lcm::robot_state_t validState(std::int64_t seq) {
   s.joint_position[3] = g.fixed_point[kSwingKnee];
   s.joint_position[4] = g.fixed_point[kShoulder];
   s.joint_position[5] = g.fixed_point[kElbow];
-  s.torso_pitch = g.fixed_point[kTorsoPitch];
+  s.has_joint_velocity = true;  // exact velocities (the ideal profile); zeros here
+  s.imu_pitch = g.fixed_point[kTorsoPitch];
   s.foot_contact[0] = true;
   return s;
 }
@@ -73,7 +74,7 @@ TEST(FirmwareInput, EveryBadStateIsDroppedAndCountedByReason) {
   nan.joint_velocity[2] = std::nan("");
   in.feed(encode(nan));
   biped_lcm::robot_state_t inf = validState(13);
-  inf.torso_pitch = INFINITY;
+  inf.imu_pitch = INFINITY;
   in.feed(encode(inf));
   EXPECT_EQ(in.validator.drops(DropReason::kNotFinite), 2);
 
@@ -105,7 +106,7 @@ ReceivedState received(std::int64_t seq, std::int64_t utime, std::int64_t receiv
   r.received_ns = received_ns;
   const biped_lcm::robot_state_t m = validState(1);
   for (int j = 0; j < 6; ++j) r.state.joint_position[j] = m.joint_position[j];
-  r.state.torso_pitch = m.torso_pitch;
+  r.state.torso_pitch = m.imu_pitch;
   r.state.time_s = static_cast<double>(utime) * 1e-6;
   return r;
 }
@@ -174,6 +175,65 @@ TEST(InputResync, OneForeignMessageNeverLocksOutTheStream) {
 
 namespace biped {
 namespace {
+
+// The raw-sensor fields: the accelerometer and gyro are validated against their full scales, and
+// a state without joint velocities gets finite differences of the encoder angles over the
+// measured time between accepted states.
+TEST(FirmwareInput, ImuFieldsAreValidated) {
+  InputPath in;
+  biped_lcm::robot_state_t s = validState(1);
+  s.accel[1] = std::nan("");
+  in.feed(encode(s));
+  s.seq = 2;
+  s.accel[1] = 9.81;
+  s.accel[0] = 200.0;  // beyond a 16 g accelerometer
+  in.feed(encode(s));
+  s.seq = 3;
+  s.accel[0] = 0.0;
+  s.gyro_pitch_rate = -40.0;  // beyond a 2000 deg/s gyro
+  in.feed(encode(s));
+  s.seq = 4;
+  s.gyro_pitch_rate = INFINITY;
+  in.feed(encode(s));
+  EXPECT_EQ(in.validator.drops(DropReason::kNotFinite), 2);
+  EXPECT_EQ(in.validator.drops(DropReason::kOutOfRange), 2);
+  s.seq = 5;
+  s.gyro_pitch_rate = -0.5;
+  s.accel[0] = 1.5;
+  in.feed(encode(s));
+  ReceivedState latest;
+  ASSERT_NE(in.mailbox.readIfNewer(0, latest), 0u);
+  EXPECT_EQ(latest.state.torso_pitch_rate, -0.5);  // the firmware's pitch rate is the gyro
+  EXPECT_EQ(latest.state.torso_pitch, s.imu_pitch);  // and its pitch the IMU's own
+  EXPECT_EQ(latest.state.accel[0], 1.5);
+}
+
+TEST(FirmwareInput, WithoutJointVelocitiesTheFirmwareDifferentiatesAcceptedStates) {
+  InputPath in;
+  biped_lcm::robot_state_t s = validState(1);
+  s.has_joint_velocity = false;
+  s.joint_velocity[0] = std::nan("");  // not measured: ignored
+  in.feed(encode(s));
+  ReceivedState latest;
+  std::uint64_t v = in.mailbox.readIfNewer(0, latest);
+  ASSERT_NE(v, 0u);
+  for (double x : latest.state.joint_velocity) EXPECT_EQ(x, 0.0);  // nothing to difference yet
+  biped_lcm::robot_state_t bad = s;
+  bad.seq = 2;
+  bad.utime = s.utime + 1000;
+  bad.joint_position[1] += 0.5;  // an encoder jump: 500 rad/s, dropped
+  in.feed(encode(bad));
+  EXPECT_EQ(in.validator.drops(DropReason::kOutOfRange), 1);
+  biped_lcm::robot_state_t next = s;
+  next.seq = 3;
+  next.utime = s.utime + 2000;  // 2 ms after the last accepted state
+  for (int j = 0; j < 6; ++j) next.joint_position[j] += 0.002 * (j + 1);
+  in.feed(encode(next));
+  v = in.mailbox.readIfNewer(v, latest);
+  ASSERT_NE(v, 0u);
+  for (int j = 0; j < 6; ++j) EXPECT_NEAR(latest.state.joint_velocity[j], 1.0 * (j + 1), 1e-9);
+  EXPECT_FALSE(latest.state.has_joint_velocity);
+}
 
 // Found by the fuzzer: timestamps at the ends of int64 overflowed the tick computation.
 TEST(FirmwareInput, ImplausibleTimestampsAreDropped) {

@@ -61,12 +61,13 @@ void replay(const std::atomic<bool>& run, const std::string& channel, const std:
     biped_lcm::robot_state_t m{};
     m.seq = static_cast<std::int64_t>(i) + 1;
     m.utime = std::llround(s.time_s * 1e6);
+    m.has_joint_velocity = true;
     for (int j = 0; j < 6; ++j) {
       m.joint_position[j] = s.joint_position[j];
       m.joint_velocity[j] = s.joint_velocity[j];
     }
-    m.torso_pitch = s.torso_pitch;
-    m.torso_pitch_rate = s.torso_pitch_rate;
+    m.imu_pitch = s.torso_pitch;
+    m.gyro_pitch_rate = s.torso_pitch_rate;
     m.foot_contact[0] = s.foot_contact[0];
     m.foot_contact[1] = s.foot_contact[1];
     const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
