@@ -100,6 +100,11 @@ if(BIPED_SANITIZE)
     FAIL_REGULAR_EXPRESSION "ThreadSanitizer|AddressSanitizer|LeakSanitizer|runtime error|loop-thread allocations [1-9]")
 endif()
 
+# The robot as it is: sensor models, robot profiles, finite-difference velocities.
+project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_common)
+project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_common)
+project_gtest(test_robot_walks sil sil/test_robot_walks.cpp LIBS walk_session gain_library)
+
 # The campaign engine (tools/campaign-engine) on tiny dwell campaigns, Dask on 127.0.0.1 only.
 foreach(engine_test workers kinds resume kill external)
   add_test(NAME engine_${engine_test}
