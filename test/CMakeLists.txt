@@ -104,3 +104,11 @@ endif()
 project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_common)
 project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_common)
 project_gtest(test_robot_walks sil sil/test_robot_walks.cpp LIBS walk_session gain_library)
+
+# The campaign engine (tools/campaign-engine) on tiny dwell campaigns, Dask on 127.0.0.1 only.
+foreach(engine_test workers kinds resume kill external)
+  add_test(NAME engine_${engine_test}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_campaign_engine.py ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR} ${engine_test})
+  set_tests_properties(engine_${engine_test} PROPERTIES LABELS integration TIMEOUT 300)
+endforeach()
