@@ -50,7 +50,8 @@ const std::vector<SensedState>& recordedWalk(double seconds) {
 }
 
 // Replays the recording on the state channel at 1 kHz, on absolute deadlines.
-void replay(const std::atomic<bool>& run, const std::string& channel, const std::vector<SensedState>& states) {
+void replay(const std::atomic<bool>& run, const std::string& channel, const std::vector<SensedState>& states,
+            std::atomic<std::int64_t>& published) {
   lcm_t* lcm = lcm_create(kUrl);
   ASSERT_NE(lcm, nullptr);
   std::vector<std::uint8_t> buf(1024);
@@ -72,6 +73,7 @@ void replay(const std::atomic<bool>& run, const std::string& channel, const std:
     m.foot_contact[1] = s.foot_contact[1];
     const int n = m.encode(buf.data(), 0, static_cast<int>(buf.size()));
     lcm_publish(lcm, channel.c_str(), buf.data(), static_cast<unsigned>(n));
+    ++published;
     next.tv_nsec += 1000000;
     if (next.tv_nsec >= 1000000000) {
       next.tv_nsec -= 1000000000;
@@ -121,7 +123,9 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
   std::string error;
   ASSERT_TRUE(loop.start(error)) << error;
   std::atomic<bool> feeding{true}, keep{true};
-  std::thread feeder(replay, std::cref(feeding), std::string("TEST_") + channels::kState, std::cref(walk));
+  std::atomic<std::int64_t> published{0};
+  std::thread feeder(replay, std::cref(feeding), std::string("TEST_") + channels::kState, std::cref(walk),
+                     std::ref(published));
   Sleeper sleeper;
   std::uint64_t allocations = 0;
   StackWatermark stack;
@@ -131,6 +135,7 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
     loop.run(keep);
     allocations = scope.allocations();
   }
+  const std::int64_t published_at_last_tick = published.load();
   sleeper.stop();
   feeding = false;
   feeder.join();
@@ -153,11 +158,13 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
       static_cast<long long>(loop.statesSuperseded()), static_cast<unsigned long long>(allocations),
       stack.highWaterBytes());
   EXPECT_EQ(allocations, 0u);
-  // Counters add up (the receive thread may still add one state after the last tick).
+  // Counters add up. The receive thread runs until loop.stop(): the states it accepts after the
+  // last tick are unread, at most one in flight at that tick plus what the feeder published since
+  // (a loaded machine can delay the stop by a few periods).
   EXPECT_EQ(loop.statesReceived(), loop.validator().accepted() + loop.validator().totalDrops());
   const std::int64_t unread = loop.validator().accepted() - loop.ticksWithNewState() - loop.statesSuperseded();
   EXPECT_GE(unread, 0);
-  EXPECT_LE(unread, 1);
+  EXPECT_LE(unread, 1 + (published.load() - published_at_last_tick));
   // Every period is either a tick or a missed deadline: missed deadlines are counted per period.
   EXPECT_GE(static_cast<double>(t.ticks() + t.missed()), expected - 2);
   EXPECT_LE(static_cast<double>(t.ticks() + t.missed()), expected + 2);
