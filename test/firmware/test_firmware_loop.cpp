@@ -9,6 +9,7 @@
 // walk that did not happen), never on absolute latencies: those are in docs/timing.md.
 #include <gtest/gtest.h>
 #include <lcm/lcm.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include <atomic>
@@ -129,10 +130,13 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
   Sleeper sleeper;
   std::uint64_t allocations = 0;
   StackWatermark stack;
+  rusage usage_before{}, usage_after{};
   {
     test::AllocationScope scope;  // counts the loop thread only
     stack.paint();
+    getrusage(RUSAGE_THREAD, &usage_before);  // loop.run() runs on this thread
     loop.run(keep);
+    getrusage(RUSAGE_THREAD, &usage_after);
     allocations = scope.allocations();
   }
   const std::int64_t published_at_last_tick = published.load();
@@ -170,7 +174,12 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
   EXPECT_LE(static_cast<double>(t.ticks() + t.missed()), expected + 2);
   // Our own execution past the deadline: rare, and not more than the machine explains. (A sleeper
   // that lost periods saw a machine that can also stretch our execution.)
-  EXPECT_LE(static_cast<double>(t.overruns()), 0.01 * expected + 3 + static_cast<double>(sleeper.lost_periods));
+  // The kernel also says how often it took the CPU away from the loop thread (involuntary context
+  // switches: other runnable work on a saturated machine, not our execution).
+  const long preempted = usage_after.ru_nivcsw - usage_before.ru_nivcsw;
+  std::printf("loop thread preempted %ld times (involuntary context switches)\n", preempted);
+  EXPECT_LE(static_cast<double>(t.overruns()),
+            0.01 * expected + 3 + static_cast<double>(sleeper.lost_periods) + static_cast<double>(preempted));
   EXPECT_LT(t.executionHistogram().percentile(50), period_us);
   // Bounded stack: measured ~7.5 KB; the budget is generous (sanitizers move frames around, so
   // only the plain build is held to it).
