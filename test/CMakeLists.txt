@@ -110,5 +110,7 @@ foreach(engine_test workers kinds resume kill external)
   add_test(NAME engine_${engine_test}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_campaign_engine.py ${CMAKE_SOURCE_DIR}
                    ${CMAKE_BINARY_DIR} ${engine_test})
-  set_tests_properties(engine_${engine_test} PROPERTIES LABELS integration TIMEOUT 300)
+  # Label campaign: they need the campaign binary, which the sanitizer builds (labels unit and
+  # integration) do not build.
+  set_tests_properties(engine_${engine_test} PROPERTIES LABELS campaign TIMEOUT 300)
 endforeach()
