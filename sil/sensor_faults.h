@@ -10,6 +10,7 @@
 #include <random>
 
 #include "io/sensed_state.h"
+#include "sensors/sample_delay.h"
 
 namespace biped::sim {
 
@@ -38,7 +39,7 @@ struct TransportFaultOptions {
 
 class SensorFaults {
  public:
-  explicit SensorFaults(const SensorFaultOptions& o) : o_(o), rng_(o.seed) {}
+  explicit SensorFaults(const SensorFaultOptions& o) : o_(o), rng_(o.seed), latency_(o.latency_ticks) {}
 
   // Returns the published state for this tick; `faulted` tells whether anything was altered.
   SensedState apply(const SensedState& truth, std::int64_t tick, bool& faulted) {
@@ -68,18 +69,13 @@ class SensorFaults {
       s.joint_position[kLeftKneeJoint] += o_.glitch_rad;
       faulted = true;
     }
-    if (o_.latency_ticks <= 0) return s;
-    const SensedState out = have_previous_ ? previous_ : s;
-    previous_ = s;
-    have_previous_ = true;
-    return out;
+    return latency_.push(s);
   }
 
  private:
   SensorFaultOptions o_;
   std::mt19937_64 rng_;
-  SensedState previous_{};
-  bool have_previous_ = false;
+  SampleDelay<SensedState> latency_;  // the same one-tick delay as the robot profile's latency group
   int dropout_left_ = 0;
 };
 
