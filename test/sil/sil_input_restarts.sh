@@ -6,14 +6,16 @@
 #  2. the plant killed under the running firmware and a new one started (seq back to 1): the
 #     firmware trips on the stale stream, resynchronizes on the new one, is re-armed with
 #     firmware-arm and walks the new plant's steps.
-# --stale-ms 100: a shared, loaded CI machine stalls best-effort processes for tens of ms.
+# --stale-ms 300: a shared CI machine stalls best-effort processes for tens of ms and, now and
+# then, longer (a run with 100 fell at 2.3 s, alone on the machine); these cases are about restarts,
+# not the limit, and part 2 still waits 0.5 s after the kill, beyond it.
 set -euo pipefail
 bin=$1; out=$(mktemp -d)
 # Only the script itself cleans up (a forked subshell that ran this trap removed $out under a later check).
 trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 
 # 1. A foreign state mid-walk.
-"$bin/firmware" --arm-at-start --stale-ms 100 --quiet --stats-json "$out/fw1.json" > /dev/null &
+"$bin/firmware" --arm-at-start --stale-ms 300 --quiet --stats-json "$out/fw1.json" > /dev/null &
 fw=$!
 sleep 0.3
 "$bin/sil-plant" --mode realtime --steps 8 --quiet --json "$out/plant1.json" > /dev/null &
@@ -36,7 +38,7 @@ print(f"foreign state mid-walk: dropped as seq_jump ({s['drops']['seq_jump']}), 
 PY
 
 # 2. Plant killed and a new one started under the running firmware.
-"$bin/firmware" --arm-at-start --stale-ms 100 --quiet --stats-json "$out/fw2.json" > /dev/null &
+"$bin/firmware" --arm-at-start --stale-ms 300 --quiet --stats-json "$out/fw2.json" > /dev/null &
 fw=$!
 sleep 0.3
 "$bin/sil-plant" --mode realtime --steps 1000 --quiet > /dev/null &
