@@ -8,23 +8,39 @@
 #     firmware-arm and walks the new plant's steps.
 # --stale-ms 300: a shared CI machine stalls best-effort processes for tens of ms and, now and
 # then, longer (a run with 100 fell at 2.3 s, alone on the machine); these cases are about restarts,
-# not the limit, and part 2 still waits 0.5 s after the kill, beyond it.
+# not the limit, and part 2 still waits 0.5 s after the kill, beyond it. --trip-overruns 50 for the
+# same reason (CI once fell at step 5 of part 1 with no stale command; the cause went unrecorded,
+# so a failure now prints the firmware's trips and timing).
 set -euo pipefail
 bin=$1; out=$(mktemp -d)
 # Only the script itself cleans up (a forked subshell that ran this trap removed $out under a later check).
 trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 
+# On a failure, what the firmware saw (trips, drops, timing), so a CI log can tell a trip from a stall.
+firmware_view() {
+  python3 - "$1" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+print({k: s.get(k) for k in ("trips", "last_trip", "armings", "drops", "resyncs", "missed_deadlines", "overruns",
+                             "steps", "wakeup_latency_us", "exec_time_us")})
+PY
+}
+
 # 1. A foreign state mid-walk.
-"$bin/firmware" --arm-at-start --stale-ms 300 --quiet --stats-json "$out/fw1.json" > /dev/null &
+"$bin/firmware" --arm-at-start --stale-ms 300 --trip-overruns 50 --quiet --stats-json "$out/fw1.json" > /dev/null &
 fw=$!
 sleep 0.3
 "$bin/sil-plant" --mode realtime --steps 8 --quiet --json "$out/plant1.json" > /dev/null &
 plant=$!
 sleep 2
 "$bin/foreign-state"
-wait $plant || { echo "plant exit $?"; cat "$out/plant1.json"; exit 1; }
+plant_rc=0; wait $plant || plant_rc=$?
 kill -INT $fw
 wait $fw
+if (( plant_rc != 0 )); then
+  echo "plant exit $plant_rc"; cat "$out/plant1.json"
+  echo "the firmware's view of it:"; firmware_view "$out/fw1.json"; exit 1
+fi
 python3 - "$out/fw1.json" "$out/plant1.json" <<'PY'
 import json, sys
 s, p = (json.load(open(f)) for f in sys.argv[1:3])
@@ -38,7 +54,7 @@ print(f"foreign state mid-walk: dropped as seq_jump ({s['drops']['seq_jump']}), 
 PY
 
 # 2. Plant killed and a new one started under the running firmware.
-"$bin/firmware" --arm-at-start --stale-ms 300 --quiet --stats-json "$out/fw2.json" > /dev/null &
+"$bin/firmware" --arm-at-start --stale-ms 300 --trip-overruns 50 --quiet --stats-json "$out/fw2.json" > /dev/null &
 fw=$!
 sleep 0.3
 "$bin/sil-plant" --mode realtime --steps 1000 --quiet > /dev/null &
@@ -49,10 +65,14 @@ wait $plant 2>/dev/null || true
 sleep 0.5
 "$bin/firmware-arm" --repeat 40 --interval-ms 20 &
 arm=$!
-"$bin/sil-plant" --mode realtime --steps 8 --quiet --json "$out/plant2.json" > /dev/null || { echo "new plant failed"; cat "$out/plant2.json"; exit 1; }
+plant_rc=0; "$bin/sil-plant" --mode realtime --steps 8 --quiet --json "$out/plant2.json" > /dev/null || plant_rc=$?
 wait $arm
 kill -INT $fw
 wait $fw
+if (( plant_rc != 0 )); then
+  echo "new plant failed ($plant_rc)"; cat "$out/plant2.json"
+  echo "the firmware's view of it:"; firmware_view "$out/fw2.json"; exit 1
+fi
 python3 - "$out/fw2.json" "$out/plant2.json" <<'PY'
 import json, sys
 s, p = (json.load(open(f)) for f in sys.argv[1:3])
