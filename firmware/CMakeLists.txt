@@ -3,13 +3,15 @@ add_library(biped_model INTERFACE)
 target_include_directories(biped_model INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(biped_model INTERFACE Eigen3::Eigen)
 
-# Control law, stance bookkeeping, supervisor (double, static memory, no heap in the loop).
+# Control law, stance bookkeeping, state estimation, supervisor, and the walking tick that
+# composes them (double, static memory, no heap in the loop).
 add_library(biped_control STATIC
   control/hzd_control_law.cpp
   control/stance_tracker.cpp
-  control/walking_controller.cpp
+  estimation/state_estimator.cpp
   supervisor/estimator_bank.cpp
-  supervisor/supervisor.cpp)
+  supervisor/supervisor.cpp
+  walking/walking_controller.cpp)
 target_link_libraries(biped_control PUBLIC biped_model PRIVATE project_warnings)
 
 # The generated gait library (gains/, written by tools/make-gain-library), compiled in as constants.

@@ -21,7 +21,7 @@ const char* firmwareModeName(FirmwareMode m) {
 
 FirmwareCore::FirmwareCore(const GaitParameters* library, int count, const FirmwareConfig& config)
     : config_(config),
-      walking_(library, count, config.supervisor, config.initial_controller),
+      walking_(library, count, config.supervisor, config.initial_controller, kLeftLeg, TouchdownSettings{}, config.estimation),
       monitor_(config.trips),
       arm_pending_(config.arm_at_start),
       arm_standing_(config.arm_at_start) {}
@@ -106,7 +106,7 @@ FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t
 
   if ((mode_ == FirmwareMode::kWalking || mode_ == FirmwareMode::kRampIn) && fresh != nullptr) {
     const WalkingController::Tick t = walking_.tick(fresh->state);
-    const Trip tr = monitor_.checkTick(fresh->state, t, walking_.gait(t.active_index));
+    const Trip tr = monitor_.checkTick(t.estimated, t, walking_.gait(t.active_index));
     out.touchdown = t.touchdown;
     if (tr != Trip::kNone) {
       out.trip = tr;

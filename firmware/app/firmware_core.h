@@ -18,7 +18,7 @@
 
 #include "app/input_validator.h"
 #include "app/trip_monitor.h"
-#include "control/walking_controller.h"
+#include "walking/walking_controller.h"
 
 namespace biped {
 
@@ -34,6 +34,7 @@ inline constexpr double kLockstepStaleMs = 500.0;
 
 struct FirmwareConfig {
   SupervisorConfig supervisor;
+  EstimationSettings estimation;
   int initial_controller = 0;
   double stale_ms = kTimedStaleMs;
   // Staleness counts the loop's own time only: each tick adds at most this much (0: no cap) to

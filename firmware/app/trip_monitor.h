@@ -3,7 +3,7 @@
 #pragma once
 
 #include "app/trips.h"
-#include "control/walking_controller.h"
+#include "walking/walking_controller.h"
 
 namespace biped {
 

@@ -2,6 +2,7 @@
 // the model's stance/swing coordinates, and touchdown detection from the state.
 #pragma once
 
+#include "io/joint_map.h"
 #include "io/sensed_state.h"
 #include "model/coordinates.h"
 
@@ -11,6 +12,13 @@ struct TouchdownSettings {
   double min_phase = 0.5;          // touchdown is only accepted in the second half of a step
   double height_threshold_m = 0.0;  // swing toe at or below the ground counts as touchdown
   bool use_contact_switch = true;  // a closed switch on the swing foot also counts
+  // With estimated sensors (noisy, offset IMU; bouncing switches) the toe height is only known to
+  // a few mm: the switch must read closed this many states in a row, with the toe computed no
+  // higher than switch_max_height_m; without the switch, the toe computed this far below the
+  // ground (a switch that failed) is touchdown.
+  int estimated_debounce_states = 1;
+  double estimated_switch_max_height_m = 0.03;
+  double estimated_height_threshold_m = -0.01;
 };
 
 class StanceTracker {
@@ -18,20 +26,22 @@ class StanceTracker {
   explicit StanceTracker(Leg stance = kLeftLeg, TouchdownSettings settings = {}) : stance_(stance), settings_(settings) {}
 
   Leg stance() const { return stance_; }
-  void setStance(Leg l) { stance_ = l; }
+  void setStance(Leg l) {
+    stance_ = l;
+    closed_states_ = 0;
+  }
 
   void toModel(const SensedState& s, Vec7<double>& q, Vec7<double>& qd) const;
   MotorCommand toPhysical(const Vec6<double>& u_model) const;
 
-  // True (and the legs swap) when the swing foot has touched down.
-  bool detectTouchdown(const SensedState& s, const Vec7<double>& q, double phase);
+  // True (and the legs swap) when the swing foot has touched down. estimated: the state is the
+  // firmware's estimate from raw sensors (debounced switch, checked against the kinematics).
+  bool detectTouchdown(const SensedState& s, const Vec7<double>& q, double phase, bool estimated = false);
 
  private:
   Leg stance_;
   TouchdownSettings settings_;
+  int closed_states_ = 0;  // the swing foot's switch read closed this many states in a row
 };
-
-// The physical joint of a model coordinate, for a given stance leg.
-int physicalIndex(int model_coord, Leg stance);
 
 }  // namespace biped

@@ -1,20 +1,24 @@
 // Joint velocities from encoder positions: a second-order low-pass differentiator per joint,
 // H(s) = wc^2 s / (s^2 + 2 zeta wc s + wc^2), discretized with the bilinear transform at the tick
-// rate (not prewarped: prewarping at wc would scale the low-frequency derivative by 1 - (wc T)^2/12,
-// 1.2% at 60 Hz and 1 kHz; unwarped, ramps come out exact and the cutoff moves by that much). Below the cutoff it is a derivative delayed by 2 zeta / wc (3.8 ms at
-// 60 Hz, zeta = 0.707: the ATRIAS choice of a 60 Hz two-pole low-pass after the difference, done
-// as one filter); above it, encoder quantization and noise are cut at 40 dB/decade. Coefficients
-// are computed once; the tick is a few multiply-adds per joint, no allocation.
+// rate (not prewarped, so ramps come out exact; the cutoff moves by (wc T)^2 / 12). Below the
+// cutoff it is a derivative delayed by 2 zeta / wc; above it, encoder quantization and noise are
+// cut at 40 dB/decade. Default 200 Hz, zeta = 0.707: 1.1 ms of delay. ATRIAS's 60 Hz (3.75 ms)
+// cost 4.7 J a step (+19%) and biased the mass estimate by +50 g on the ODE walk at 250 g; 200 Hz
+// cost 1.2 J (docs/estimation.md). It is the bilinear s times LowPass2 (second_order_lowpass.h),
+// which the supervisor applies to its predictions so both sides of its residual carry the delay.
 #pragma once
 
 #include <cmath>
+
+#include "estimation/second_order_lowpass.h"
 
 namespace biped {
 
 struct VelocityFilterSettings {
   double rate_hz = 1000.0;   // the tick rate the coefficients are designed for
-  double cutoff_hz = 60.0;
+  double cutoff_hz = 200.0;
   double damping = 0.70710678118654752;
+  LowPass2Coefficients lowPass() const { return designLowPass2(rate_hz, cutoff_hz, damping); }
 };
 
 template <int N> class JointVelocityFilter {
@@ -22,13 +26,11 @@ template <int N> class JointVelocityFilter {
   explicit JointVelocityFilter(const VelocityFilterSettings& s = VelocityFilterSettings{}) { design(s); }
 
   void design(const VelocityFilterSettings& s) {
-    const double wc = 2.0 * M_PI * s.cutoff_hz;
-    const double k = 2.0 * s.rate_hz;  // bilinear: s = k (1 - 1/z) / (1 + 1/z)
-    const double a0 = k * k + 2.0 * s.damping * wc * k + wc * wc;
-    b0_ = wc * wc * k / a0;  // b1 = 0, b2 = -b0
-    a1_ = (2.0 * wc * wc - 2.0 * k * k) / a0;
-    a2_ = (k * k - 2.0 * s.damping * wc * k + wc * wc) / a0;
-    delay_s_ = 2.0 * s.damping / wc;
+    const LowPass2Coefficients c = designLowPass2(s.rate_hz, s.cutoff_hz, s.damping);
+    b0_ = c.b0 * 2.0 * s.rate_hz;  // times the bilinear s = 2 rate (1 - 1/z) / (1 + 1/z): b1 = 0, b2 = -b0
+    a1_ = c.a1;
+    a2_ = c.a2;
+    delay_s_ = 2.0 * s.damping / (2.0 * M_PI * s.cutoff_hz);
     primed_ = false;
   }
 

@@ -12,6 +12,17 @@ void EstimatorBank::reset(const double* candidates_kg, int count) {
     error_[i].setZero();
   }
   have_previous_ = false;
+  filter_settled_ = false;
+}
+
+void EstimatorBank::clearErrors() {
+  for (int i = 0; i < count_; ++i) error_[i].setZero();
+}
+
+void EstimatorBank::setMeasurementFilter(const LowPass2Coefficients* c) {
+  filter_on_ = c != nullptr;
+  if (c) filter_ = *c;
+  filter_settled_ = false;
 }
 
 void EstimatorBank::update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u, double dt,
@@ -26,9 +37,15 @@ void EstimatorBank::update(const DynamicsTerms<double>& terms, const Vec7<double
       const double gain = lambda > 0.0 ? (1.0 - decay) / lambda : dt;
       const Vec7<double> measured = (qd - previous_qd_) / dt;
       for (int i = 0; i < count_; ++i) {
-        error_[i] = decay * error_[i] + gain * (0.5 * (qdd_start_[i] + qdd_scratch_[i]) - measured);
+        Vec7<double> predicted = 0.5 * (qdd_start_[i] + qdd_scratch_[i]);
+        if (filter_on_) {
+          if (!filter_settled_) filtered_[i].settle(predicted);
+          predicted = filtered_[i].step(filter_, predicted);
+        }
+        error_[i] = decay * error_[i] + gain * (predicted - measured);
         if (in_window) monitoring_[i] += error_[i].squaredNorm() * dt;
       }
+      filter_settled_ = true;
     }
   }
   solver_.prepare(terms, u);

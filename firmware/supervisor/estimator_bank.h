@@ -9,6 +9,7 @@
 
 #include <array>
 
+#include "estimation/second_order_lowpass.h"
 #include "model/payload_bank.h"
 
 namespace biped {
@@ -24,6 +25,14 @@ class EstimatorBank {
   // until the next tick. Accumulates the monitoring signals while `in_window`.
   void update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u, double dt,
               double lambda, bool in_window);
+
+  // With filtered velocities (the firmware's estimate) the measured acceleration is the true one
+  // through the velocity filter's low-pass: the predictions pass through the same low-pass, so
+  // both sides of the residual are delayed alike. nullptr: off (exact velocities).
+  void setMeasurementFilter(const LowPass2Coefficients* c);
+
+  // Zeroes every estimator's error, keeping the filters (the end of the settling after impact).
+  void clearErrors();
 
   int count() const { return count_; }
   double candidate(int i) const { return candidates_[i]; }
@@ -46,6 +55,9 @@ class EstimatorBank {
   std::array<Vec7<double>, kMaxCandidates> error_{};
   std::array<Vec7<double>, kMaxCandidates> qdd_start_{};  // qdd_p at the start of the current tick
   std::array<Vec7<double>, kMaxCandidates> qdd_scratch_{};
+  bool filter_on_ = false, filter_settled_ = false;
+  LowPass2Coefficients filter_;
+  std::array<LowPass2State<Vec7<double>>, kMaxCandidates> filtered_{};
   PayloadBankSolver solver_;
 };
 

@@ -138,8 +138,10 @@ int Supervisor::onStepStart() {
 
 void Supervisor::update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u_applied, double dt) {
   if (bank_.count() == 0) return;
-  const bool in_window = !window_closed_;
-  bank_.update(terms, qd, u_applied, dt, config_.lambda, in_window);
+  const double settle = filtered_ ? config_.filtered_settle_s : 0.0;
+  const bool settled = time_in_step_ >= settle;
+  bank_.update(terms, qd, u_applied, dt, config_.lambda, !window_closed_ && settled);
+  if (!settled && time_in_step_ + dt >= settle) bank_.clearErrors();  // the window starts now
   time_in_step_ += dt;
   if (!window_closed_ && time_in_step_ >= window_s_) closeWindow();
 }

@@ -42,6 +42,11 @@ class Supervisor {
   // input applied until the next tick.
   void update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u_applied, double dt);
 
+  // The estimators' view of filtered velocities (EstimatorBank::setMeasurementFilter).
+  void setMeasurementFilter(const LowPass2Coefficients* c) {
+    bank_.setMeasurementFilter(c);
+    filtered_ = c != nullptr;
+  }
   const SupervisorConfig& config() const { return config_; }
   const EstimatorBank& bank() const { return bank_; }
   const WindowReport& lastWindow() const { return last_window_; }
@@ -79,6 +84,7 @@ class Supervisor {
   double window_s_ = 0.0;
   bool window_closed_ = false;
   bool window_open_step_ = false;  // a window was opened for the current step
+  bool filtered_ = false;          // velocities through the estimate's filter: settle after impact
 
   // Search state.
   std::array<double, 3> triple_{};  // binary: {a, b, c}; bracket: window around the winner

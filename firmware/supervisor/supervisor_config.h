@@ -32,6 +32,9 @@ struct SupervisorConfig {
   // restart_factor times its settled level (and restart_floor) restarts the search.
   double restart_factor = 20.0;
   double restart_floor = 1e-4;
+  // With estimated (filtered) velocities the impact's jump takes the filter a few time constants
+  // to pass: the window starts this long after touchdown (exact velocities: at touchdown).
+  double filtered_settle_s = 0.01;
 };
 
 }  // namespace biped

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "control/stance_tracker.h"
+#include "io/joint_map.h"
 #include "model/actuators.h"
 #include "model/robot_parameters.h"
 

@@ -41,7 +41,7 @@ TEST(JointVelocityFilter, DelayAndGainAtStepFrequencies) {
   }
   std::printf("2 Hz sine, amplitude 3.77 rad/s: error %.3e rad/s, against the delayed derivative (%.2f ms) %.3e\n",
               worst, 1e3 * f.lowFrequencyDelay(), worst_delayed);
-  EXPECT_NEAR(f.lowFrequencyDelay(), 3.75e-3, 1e-4);
+  EXPECT_NEAR(f.lowFrequencyDelay(), 1.125e-3, 1e-5);  // 2 zeta / wc at the default 200 Hz
   EXPECT_LT(worst_delayed, 0.01 * worst);  // the error is the documented delay, nothing else
 }
 
@@ -66,8 +66,9 @@ TEST(JointVelocityFilter, QuantizationNoiseIsSmall) {
   }
   const double rms = std::sqrt(sq / n), raw_rms = std::sqrt(raw_sq / n);
   std::printf("17-bit quantization: velocity error RMS %.2e rad/s filtered, %.2e rad/s raw difference\n", rms, raw_rms);
-  EXPECT_LT(rms, 0.25 * raw_rms);
-  EXPECT_LT(rms, 5e-3);
+  // 200 Hz (measured 7.6e-3 against 2.0e-2 raw): a lower cutoff smooths more and delays more.
+  EXPECT_LT(rms, 0.5 * raw_rms);
+  EXPECT_LT(rms, 1e-2);
 }
 
 }  // namespace

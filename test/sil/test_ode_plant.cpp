@@ -13,7 +13,7 @@
 #include <Eigen/Cholesky>
 
 #include "control/stance_tracker.h"
-#include "control/walking_controller.h"
+#include "walking/walking_controller.h"
 #include "gait_library.h"
 #include "model/model.h"
 #include "ode/ode_plant.h"

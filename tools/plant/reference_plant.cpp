@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "control/stance_tracker.h"
+#include "io/joint_map.h"
 
 namespace biped::plant {
 

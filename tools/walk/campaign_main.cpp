@@ -30,6 +30,7 @@ struct CampaignOptions {
   std::string json_path, markdown_path;
   sim::RobotProfileOptions robot;  // every walk's robot profile
   int robot_seeds = 1;             // convergence: each walk with seeds robot.seed ... robot.seed + N - 1
+  EstimationMode estimation = EstimationMode::kAuto;
 };
 
 // The step the plant really integrates with (ODE's is fixed; --plant-dt is for the reference plant).
@@ -39,6 +40,7 @@ walk::WalkOptions baseWalk(const CampaignOptions& c, double payload, int steps, 
   walk::WalkOptions o;
   o.robot = sim::drawRobotProfile(c.robot, c.robot.seed + static_cast<std::uint64_t>(seed_index));
   o.plant = c.plant;
+  o.estimation.mode = c.estimation;
   o.plant_dt_s = plantStep(c);
   o.payload = plant::PayloadSchedule(payload);
   o.steps = steps;
@@ -372,6 +374,7 @@ int main(int argc, char** argv) {
                   {"json", true, "write the results here", "FILE"},
                   {"markdown", true, "write the table here", "FILE"},
                   {"robot-seeds", true, "convergence: walk each mass and mode with this many robot seeds, --robot-seed on (default 1)", "N"},
+                  {"estimation", true, "the firmware's state estimate: auto (default), measured or estimated", "MODE"},
                   {"help", false, "show this help", ""}};
   for (const cli::OptionSpec& o : sim::robotProfileOptionSpecs()) specs.push_back(o);
   cli::Args args(specs);
@@ -403,6 +406,10 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
   c.robot_seeds = static_cast<int>(seeds);
+  if (!parseEstimationMode(args.string("estimation", "auto").c_str(), c.estimation)) {
+    std::cerr << "campaign: --estimation must be auto, measured or estimated\n";
+    return cli::kExitUsage;
+  }
   const std::string default_masses = kind == "dwell" ? "1:1:400" : kind == "convergence" ? "0:1:400" : "100,200,300,400";
   if (!parseMasses(args.string("masses-g", default_masses), c.masses_kg)) {
     std::cerr << "campaign: bad --masses-g '" << args.string("masses-g") << "'\n";

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
                   {"supervisor", true, "off (default), binary, bracket, bank9 or bank401", "MODE"},
                   {"random-switching", true, "a uniformly random controller every step, seeded (no supervisor)", "SEED"},
                   {"dwell-steps", true, "supervisor dwell time N_d in steps (default 1)", "N"},
+                  {"estimation", true, "the firmware's state estimate: auto (default: estimated without joint velocities), measured or estimated", "MODE"},
                   {"window-fraction", true, "monitoring window T_h / nominal step duration (default 0.8)", "F"},
                   {"lambda", true, "estimator pole, A_p = -lambda I (default 10)", "1/S"},
                   {"trace", true, "CSV time series of every active estimator's |e_p| and l_p", "FILE"},
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
     o.supervisor.random_seed = static_cast<std::uint64_t>(seed);
   }
   if (dwell < 1 || dwell != static_cast<int>(dwell)) return usageError("--dwell-steps must be a positive integer");
+  if (!parseEstimationMode(args.string("estimation", "auto").c_str(), o.estimation.mode))
+    return usageError("--estimation must be auto, measured or estimated");
   o.supervisor.dwell_steps = static_cast<int>(dwell);
   if (o.supervisor.window_fraction <= 0 || o.supervisor.window_fraction > 1.5) return usageError("--window-fraction must be in (0, 1.5]");
   if (o.supervisor.lambda < 0) return usageError("--lambda must be >= 0");

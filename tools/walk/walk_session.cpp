@@ -9,8 +9,7 @@
 #include "common/json_writer.h"
 #include "control/hzd_control_law.h"
 #include "control/phase.h"
-#include "control/walking_controller.h"
-#include "estimation/finite_difference_velocity.h"
+#include "walking/walking_controller.h"
 #include "ode/ode_plant.h"
 #include "ode/sensor_truth_source.h"
 #include "plant/reference_plant.h"
@@ -52,19 +51,12 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   if (o.plant == "ode") ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k) { return schedule.massAtStep(k); });
   sim::Plant& plant = ode ? static_cast<sim::Plant&>(*ode) : reference;
   if (!ode && !o.robot.ideal()) throw std::invalid_argument("runWalk: robot profiles other than ideal need the ODE plant");
-  // The robot's sensors, as sil-plant applies them; without joint velocities on the bus, the
-  // firmware's finite differences over the bus time stamps (utime, as sil-plant sets it).
+  // The robot's sensors, as sil-plant applies them; the firmware's WalkingController estimates
+  // its state from them.
   sim::RobotSensors sensors(o.robot.sensors, o.rate_hz, o.robot.sensor_seed);
-  FiniteDifferenceVelocity differences;
   auto sensed = [&]() {
     if (!ode) return plant.sense();
-    SensedState s = sensors.sample(sim::sensorTruth(*ode));
-    if (!s.has_joint_velocity) {
-      const std::int64_t utime = static_cast<std::int64_t>(std::llround(plant.time() * 1e6)) + 1;
-      differences.differentiate(s.joint_position, utime, s.joint_velocity);
-      differences.commit(s.joint_position, utime);
-    }
-    return s;
+    return sensors.sample(sim::sensorTruth(*ode));
   };
   const GaitParameters& first = library[o.controller];
   plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7), kLeftLeg);
@@ -97,7 +89,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   } else {
     SupervisorConfig sup = o.supervisor;
     if (sup.mode == SupervisorMode::kOff) sup.fixed_controller = o.controller;
-    WalkingController controller(library, count, sup, o.controller);
+    WalkingController controller(library, count, sup, o.controller, kLeftLeg, TouchdownSettings{}, o.estimation);
     auto record_window = [&](const WalkingController::Tick& t) {
       const WindowReport& w = controller.supervisor().lastWindow();
       const int k = t.step - 1;

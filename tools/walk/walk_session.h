@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "control/gait.h"
+#include "estimation/state_estimator.h"
 #include "payload_schedule.h"
 #include "robot_profile.h"
 #include "supervisor/supervisor_config.h"
@@ -28,6 +29,8 @@ struct WalkOptions {
   ControlMode mode = ControlMode::kFirmware;
   // The robot as it is (ODE plant only): plant errors and sensors; default ideal.
   sim::RobotProfile robot = sim::drawRobotProfile(sim::RobotProfileOptions{});
+  // The firmware's state estimate (auto: estimated when the sensors give no joint velocities).
+  EstimationSettings estimation;
   SupervisorConfig supervisor = [] {
     SupervisorConfig c;
     c.mode = SupervisorMode::kOff;

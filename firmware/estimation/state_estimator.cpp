@@ -1,0 +1,131 @@
+#include "estimation/state_estimator.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "estimation/toe_line_pitch.h"
+#include "io/joint_map.h"
+
+namespace biped {
+
+const char* estimationModeName(EstimationMode m) {
+  switch (m) {
+    case EstimationMode::kAuto: return "auto";
+    case EstimationMode::kMeasured: return "measured";
+    case EstimationMode::kEstimated: return "estimated";
+  }
+  return "?";
+}
+
+bool parseEstimationMode(const char* text, EstimationMode& out) {
+  for (EstimationMode m : {EstimationMode::kAuto, EstimationMode::kMeasured, EstimationMode::kEstimated})
+    if (std::strcmp(text, estimationModeName(m)) == 0) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+StateEstimator::StateEstimator(const EstimationSettings& s)
+    : settings_(s), velocity_(s.velocity), pitch_(s.pitch), low_pass_(s.velocity.lowPass()) {}
+
+namespace {
+Vec7<double> modelCoordinates(const SensedState& s, Leg stance, double torso_pitch) {
+  Vec7<double> q;
+  for (int c = 0; c < kNumActuated; ++c) q[c] = s.joint_position[physicalIndex(c, stance)];
+  q[kTorsoPitch] = torso_pitch;
+  return q;
+}
+}  // namespace
+
+SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
+  velocity_.reset(raw.joint_position, raw.has_joint_velocity ? raw.joint_velocity : nullptr);
+  for (int j = 0; j < kNumPhysicalJoints; ++j) {
+    last_position_[j] = raw.joint_position[j];
+    velocity_out_[j] = raw.has_joint_velocity ? raw.joint_velocity[j] : 0.0;
+  }
+  last_time_s_ = raw.time_s;
+  have_last_ = true;
+  pitch_.reset(std::isfinite(raw.torso_pitch) ? raw.torso_pitch : 0.0);
+  have_contact_error_ = false;
+  rate_filter_.settle(raw.torso_pitch_rate);
+  rate_low_passed_ = raw.torso_pitch_rate;
+  if (raw.foot_contact[kLeftLeg] && raw.foot_contact[kRightLeg]) touchdownFix(modelCoordinates(raw, stance, pitch_.pitch()));
+  return output(raw);
+}
+
+void StateEstimator::updateVelocities(const SensedState& raw, double dt) {
+  const double period = 1.0 / settings_.velocity.rate_hz;
+  const double periods = dt / period;
+  const long n = std::lround(periods);
+  if (!(n >= 1 && n <= settings_.max_gap_periods)) {
+    // Time went back, stood still or jumped: restart at rest-free, keeping the last velocities.
+    velocity_.reset(raw.joint_position, velocity_out_);
+    ++counters_.velocity_restarts;
+    return;
+  }
+  // States that did not arrive (a superseded or lost state): the filter still needs one sample a
+  // period, so it gets the straight line between the two it has.
+  if (n > 1) ++counters_.gaps_bridged;
+  double sample[kNumPhysicalJoints];
+  for (long k = 1; k < n; ++k) {
+    const double a = static_cast<double>(k) / static_cast<double>(n);
+    for (int j = 0; j < kNumPhysicalJoints; ++j) sample[j] = last_position_[j] + a * (raw.joint_position[j] - last_position_[j]);
+    velocity_.update(sample, velocity_out_);
+  }
+  velocity_.update(raw.joint_position, velocity_out_);
+}
+
+SensedState StateEstimator::update(const SensedState& raw) {
+  ++counters_.states;
+  if (!have_last_) return reset(raw, kLeftLeg);
+  const double dt = raw.time_s - last_time_s_;
+  updateVelocities(raw, dt);
+  if (!pitch_.tick(dt, raw.torso_pitch_rate, raw.torso_pitch)) ++counters_.pitch_skipped;
+  for (int j = 0; j < kNumPhysicalJoints; ++j) last_position_[j] = raw.joint_position[j];
+  last_time_s_ = raw.time_s;
+  have_last_ = true;
+  const SensedState out = output(raw);
+  rate_low_passed_ = rate_filter_.step(low_pass_, out.torso_pitch_rate);
+  return out;
+}
+
+SensedState StateEstimator::output(const SensedState& raw) {
+  const EstimationMode mode = settings_.mode;
+  estimating_pitch_ = mode == EstimationMode::kEstimated || (mode == EstimationMode::kAuto && !raw.has_joint_velocity);
+  SensedState out = raw;
+  velocities_filtered_ = !raw.has_joint_velocity;
+  if (!raw.has_joint_velocity)
+    for (int j = 0; j < kNumPhysicalJoints; ++j) out.joint_velocity[j] = velocity_out_[j];
+  out.has_joint_velocity = true;
+  if (estimating_pitch_) {
+    out.torso_pitch = pitch_.pitch();
+    out.torso_pitch_rate = pitch_.pitchRate();
+  }
+  return out;
+}
+
+void StateEstimator::noteSwingContact(const Vec7<double>& q_before, const Vec7<double>& q_now) {
+  // Before the impact the swing toe is still above the ground, after it the old stance toe has
+  // begun to lift: the two toe lines err by about as much on either side (0.3-1 mrad each at
+  // 1 kHz on the ODE plant, docs/estimation.md), their mean much less.
+  const double before = toeLinePitch(q_before) - q_before[kTorsoPitch];
+  const double now = toeLinePitch(q_now) - q_now[kTorsoPitch];
+  if (!std::isfinite(before) || !std::isfinite(now)) return;
+  contact_error_ = 0.5 * (before + now);
+  have_contact_error_ = true;
+}
+
+bool StateEstimator::touchdownFix(const Vec7<double>& q_before_swap) {
+  const double toe_line = have_contact_error_ ? pitch_.pitch() + contact_error_ : toeLinePitch(q_before_swap);
+  have_contact_error_ = false;
+  if (!std::isfinite(toe_line) || std::abs(toe_line - pitch_.pitch()) > settings_.max_toe_line_jump_rad) {
+    ++counters_.toe_line_refused;
+    return false;
+  }
+  pitch_.toeLineFix(toe_line);
+  ++counters_.toe_line_fixes;
+  return true;
+}
+
+}  // namespace biped

@@ -1,0 +1,92 @@
+// The firmware's own state estimate from the robot's raw sensors (docs/estimation.md): joint
+// velocities from the encoders (joint_velocity_filter.h), torso pitch and pitch rate from the
+// gyro, the IMU's pitch output and the leg kinematics (torso_pitch_filter.h, toe_line_pitch.h).
+// Runs once per state the tick uses; static memory, no allocation.
+#pragma once
+
+#include <cstdint>
+
+#include "estimation/joint_velocity_filter.h"
+#include "estimation/torso_pitch_filter.h"
+#include "io/sensed_state.h"
+#include "model/coordinates.h"
+
+namespace biped {
+
+// measured: the stream's own velocities (if it has them) and the IMU's pitch, as the ideal SIL
+// publishes them exactly; estimated: the filters' pitch and rate, filtered velocities unless the
+// stream measures them; auto (default): estimated when the stream carries no joint velocities,
+// which is what a robot's raw sensor stream looks like.
+enum class EstimationMode : int { kAuto = 0, kMeasured = 1, kEstimated = 2 };
+const char* estimationModeName(EstimationMode m);
+bool parseEstimationMode(const char* text, EstimationMode& out);
+
+struct EstimationSettings {
+  EstimationMode mode = EstimationMode::kAuto;
+  VelocityFilterSettings velocity;
+  PitchFilterSettings pitch;
+  int max_gap_periods = 5;          // longer gaps between states restart the velocity filter
+  double max_toe_line_jump_rad = 0.15;  // a toe-line fix this far from the estimate is refused
+};
+
+struct EstimatorCounters {
+  std::int64_t states = 0;
+  std::int64_t gaps_bridged = 0;       // states more than one period apart, interpolated
+  std::int64_t velocity_restarts = 0;  // gaps too long (or time going back): filter restarted
+  std::int64_t pitch_skipped = 0;      // states the pitch filter refused (non-finite, bad dt)
+  std::int64_t toe_line_fixes = 0;
+  std::int64_t toe_line_refused = 0;
+};
+
+class StateEstimator {
+ public:
+  explicit StateEstimator(const EstimationSettings& s = EstimationSettings{});
+
+  // A new start (arming): the filters restart from this state. With both feet down the toe line
+  // fixes the pitch at once, so a mounting offset is known before the first step.
+  // Returns the estimate for this first state.
+  SensedState reset(const SensedState& raw, Leg stance);
+  // The state the controller and the supervisor use.
+  SensedState update(const SensedState& raw);
+  // The swing foot's switch closed between the state before (q_before) and this one (q_now), both
+  // in the step's model coordinates with the estimated pitch: the toes were level at the impact,
+  // between the two. Remembers the pitch error the toe line shows there, for touchdownFix.
+  void noteSwingContact(const Vec7<double>& q_before, const Vec7<double>& q_now);
+  // A touchdown: the toe line fixes the pitch, from the noted contact if there is one this step
+  // (carried to now: the estimate plus the error seen then), else from q now (model coordinates
+  // of the step that ends). Returns whether the fix was taken.
+  bool touchdownFix(const Vec7<double>& q_before_swap);
+
+  bool estimatingPitch() const { return estimating_pitch_; }
+  // The last state's joint velocities came from the filter (the stream had none).
+  bool velocitiesFiltered() const { return velocities_filtered_; }
+  // The pitch rate through the velocity filter's low-pass: delayed like the filtered joint
+  // velocities, for the supervisor's residual.
+  double lowPassedPitchRate() const { return rate_low_passed_; }
+  const LowPass2Coefficients& lowPass() const { return low_pass_; }
+  const TorsoPitchFilter& pitchFilter() const { return pitch_; }
+  const EstimatorCounters& counters() const { return counters_; }
+  const EstimationSettings& settings() const { return settings_; }
+
+ private:
+  void updateVelocities(const SensedState& raw, double dt);
+  SensedState output(const SensedState& raw);
+
+  EstimationSettings settings_;
+  JointVelocityFilter<kNumPhysicalJoints> velocity_;
+  TorsoPitchFilter pitch_;
+  EstimatorCounters counters_;
+  double last_time_s_ = 0.0;
+  double last_position_[kNumPhysicalJoints] = {};
+  double velocity_out_[kNumPhysicalJoints] = {};
+  bool have_last_ = false;
+  bool estimating_pitch_ = false;
+  bool velocities_filtered_ = false;
+  LowPass2Coefficients low_pass_;
+  LowPass2State<double> rate_filter_{};
+  double rate_low_passed_ = 0.0;
+  bool have_contact_error_ = false;
+  double contact_error_ = 0.0;  // toe-line pitch minus the estimate, at the noted contact
+};
+
+}  // namespace biped

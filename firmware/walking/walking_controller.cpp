@@ -1,0 +1,76 @@
+#include "walking/walking_controller.h"
+
+#include <cmath>
+
+#include "control/phase.h"
+
+namespace biped {
+
+WalkingController::WalkingController(const GaitParameters* library, int count, const SupervisorConfig& supervisor,
+                                     int initial_index, Leg initial_stance, TouchdownSettings touchdown,
+                                     const EstimationSettings& estimation)
+    : library_(library),
+      count_(count),
+      active_(initial_index),
+      tracker_(initial_stance, touchdown),
+      estimator_(estimation),
+      supervisor_(library, count, supervisor) {
+  restart(initial_index, initial_stance);
+}
+
+void WalkingController::restart(int initial_index, Leg stance) {
+  active_ = initial_index;
+  tracker_.setStance(stance);
+  supervisor_.reset(initial_index);
+  started_ = false;
+}
+
+WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
+  Tick t{};
+  t.estimated = started_ ? estimator_.update(sensed) : estimator_.reset(sensed, tracker_.stance());
+  const bool estimated = estimator_.estimatingPitch();
+  tracker_.toModel(t.estimated, t.q, t.qd);
+  // The swing foot's switch closing: the toes are level between this state and the one before
+  // (the impact fell between them), which is where the toe line is exact; by the time touchdown
+  // is confirmed the old stance toe has already lifted.
+  const bool swing_closed = t.estimated.foot_contact[otherLeg(tracker_.stance())];
+  if (started_ && swing_closed && !swing_was_closed_) estimator_.noteSwingContact(previous_q_, t.q);
+  swing_was_closed_ = swing_closed;
+  const double phase = normalizedPhase(library_[active_], stanceLegAngle<double>(t.q));
+  t.touchdown = started_ && tracker_.detectTouchdown(t.estimated, t.q, phase, estimated);
+  if (t.touchdown) {
+    ++steps_;
+    if (estimator_.touchdownFix(t.q) && estimated) {
+      t.estimated.torso_pitch = estimator_.pitchFilter().pitch();
+      t.estimated.torso_pitch_rate = estimator_.pitchFilter().pitchRate();
+    }
+    tracker_.toModel(t.estimated, t.q, t.qd);  // relabelled
+    swing_was_closed_ = t.estimated.foot_contact[otherLeg(tracker_.stance())];
+  }
+  previous_q_ = t.q;
+  // Sensor time travels as integer microseconds (robot_state_t.utime): quantize the tick the same
+  // way in-process, so `walk` and the LCM harness see identical tick lengths. A gap that is not a
+  // plausible tick (negative, non-finite, a second or more) gives dt = 0: the estimators skip it
+  // (found by fuzzing: huge timestamps overflowed an integer difference).
+  const double gap = sensed.time_s - last_time_;
+  const double dt = started_ && std::isfinite(gap) && gap > 0.0 && gap < 1.0 ? std::round(gap * 1e6) * 1e-6 : 0.0;
+  if (!started_ || t.touchdown) {
+    supervisor_.setMeasurementFilter(estimator_.velocitiesFiltered() ? &estimator_.lowPass() : nullptr);
+    active_ = supervisor_.onStepStart();
+  }
+  started_ = true;
+  last_time_ = sensed.time_s;
+  const DynamicsTerms<double> terms = computeDynamicsTerms<double>(t.q, t.qd);
+  t.control = hzdControl(library_[active_], t.q, t.qd, terms);
+  // The estimators predict with the joint torque: the motor command less the friction it compensates.
+  // With filtered joint velocities, the pitch rate the estimators compare is delayed alike.
+  Vec7<double> qd_seen = t.qd;
+  if (estimator_.velocitiesFiltered()) qd_seen[kTorsoPitch] = estimator_.lowPassedPitchRate();
+  supervisor_.update(terms, qd_seen, t.control.u - t.control.friction, dt);
+  t.command = tracker_.toPhysical(t.control.u);
+  t.active_index = active_;
+  t.step = steps_;
+  return t;
+}
+
+}  // namespace biped

@@ -1,0 +1,61 @@
+// One tick of the walking firmware, the composition above estimation, control and the supervisor:
+//   raw sensors -> state estimate -> stance bookkeeping and touchdown -> the supervisor's choice
+//   of controller at touchdown -> the active library controller's HZD law -> the supervisor's
+//   estimator update with the torque applied -> motor command.
+// The model terms are computed once per tick and shared. Every folder below this one only looks
+// down (test/layering/check_layering.sh).
+#pragma once
+
+#include "control/gait.h"
+#include "control/hzd_control_law.h"
+#include "control/stance_tracker.h"
+#include "estimation/state_estimator.h"
+#include "supervisor/supervisor.h"
+
+namespace biped {
+
+class WalkingController {
+ public:
+  WalkingController(const GaitParameters* library, int count, const SupervisorConfig& supervisor,
+                    int initial_index, Leg initial_stance = kLeftLeg, TouchdownSettings touchdown = {},
+                    const EstimationSettings& estimation = EstimationSettings{});
+
+  struct Tick {
+    MotorCommand command;
+    ControlOutput control;
+    SensedState estimated;  // the state the tick used (physical order, estimates filled in)
+    Vec7<double> q, qd;     // model coordinates after stance bookkeeping
+    bool touchdown;         // this tick started a new step
+    int active_index;       // controller used this tick
+    int step;               // steps completed so far
+  };
+
+  // One raw sensor state (as the robot's sensors give it).
+  Tick tick(const SensedState& sensed);
+
+  // Restarts stepping, the state estimate and the supervisor's search (start-up, re-entry from
+  // safe mode); the estimator restarts on the next tick's state.
+  void restart(int initial_index, Leg stance);
+  int active() const { return active_; }
+  const Supervisor& supervisor() const { return supervisor_; }
+  const StateEstimator& estimator() const { return estimator_; }
+  int stepsCompleted() const { return steps_; }
+  Leg stance() const { return tracker_.stance(); }
+  const GaitParameters& gait(int index) const { return library_[index]; }
+  int librarySize() const { return count_; }
+
+ private:
+  const GaitParameters* library_;
+  int count_;
+  int active_;
+  int steps_ = 0;
+  bool started_ = false;
+  double last_time_ = 0.0;
+  bool swing_was_closed_ = true;  // a switch already closed at the start is no new contact
+  Vec7<double> previous_q_ = Vec7<double>::Zero();
+  StanceTracker tracker_;
+  StateEstimator estimator_;
+  Supervisor supervisor_;
+};
+
+}  // namespace biped
