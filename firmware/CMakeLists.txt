@@ -10,6 +10,7 @@ add_library(biped_control STATIC
   control/stance_tracker.cpp
   estimation/state_estimator.cpp
   supervisor/estimator_bank.cpp
+  supervisor/actuator_fit.cpp
   supervisor/supervisor.cpp
   walking/walking_controller.cpp)
 target_link_libraries(biped_control PUBLIC biped_model PRIVATE project_warnings)

@@ -13,10 +13,19 @@ void EstimatorBank::reset(const double* candidates_kg, int count) {
   }
   have_previous_ = false;
   filter_settled_ = false;
+  fit_on_ = fit_requested_;
+  fit_.reset(count_);
+}
+
+void EstimatorBank::finishWindow() {
+  if (!fit_on_) return;
+  fit_.finish();
+  for (int i = 0; i < count_; ++i) monitoring_[i] = fit_.corrected(i, monitoring_[i]);
 }
 
 void EstimatorBank::clearErrors() {
   for (int i = 0; i < count_; ++i) error_[i].setZero();
+  fit_.clearFiltered();
 }
 
 void EstimatorBank::setMeasurementFilter(const LowPass2Coefficients* c) {
@@ -36,6 +45,7 @@ void EstimatorBank::update(const DynamicsTerms<double>& terms, const Vec7<double
       const double decay = std::exp(-lambda * dt);
       const double gain = lambda > 0.0 ? (1.0 - decay) / lambda : dt;
       const Vec7<double> measured = (qd - previous_qd_) / dt;
+      if (fit_on_) fit_.update(terms, qd, previous_u_, decay, gain, filter_on_ ? &filter_ : nullptr, in_window, dt);
       for (int i = 0; i < count_; ++i) {
         Vec7<double> predicted = 0.5 * (qdd_start_[i] + qdd_scratch_[i]);
         if (filter_on_) {
@@ -43,7 +53,10 @@ void EstimatorBank::update(const DynamicsTerms<double>& terms, const Vec7<double
           predicted = filtered_[i].step(filter_, predicted);
         }
         error_[i] = decay * error_[i] + gain * (predicted - measured);
-        if (in_window) monitoring_[i] += error_[i].squaredNorm() * dt;
+        if (in_window) {
+          monitoring_[i] += error_[i].squaredNorm() * dt;
+          if (fit_on_) fit_.accumulate(i, error_[i], dt);
+        }
       }
       filter_settled_ = true;
     }

@@ -11,10 +11,10 @@
 
 #include "estimation/second_order_lowpass.h"
 #include "model/payload_bank.h"
+#include "supervisor/candidates.h"
+#include "supervisor/actuator_fit.h"
 
 namespace biped {
-
-inline constexpr int kMaxCandidates = 401;
 
 class EstimatorBank {
  public:
@@ -30,6 +30,15 @@ class EstimatorBank {
   // through the velocity filter's low-pass: the predictions pass through the same low-pass, so
   // both sides of the residual are delayed alike. nullptr: off (exact velocities).
   void setMeasurementFilter(const LowPass2Coefficients* c);
+
+  // Unknown friction fitted per candidate over the window (actuator_fit.h); takes effect at the
+  // next reset.
+  void setActuatorFit(bool on) { fit_requested_ = on; }
+  bool frictionFit() const { return fit_on_; }
+  // The window's end: with the friction fit on, each monitoring signal becomes the one left
+  // after that candidate's best friction correction.
+  void finishWindow();
+  const ActuatorFit& friction() const { return fit_; }
 
   // Zeroes every estimator's error, keeping the filters (the end of the settling after impact).
   void clearErrors();
@@ -58,6 +67,8 @@ class EstimatorBank {
   bool filter_on_ = false, filter_settled_ = false;
   LowPass2Coefficients filter_;
   std::array<LowPass2State<Vec7<double>>, kMaxCandidates> filtered_{};
+  bool fit_requested_ = false, fit_on_ = false;
+  ActuatorFit fit_;
   PayloadBankSolver solver_;
 };
 

@@ -185,6 +185,7 @@ void Supervisor::closeWindow() {
   window_closed_ = true;
   const int n = bank_.count();
   if (n == 0) return;
+  bank_.finishWindow();
   const int best = bank_.argmin();
   p_hat_ = bank_.candidate(best);
   if (config_.mode == SupervisorMode::kBracket || config_.mode == SupervisorMode::kBank9) p_hat_ = refineEstimate(best);

@@ -47,6 +47,8 @@ class Supervisor {
     bank_.setMeasurementFilter(c);
     filtered_ = c != nullptr;
   }
+  // Fit unknown friction per candidate (EstimatorBank::setActuatorFit), from the next step on.
+  void setActuatorFit(bool on) { bank_.setActuatorFit(on); }
   const SupervisorConfig& config() const { return config_; }
   const EstimatorBank& bank() const { return bank_; }
   const WindowReport& lastWindow() const { return last_window_; }

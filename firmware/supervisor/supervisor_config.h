@@ -35,6 +35,9 @@ struct SupervisorConfig {
   // With estimated (filtered) velocities the impact's jump takes the filter a few time constants
   // to pass: the window starts this long after touchdown (exact velocities: at touchdown).
   double filtered_settle_s = 0.01;
+  // Fit unknown joint friction per candidate (actuator_fit.h) when the firmware estimates its
+  // state from raw sensors; with the ideal SIL's exact state and model it stays off.
+  bool fit_friction_when_estimating = true;
 };
 
 }  // namespace biped

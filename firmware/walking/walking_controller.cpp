@@ -56,6 +56,7 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
   const double dt = started_ && std::isfinite(gap) && gap > 0.0 && gap < 1.0 ? std::round(gap * 1e6) * 1e-6 : 0.0;
   if (!started_ || t.touchdown) {
     supervisor_.setMeasurementFilter(estimator_.velocitiesFiltered() ? &estimator_.lowPass() : nullptr);
+    supervisor_.setActuatorFit(estimator_.estimatingPitch() && supervisor_.config().fit_friction_when_estimating);
     active_ = supervisor_.onStepStart();
   }
   started_ = true;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The lockstep ODE plant and the firmware binary over LCM walk exactly like `walk --plant ode`
 # in one process: the same per-step energy, duration and controller, bit for bit. Also with the
-# realistic robot profile and the same seed (sensors, finite-difference velocities and all): the
+# realistic robot profile and the same seed (sensors, the firmware's state estimate and all): the
 # profile is deterministic per seed on both paths, and the paths agree.
 set -euo pipefail
 root=$1; bin=$2; out=$(mktemp -d)

@@ -51,12 +51,15 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   if (o.plant == "ode") ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k) { return schedule.massAtStep(k); });
   sim::Plant& plant = ode ? static_cast<sim::Plant&>(*ode) : reference;
   if (!ode && !o.robot.ideal()) throw std::invalid_argument("runWalk: robot profiles other than ideal need the ODE plant");
-  // The robot's sensors, as sil-plant applies them; the firmware's WalkingController estimates
-  // its state from them.
+  // The robot's sensors, as sil-plant applies them, stamped as the bus stamps them (utime in
+  // integer microseconds from 1): the firmware's WalkingController estimates its state from them
+  // with the same time steps in both harnesses.
   sim::RobotSensors sensors(o.robot.sensors, o.rate_hz, o.robot.sensor_seed);
   auto sensed = [&]() {
     if (!ode) return plant.sense();
-    return sensors.sample(sim::sensorTruth(*ode));
+    SensedState s = sensors.sample(sim::sensorTruth(*ode));
+    s.time_s = static_cast<double>(std::llround(plant.time() * 1e6) + 1) * 1e-6;
+    return s;
   };
   const GaitParameters& first = library[o.controller];
   plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7), kLeftLeg);
