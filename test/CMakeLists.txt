@@ -60,6 +60,7 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layeri
 set_tests_properties(layering PROPERTIES LABELS unit)
 
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
+project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_common biped_control gain_library)
 
 project_gtest(test_lcm_messages unit firmware/test_lcm_messages.cpp LIBS lcmtypes_cpp)
 project_gtest(test_firmware_input unit firmware/test_firmware_input.cpp LIBS firmware_app gain_library)
@@ -75,6 +76,8 @@ set_tests_properties(firmware_timed_loop PROPERTIES LABELS timing RUN_SERIAL TRU
 add_test(NAME sil_lockstep_equivalence COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_lockstep_equivalence.sh
                                                ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME sil_realistic_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/realistic_walk.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_realistic_walk PROPERTIES LABELS sil TIMEOUT 300)
 add_executable(foreign-state sil/foreign_state_main.cpp)
 target_link_libraries(foreign-state PRIVATE lcmtypes_cpp project_warnings)
 add_test(NAME sil_input_restarts COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_input_restarts.sh ${CMAKE_BINARY_DIR}/bin)

@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
                   {"trip-saturation-ms", true, "torque-saturation trip: saturated this long (default 100 ms)", "MS"},
                   {"trip-overruns", true, "overrun trip: this many consecutive loop overruns (default 5)", "N"},
                   {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
+                  {"sensor-latency-ticks", true, "ticks from a sensor sample to the tick that uses it, when estimating (default 1)", "N"},
                   {"estimation", true, "state estimate: auto (default: estimated when the state carries no joint velocities), measured (trust the IMU's pitch) or estimated (docs/estimation.md)", "MODE"},
                   {"controller", true, "initial library controller (default 0)", "R"},
                   {"dwell-steps", true, "supervisor dwell time in steps (default 1)", "N"},
@@ -173,6 +174,10 @@ int main(int argc, char** argv) {
     return usageError("--supervisor must be off, binary, bracket, bank9 or bank401");
   if (!parseEstimationMode(args.string("estimation", "auto").c_str(), cfg.firmware.estimation.mode))
     return usageError("--estimation must be auto, measured or estimated");
+  double latency = cfg.firmware.estimation.sensor_latency_ticks;
+  if (!args.number("sensor-latency-ticks", latency, latency) || latency < 0 || latency > 3 || latency != static_cast<int>(latency))
+    return usageError("--sensor-latency-ticks must be an integer in [0, 3]");
+  cfg.firmware.estimation.sensor_latency_ticks = static_cast<int>(latency);
   cfg.firmware.initial_controller = static_cast<int>(controller);
   cfg.firmware.supervisor.fixed_controller = cfg.firmware.initial_controller;
   cfg.firmware.supervisor.dwell_steps = static_cast<int>(dwell);

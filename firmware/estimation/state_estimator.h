@@ -26,6 +26,10 @@ struct EstimationSettings {
   VelocityFilterSettings velocity;
   PitchFilterSettings pitch;
   int max_gap_periods = 5;          // longer gaps between states restart the velocity filter
+  // Ticks from a sensor sample to the tick that uses it (sampling, bus): the supervisor pairs each
+  // state with the torque applied from its instant on. Applies when estimating (the ideal SIL's
+  // exact state has none); the realistic profile's is 1 (--sensor-latency-ticks). At most 3.
+  int sensor_latency_ticks = 1;
   double max_toe_line_jump_rad = 0.15;  // a toe-line fix this far from the estimate is refused
 };
 

@@ -23,6 +23,7 @@ void WalkingController::restart(int initial_index, Leg stance) {
   tracker_.setStance(stance);
   supervisor_.reset(initial_index);
   started_ = false;
+  had_tick_ = false;
 }
 
 WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
@@ -67,7 +68,14 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
   // With filtered joint velocities, the pitch rate the estimators compare is delayed alike.
   Vec7<double> qd_seen = t.qd;
   if (estimator_.velocitiesFiltered()) qd_seen[kTorsoPitch] = estimator_.lowPassedPitchRate();
-  supervisor_.update(terms, qd_seen, t.control.u - t.control.friction, dt);
+  const Vec6<double> joint_torque = t.control.u - t.control.friction;
+  const bool fresh_start = !had_tick_;
+  for (int i = kTorqueHistory - 1; i > 0; --i) applied_[i] = fresh_start ? joint_torque : applied_[i - 1];
+  applied_[0] = joint_torque;
+  had_tick_ = true;
+  int latency = estimator_.estimatingPitch() ? estimator_.settings().sensor_latency_ticks : 0;
+  latency = latency < 0 ? 0 : (latency >= kTorqueHistory ? kTorqueHistory - 1 : latency);
+  supervisor_.update(terms, qd_seen, applied_[latency], dt);
   t.command = tracker_.toPhysical(t.control.u);
   t.active_index = active_;
   t.step = steps_;

@@ -50,9 +50,14 @@ class WalkingController {
   int active_;
   int steps_ = 0;
   bool started_ = false;
+  bool had_tick_ = false;
   double last_time_ = 0.0;
   bool swing_was_closed_ = true;  // a switch already closed at the start is no new contact
   Vec7<double> previous_q_ = Vec7<double>::Zero();
+  // The joint torques of the last ticks, newest first: with sensor latency L the state seen now
+  // was sampled L ticks ago, when the torque of L ticks ago started to act.
+  static constexpr int kTorqueHistory = 4;
+  Vec6<double> applied_[kTorqueHistory] = {};
   StanceTracker tracker_;
   StateEstimator estimator_;
   Supervisor supervisor_;

@@ -110,7 +110,16 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
       step_controller = t.active_index;
       plant.advanceHeld(t.command, tick);
     }
-    if (!plant.failure().failed) record_window(controller.tick(sensed()));  // the last touchdown
+    // The last touchdown: the firmware may see it a few ticks late (sensor latency, a switch that
+    // bounces), so the plant walks on until it does.
+    for (int extra = 0; extra < 20 && !plant.failure().failed; ++extra) {
+      const WalkingController::Tick t = controller.tick(sensed());
+      if (t.touchdown) {
+        record_window(t);
+        break;
+      }
+      plant.advanceHeld(t.command, tick);
+    }
   }
   result.steps_completed = plant.stepsCompleted();
   result.fell = plant.failure().failed;
