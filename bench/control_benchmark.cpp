@@ -4,6 +4,7 @@
 #include "control/hzd_control_law.h"
 #include "gait_library.h"
 #include "supervisor/supervisor.h"
+#include "walking/walking_controller.h"
 
 namespace biped {
 namespace {
@@ -41,6 +42,36 @@ void BM_SupervisorTick(benchmark::State& state) {
 BENCHMARK(BM_SupervisorTick)
     ->Arg(static_cast<int>(SupervisorMode::kBracket))
     ->Arg(static_cast<int>(SupervisorMode::kBank9))
+    ->Arg(static_cast<int>(SupervisorMode::kBank401));
+
+// The firmware's whole walking tick from raw sensors (no joint velocities: the estimator filters
+// them, the pitch filter runs, the supervisor's residual is low-passed and fits the actuator
+// errors), with the supervisor's window kept open. Issue 12's budget: <= 10 us with bracket.
+void BM_EstimatedWalkingTick(benchmark::State& state) {
+  SupervisorConfig cfg;
+  cfg.mode = static_cast<SupervisorMode>(state.range(0));
+  cfg.window_fraction = 100.0;
+  EstimationSettings estimation;
+  estimation.mode = EstimationMode::kEstimated;
+  WalkingController walking(gains::kGaits, gains::kGaitCount, cfg, 4, kLeftLeg, TouchdownSettings{}, estimation);
+  SensedState s;
+  s.has_joint_velocity = false;
+  const Vec7<double> q = q0();
+  const int physical[6] = {kLeftHipJoint, kLeftKneeJoint, kRightHipJoint, kRightKneeJoint, kShoulderJoint, kElbowJoint};
+  for (int c = 0; c < kNumActuated; ++c) s.joint_position[physical[c]] = q[c];
+  s.torso_pitch = q[kTorsoPitch];
+  s.foot_contact[kLeftLeg] = true;
+  int k = 0;
+  for (auto _ : state) {
+    s.time_s = 1e-3 * ++k;
+    s.joint_position[0] += 1e-6;  // a slow ramp: no touchdown, every filter busy
+    s.torso_pitch_rate = 1e-3 * (k % 7);
+    benchmark::DoNotOptimize(walking.tick(s));
+  }
+  state.SetLabel(supervisorModeName(cfg.mode));
+}
+BENCHMARK(BM_EstimatedWalkingTick)
+    ->Arg(static_cast<int>(SupervisorMode::kBracket))
     ->Arg(static_cast<int>(SupervisorMode::kBank401));
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <deque>
 
+#include "support/allocation_counter.h"
 #include "gait_library.h"
 #include "ode/ode_plant.h"
 #include "ode/sensor_truth_source.h"
@@ -24,6 +25,7 @@ struct Scores {
   double velocity_rms = 0, pitch_rms = 0, pitch_rate_rms = 0, bias_error = 0, offset_error = 0;
   int steps = 0;
   bool fell = false;
+  std::uint64_t tick_allocations = 0;  // heap allocations inside the firmware's ticks
 };
 
 Scores walkAndScore(std::uint64_t seed) {
@@ -45,12 +47,18 @@ Scores walkAndScore(std::uint64_t seed) {
   double v_sq = 0, p_sq = 0, r_sq = 0;
   long v_n = 0, p_n = 0;
   double last_touchdown_s = 0;
+  Scores sc;
   while (plant.stepsCompleted() < 8 && !plant.failure().failed) {
     truths.push_back(sensorTruth(plant));
     SensedState s = sensors.sample(truths.back());
     s.time_s = static_cast<double>(std::llround(plant.time() * 1e6) + 1) * 1e-6;
     const SensorTruth& truth = truths.size() > static_cast<std::size_t>(robot.sensors.latency_ticks) ? truths.front() : truths.back();
-    const WalkingController::Tick t = controller.tick(s);
+    WalkingController::Tick t;
+    {
+      const test::AllocationScope scope;
+      t = controller.tick(s);
+      sc.tick_allocations += scope.allocations();
+    }
     if (t.touchdown) last_touchdown_s = plant.time();
     if (plant.time() > 0.2) {  // after the filters' start
       const double e = t.estimated.torso_pitch - truth.torso_pitch;
@@ -69,7 +77,6 @@ Scores walkAndScore(std::uint64_t seed) {
     if (truths.size() > static_cast<std::size_t>(robot.sensors.latency_ticks)) truths.pop_front();
     plant.advanceHeld(t.command, 1e-3);
   }
-  Scores sc;
   sc.steps = plant.stepsCompleted();
   sc.fell = plant.failure().failed;
   sc.velocity_rms = std::sqrt(v_sq / static_cast<double>(v_n));
@@ -91,6 +98,7 @@ TEST(StateEstimation, TracksTheTruthOnRealisticWalks) {
                 static_cast<unsigned long long>(seed), s.steps, s.fell ? " FELL" : "", s.velocity_rms, s.pitch_rms,
                 s.pitch_rate_rms, s.bias_error, s.offset_error);
     EXPECT_FALSE(s.fell) << "seed " << seed;
+    EXPECT_EQ(s.tick_allocations, 0u) << "seed " << seed << ": the estimating tick allocated";
     EXPECT_EQ(s.steps, 8) << "seed " << seed;
     EXPECT_LT(s.velocity_rms, 0.05) << "seed " << seed;
     EXPECT_LT(s.pitch_rms, 2e-3) << "seed " << seed;
