@@ -31,6 +31,7 @@ project_gtest(test_model_impact unit model/test_impact.cpp)
 project_gtest(test_model_actuators unit model/test_actuators.cpp)
 project_gtest(test_joint_velocity_filter unit estimation/test_joint_velocity_filter.cpp)
 project_gtest(test_torso_pitch_filter unit estimation/test_torso_pitch_filter.cpp LIBS gain_library)
+project_gtest(test_state_estimator unit estimation/test_state_estimator.cpp LIBS biped_control)
 project_gtest(test_model_payload_bank unit model/test_payload_bank.cpp)
 project_gtest(test_model_allocations unit model/test_model_allocations.cpp LIBS allocation_counter)
 

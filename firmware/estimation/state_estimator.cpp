@@ -57,8 +57,10 @@ SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
 void StateEstimator::updateVelocities(const SensedState& raw, double dt) {
   const double period = 1.0 / settings_.velocity.rate_hz;
   const double periods = dt / period;
-  const long n = std::lround(periods);
-  if (!(n >= 1 && n <= settings_.max_gap_periods)) {
+  // Checked before rounding: a NaN or astronomically large gap (a fuzzed time stamp) restarts.
+  const bool plausible = periods > 0.5 && periods < settings_.max_gap_periods + 0.5;
+  const long n = plausible ? std::lround(periods) : 0;
+  if (!plausible) {
     // Time went back, stood still or jumped: restart at rest-free, keeping the last velocities.
     velocity_.reset(raw.joint_position, velocity_out_);
     ++counters_.velocity_restarts;
