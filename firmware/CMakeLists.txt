@@ -11,6 +11,7 @@ add_library(biped_control STATIC
   estimation/state_estimator.cpp
   supervisor/estimator_bank.cpp
   supervisor/actuator_fit.cpp
+  supervisor/search_strategy.cpp
   supervisor/supervisor.cpp
   walking/walking_controller.cpp)
 target_link_libraries(biped_control PUBLIC biped_model PRIVATE project_warnings)

@@ -47,7 +47,12 @@ std::uint64_t nextRandom(std::uint64_t& s) {
 }  // namespace
 
 Supervisor::Supervisor(const GaitParameters* library, int count, const SupervisorConfig& config)
-    : library_(library), library_count_(count), config_(config) {
+    : library_(library),
+      library_count_(count),
+      config_(config),
+      binary_search_(library, count),
+      bracket_search_(config),
+      library_bank_(library, count) {
   reset(config.mode == SupervisorMode::kOff ? config.fixed_controller : 0);
 }
 
@@ -75,48 +80,30 @@ void Supervisor::reset(int active_controller) {
   startSearch();
 }
 
+SearchStrategy& Supervisor::strategy() {
+  switch (config_.mode) {
+    case SupervisorMode::kOff: return fixed_search_;
+    case SupervisorMode::kRandom: return random_search_;
+    case SupervisorMode::kBinary: return binary_search_;
+    case SupervisorMode::kBracket: return bracket_search_;
+    case SupervisorMode::kBank9: return library_bank_;
+    case SupervisorMode::kBank401: return gram_bank_;
+  }
+  return fixed_search_;
+}
+
 void Supervisor::startSearch() {
-  triple_ = {params::kPayloadMin_kg, params::kPayloadMax_kg, 0.5 * (params::kPayloadMin_kg + params::kPayloadMax_kg)};
-  bracket_center_ = 0.5 * (params::kPayloadMin_kg + params::kPayloadMax_kg);
-  bracket_spacing_ = config_.bracket_start_spacing_kg;
+  strategy().start();
   settled_ = false;
   settled_level_ = 0.0;
   restart_pending_ = false;
-}
-
-int Supervisor::setCandidatesForStep(double* out) const {
-  switch (config_.mode) {
-    case SupervisorMode::kOff:
-    case SupervisorMode::kRandom: return 0;
-    case SupervisorMode::kBinary:
-      std::copy(triple_.begin(), triple_.end(), out);
-      return 3;
-    case SupervisorMode::kBracket: {
-      // Three candidates centred on the winner, shifted to stay inside [min, max].
-      const double lo = params::kPayloadMin_kg, hi = params::kPayloadMax_kg, h = bracket_spacing_;
-      const double c = std::clamp(bracket_center_, lo + h, hi - h);
-      out[0] = c - h;
-      out[1] = c;
-      out[2] = c + h;
-      return 3;
-    }
-    case SupervisorMode::kBank9:
-      for (int r = 0; r < library_count_; ++r) out[r] = library_[r].nominal_payload_kg;
-      return library_count_;
-    case SupervisorMode::kBank401:
-      for (int g = 0; g < kMaxCandidates; ++g) out[g] = 1e-3 * g;
-      return kMaxCandidates;
-  }
-  return 0;
 }
 
 int Supervisor::onStepStart() {
   if (step_ >= 0 && window_open_step_ && !window_closed_) closeWindow();  // step shorter than T_h
   ++step_;
   // Apply the decision, at most one switch per dwell period.
-  if (config_.mode == SupervisorMode::kRandom) {
-    next_ = static_cast<int>(nextRandom(rng_) % static_cast<std::uint64_t>(library_count_));
-  }
+  if (strategy().switchesRandomly()) next_ = static_cast<int>(nextRandom(rng_) % static_cast<std::uint64_t>(library_count_));
   if (step_ > 0 && next_ != active_ && steps_with_active_ >= config_.dwell_steps) {
     active_ = next_;
     steps_with_active_ = 0;
@@ -127,7 +114,7 @@ int Supervisor::onStepStart() {
     ++restarts_;
   }
   double candidates[kMaxCandidates];
-  const int n = setCandidatesForStep(candidates);
+  const int n = strategy().candidates(candidates);
   bank_.reset(candidates, n);
   time_in_step_ = 0.0;
   window_s_ = config_.window_fraction * library_[active_].step_duration_s;
@@ -188,7 +175,8 @@ void Supervisor::closeWindow() {
   bank_.finishWindow();
   const int best = bank_.argmin();
   p_hat_ = bank_.candidate(best);
-  if (config_.mode == SupervisorMode::kBracket || config_.mode == SupervisorMode::kBank9) p_hat_ = refineEstimate(best);
+  SearchStrategy& search = strategy();
+  if (search.refinesEstimate()) p_hat_ = refineEstimate(best);
   at_edge_ = sameMass(p_hat_, params::kPayloadMin_kg) || sameMass(p_hat_, params::kPayloadMax_kg);
   next_ = nearestController(p_hat_);
   // Hysteresis: a new controller must be closer to p_hat than the active one by a margin, so an
@@ -200,7 +188,7 @@ void Supervisor::closeWindow() {
   const double winner_level = bank_.monitoring(best);
 
   bool restarted = false;
-  if (config_.mode == SupervisorMode::kBinary || config_.mode == SupervisorMode::kBracket) {
+  if (search.restarts()) {
     if (settled_) {
       if (winner_level > std::max(config_.restart_factor * settled_level_, config_.restart_floor)) {
         restart_pending_ = true;
@@ -209,33 +197,9 @@ void Supervisor::closeWindow() {
         settled_level_ = std::max(settled_level_, winner_level);
       }
     }
-    if (!restarted) {
-      if (config_.mode == SupervisorMode::kBinary) {
-        const int second = bank_.second();
-        const double a = bank_.candidate(best), b = bank_.candidate(second);
-        double third = 0.0;
-        for (int i = 0; i < n; ++i)
-          if (i != best && i != second) third = bank_.candidate(i);
-        const double c = 0.5 * (a + b);
-        bool in_grid = false;
-        for (int r = 0; r < library_count_; ++r) in_grid = in_grid || sameMass(library_[r].nominal_payload_kg, c);
-        const bool refine = in_grid && !sameMass(c, a) && !sameMass(c, b);
-        std::array<double, 3> next_set = {a, b, refine ? c : third};
-        const bool unchanged = !refine;
-        triple_ = next_set;
-        if (unchanged && !settled_) {
-          settled_ = true;
-          settled_level_ = winner_level;
-        }
-      } else {
-        const bool was_at_min = bracket_spacing_ <= config_.bracket_min_spacing_kg + kMassTolerance;
-        bracket_center_ = bank_.candidate(best);  // the search stays on the grid
-        bracket_spacing_ = std::max(0.5 * bracket_spacing_, config_.bracket_min_spacing_kg);
-        if (was_at_min && !settled_) {
-          settled_ = true;
-          settled_level_ = winner_level;
-        }
-      }
+    if (!restarted && search.onWindow(bank_, best) && !settled_) {
+      settled_ = true;
+      settled_level_ = winner_level;
     }
   }
 

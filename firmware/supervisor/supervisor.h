@@ -10,6 +10,7 @@
 
 #include "control/gait.h"
 #include "supervisor/estimator_bank.h"
+#include "supervisor/search_strategy.h"
 #include "supervisor/supervisor_config.h"
 
 namespace biped {
@@ -68,7 +69,8 @@ class Supervisor {
   void closeWindow();
   double refineEstimate(int best) const;
   void startSearch();
-  int setCandidatesForStep(double* out) const;
+  // The active mode's search (the one place that looks at the mode).
+  SearchStrategy& strategy();
 
   const GaitParameters* library_;
   int library_count_;
@@ -88,10 +90,13 @@ class Supervisor {
   bool window_open_step_ = false;  // a window was opened for the current step
   bool filtered_ = false;          // velocities through the estimate's filter: settle after impact
 
-  // Search state.
-  std::array<double, 3> triple_{};  // binary: {a, b, c}; bracket: window around the winner
-  double bracket_center_ = 0.2;
-  double bracket_spacing_ = 0.2;
+  // Search state: one strategy a mode (static memory), and the settle/restart bookkeeping.
+  FixedControllerSearch fixed_search_;
+  RandomSwitching random_search_;
+  BinarySearch binary_search_;
+  BracketSearch bracket_search_;
+  LibraryBank library_bank_;
+  GramBank gram_bank_;
   bool settled_ = false;
   double settled_level_ = 0.0;
   bool restart_pending_ = false;
