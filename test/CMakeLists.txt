@@ -60,6 +60,7 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layeri
 set_tests_properties(layering PROPERTIES LABELS unit)
 
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
+project_gtest(test_ode_agreement sil sil/test_ode_agreement.cpp LIBS ode_plant reference_plant biped_control gain_library)
 
 project_gtest(test_lcm_messages unit firmware/test_lcm_messages.cpp LIBS lcmtypes_cpp)
 project_gtest(test_firmware_input unit firmware/test_firmware_input.cpp LIBS firmware_app gain_library)
@@ -114,3 +115,8 @@ foreach(engine_test workers kinds resume kill external)
   # integration) do not build.
   set_tests_properties(engine_${engine_test} PROPERTIES LABELS campaign TIMEOUT 300)
 endforeach()
+# tools/fault-campaign on the engine: 4 lockstep levels x 3 seeds over LCM, 1 and 2 workers.
+add_test(NAME engine_faults
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_fault_campaign.py ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(engine_faults PROPERTIES LABELS campaign TIMEOUT 600)

@@ -28,6 +28,7 @@ def write_atomic(path, text):
 
 
 def campaign_dir(out_root, name, binary_hash, shards):
+    """binary_hash: the SHA-256 of the binary, or a list of them (a kind that runs several)."""
     spec = json.dumps({"binary_sha256": binary_hash, "shards": [a for a, _ in shards]}, sort_keys=True)
     return os.path.join(out_root, name, hashlib.sha256(spec.encode()).hexdigest()[:16])
 
@@ -94,7 +95,12 @@ def run_campaign(campaign, binary, out_root, name, scheduler=None, workers=1, sh
     if not os.access(binary, os.X_OK):
         raise EngineError(f"{binary} not found: build first (tools/build)")
     shards = campaign.shards()
-    directory = campaign_dir(out_root, name, file_sha256(binary), shards)
+    hashed = campaign.hashed_files(binary) if hasattr(campaign, "hashed_files") else [binary]
+    for path in hashed:
+        if not os.access(path, os.R_OK):
+            raise EngineError(f"{path} not found: build first (tools/build)")
+    hashes = [file_sha256(p) for p in hashed]
+    directory = campaign_dir(out_root, name, hashes[0] if len(hashes) == 1 else hashes, shards)
     os.makedirs(directory, exist_ok=True)
     paths = [os.path.join(directory, f"shard-{i:05d}.json") for i in range(len(shards))]
     done = {i: s for i, (p, (args, _)) in enumerate(zip(paths, shards)) if (s := load_done(p, args)) is not None}
@@ -137,7 +143,8 @@ def run_campaign(campaign, binary, out_root, name, scheduler=None, workers=1, sh
                 cluster.close()
     wall = time.time() - started
 
-    merged = campaign.merge([done[i]["result"] for i in range(len(shards))])
+    records = [done[i] for i in range(len(shards))]
+    merged = campaign.merge_records(records) if hasattr(campaign, "merge_records") else campaign.merge([r["result"] for r in records])
     text = json.dumps(merged, indent=2) + "\n"
     write_atomic(os.path.join(directory, "result.json"), text)
     steps_run = sum(campaign.steps_walked(done[i]["result"]) for i in todo)

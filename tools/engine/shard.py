@@ -20,7 +20,8 @@ def _die_with_worker():
 
 
 def run_shard(binary, args):
-    """Runs `binary args --json FILE`; returns the exit code, the JSON text and where it ran."""
+    """Runs `binary args --json FILE`; returns the exit code, the JSON text and where it ran.
+    An argument "{shard_dir}" becomes a temporary directory, deleted with the shard (logs)."""
     started = time.time()
     where = f"{socket.gethostname()}:{os.getpid()}"
     if not os.access(binary, os.X_OK):
@@ -28,6 +29,7 @@ def run_shard(binary, args):
                 "seconds": 0.0, "worker": where}
     with tempfile.TemporaryDirectory(prefix="campaign-shard-") as tmp:
         out = os.path.join(tmp, "shard.json")
+        args = [tmp if a == "{shard_dir}" else a for a in args]
         proc = subprocess.run([binary, *args, "--json", out], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
                               text=True, preexec_fn=_die_with_worker, check=False)
         text = ""
