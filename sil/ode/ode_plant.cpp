@@ -137,7 +137,6 @@ bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, cons
   ode::CoulombBound coulomb[2];
   for (Leg leg : {kLeftLeg, kRightLeg})
     coulomb[leg].start(contact_->loaded(leg) ? mu * contact_->force(leg)[1] : dInfinity);
-  robot_->save(friction_snapshot_);
   for (int iteration = 0;; ++iteration) {
     const double bound[2] = {coulomb[kLeftLeg].bound(), coulomb[kRightLeg].bound()};
     contact_->update(*robot_, in_contact, s, bound);
@@ -155,7 +154,7 @@ bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, cons
       if (!coulomb[leg].accept(f[0], f[1], mu, kFrictionConeTolerance)) coulomb_ok = false;
     }
     if (coulomb_ok || iteration == kMaxFrictionIterations) return true;
-    robot_->restore(friction_snapshot_);
+    robot_->restore(snapshot_);  // the state this world step started from (integrate() saved it)
   }
 }
 

@@ -71,8 +71,9 @@ class OdePlant final : public Plant {
   PayloadAtStep payload_at_step_;
   std::unique_ptr<ode::OdeRobot> robot_;  // owns the world; destroyed after contact_
   std::unique_ptr<ode::GroundContact> contact_;
-  ode::OdeRobot::Snapshot snapshot_{};           // start of a step that may be split at a touchdown
-  ode::OdeRobot::Snapshot friction_snapshot_{};  // start of a world step that may be re-solved
+  // The state every world step starts from: a step split at a touchdown or re-solved for
+  // Coulomb's law goes back to it (integrate() saves it before each world step).
+  ode::OdeRobot::Snapshot snapshot_{};
 
   Leg stance_ = kLeftLeg;
   double time_ = 0.0;

@@ -52,11 +52,16 @@ OdeRobot::OdeRobot(const PlantTruthErrors& errors) {
   for (auto& b : bodies_) b = dBodyCreate(world_);
   for (const BodyDescription& d : kBodies) {
     const int part = static_cast<int>(partOfLink(d.link, kLeftLeg));
-    const double table_inertia = d.inertia_kgm2 * errors.inertia_scale[part];
-    const double inertia = d.link == kForearm ? table_inertia - kPayloadBodyInertia_kgm2 : table_inertia;
-    setPointMassAndInertia(body(static_cast<Part>(part)), d.mass_kg * errors.mass_scale[part], inertia);
+    const double mass = d.mass_kg * errors.mass_scale[part], inertia = d.inertia_kgm2 * errors.inertia_scale[part];
+    if (d.link == kForearm) {
+      forearm_mass_ = mass;
+      forearm_inertia_ = inertia;
+      forearm_com_ = comFromHip(d, kLeftLeg);
+    } else {
+      setPointMassAndInertia(body(static_cast<Part>(part)), mass, inertia);
+    }
   }
-  setPayloadMass(0.0);
+  setForearmMass();  // no payload yet
 
   // Joints are created in the zero configuration (standing straight, left toe at the origin), so
   // ODE's zero hinge angles are the model's zero angles.
@@ -84,10 +89,6 @@ OdeRobot::OdeRobot(const PlantTruthErrors& errors) {
     dJointSetHingeAxis(j, 0, 1, 0);
     hinges_[s.joint] = j;
   }
-  hand_ = dJointCreateFixed(world_, nullptr);
-  dJointAttach(hand_, body(Part::kForearm), body(Part::kPayload));
-  dJointSetFixed(hand_);
-
   const Vec2<double> left_toe = pointFromToe(hip_relative::kStanceToe, t);
   const Vec2<double> right_toe = pointFromToe(hip_relative::kSwingToe, t);
   const Vec2<double> hip = pointFromToe(hip_relative::kHip, t);
@@ -124,8 +125,8 @@ void OdeRobot::place(const Vec7<double>& q, const Vec7<double>& qd, Leg stance, 
     const Vec2<double> v = pointVelocity<double>(c, t);  // the stance toe is at rest
     placeBody(part, toe_x + p[0], toe_z + p[1], phi[link], v[0], v[1], t.omega[link]);
   };
-  for (const BodyDescription& d : kBodies) put(partOfLink(d.link, stance), comFromHip(d, stance), d.link);
-  put(Part::kPayload, hip_relative::kHand, kForearm);  // rigidly carried by the forearm
+  for (const BodyDescription& d : kBodies)
+    put(partOfLink(d.link, stance), d.link == kForearm ? forearmWithPayloadCom(payload_kg_) : comFromHip(d, stance), d.link);
 }
 
 PointCoefficients OdeRobot::comFromHip(const BodyDescription& d, Leg stance) const {
@@ -134,14 +135,57 @@ PointCoefficients OdeRobot::comFromHip(const BodyDescription& d, Leg stance) con
   return c;
 }
 
-void OdeRobot::setPayloadMass(double kg) {
-  setPointMassAndInertia(body(Part::kPayload), std::max(kg, kMinPayloadBodyMass_kg), kPayloadBodyInertia_kgm2);
+// Forearm COM and hand lie on the forearm's axis (the body's z axis): only their forearm
+// coefficients differ, by the signed distance along it.
+PointCoefficients OdeRobot::forearmWithPayloadCom(double payload_kg) const {
+  const double m = forearm_mass_ + payload_kg;
+  return forearm_com_.scaled(forearm_mass_ / m).plus(hip_relative::kHand.scaled(payload_kg / m));
 }
 
-double OdeRobot::payloadBodyMass() const {
-  dMass m;
-  dBodyGetMass(body(Part::kPayload), &m);
-  return m.mass;
+void OdeRobot::setForearmMass() {
+  // The forearm's inertia about its own COM plus both masses' about the common one.
+  const double d = hip_relative::kHand.c[kForearm] - forearm_com_.c[kForearm];
+  const double inertia = forearm_inertia_ + forearm_mass_ * payload_kg_ / (forearm_mass_ + payload_kg_) * d * d;
+  setPointMassAndInertia(body(Part::kForearm), forearm_mass_ + payload_kg_, inertia);
+}
+
+void OdeRobot::setPayloadMass(double kg) {
+  kg = std::max(kg, 0.0);
+  if (kg == payload_kg_) return;
+  const double shift = forearmWithPayloadCom(kg).c[kForearm] - forearmWithPayloadCom(payload_kg_).c[kForearm];
+  dBodyID forearm = body(Part::kForearm), upper_arm = body(Part::kUpperArm);
+  dJointID elbow = hinge(kElbowJoint);  // body 1 the forearm, body 2 the upper arm
+  // The elbow's anchors in each body's frame, the forearm's relative to its new origin.
+  dVector3 world1, world2, a1, a2, p, v;
+  dJointGetHingeAnchor(elbow, world1);
+  dJointGetHingeAnchor2(elbow, world2);
+  dBodyGetPosRelPoint(forearm, world1[0], world1[1], world1[2], a1);
+  dBodyGetPosRelPoint(upper_arm, world2[0], world2[1], world2[2], a2);
+  a1[2] -= shift;
+  dBodyGetRelPointPos(forearm, 0, 0, shift, p);  // the new COM, along the body's z axis
+  dBodyGetRelPointVel(forearm, 0, 0, shift, v);
+  // ODE sets a hinge's anchors from one world point and its zero angle from the bodies' present
+  // orientations. Both bodies are put in the pose the hinge was made in (no rotation) with the
+  // anchors at the origin, the anchors set, and the bodies put back: anchors as above, zero angle
+  // as made.
+  const dQuaternion identity = {1, 0, 0, 0};
+  dQuaternion q1, q2;
+  dBodyCopyQuaternion(forearm, q1);
+  dBodyCopyQuaternion(upper_arm, q2);
+  dVector3 upper_arm_position;
+  dBodyCopyPosition(upper_arm, upper_arm_position);
+  dBodySetQuaternion(forearm, identity);
+  dBodySetQuaternion(upper_arm, identity);
+  dBodySetPosition(forearm, -a1[0], -a1[1], -a1[2]);
+  dBodySetPosition(upper_arm, -a2[0], -a2[1], -a2[2]);
+  dJointSetHingeAnchor(elbow, 0, 0, 0);
+  dBodySetQuaternion(forearm, q1);
+  dBodySetQuaternion(upper_arm, q2);
+  dBodySetPosition(upper_arm, upper_arm_position[0], upper_arm_position[1], upper_arm_position[2]);
+  dBodySetPosition(forearm, p[0], p[1], p[2]);
+  dBodySetLinearVel(forearm, v[0], v[1], v[2]);
+  payload_kg_ = kg;
+  setForearmMass();
 }
 
 void OdeRobot::projectToPlane() {

@@ -1,5 +1,6 @@
-// The robot as ODE rigid bodies: torso, two femurs, two tibias, upper arm, forearm and the payload
-// (a point mass fixed at the hand), with hinges about +y at hips, knees, shoulder and elbow.
+// The robot as ODE rigid bodies: torso, two femurs, two tibias, upper arm and forearm, the payload
+// (a point mass at the hand) part of the forearm body, with hinges about +y at hips, knees,
+// shoulder and elbow.
 // Every number comes from firmware/model/robot_parameters.h through the model's point tables.
 //
 // World frame: x forward, z up, y into the page; every body rotates about +y only, and a
@@ -20,17 +21,14 @@
 namespace biped::sim::ode {
 
 // The physical bodies (not stance/swing roles).
-enum class Part : int { kTorso, kLeftFemur, kLeftTibia, kRightFemur, kRightTibia, kUpperArm, kForearm, kPayload };
-inline constexpr int kNumParts = 8;
+// The forearm body carries the payload: its mass, centre of mass and inertia are the forearm's and
+// the payload's together (a body of its own, held by a fixed joint, cost six constraint rows in
+// every solve).
+enum class Part : int { kTorso, kLeftFemur, kLeftTibia, kRightFemur, kRightTibia, kUpperArm, kForearm };
+inline constexpr int kNumParts = 7;
 
 // The body carrying model link `link` while `stance` is the stance leg.
 Part partOfLink(LinkId link, Leg stance);
-
-// The payload body's rotational inertia (ODE needs a positive-definite inertia). It is taken
-// off the forearm's inertia, so forearm plus payload have exactly the model's sagittal inertia.
-inline constexpr double kPayloadBodyInertia_kgm2 = 1e-6;
-// ODE needs a positive mass: a zero payload is simulated as this (3e-8 of the robot's mass).
-inline constexpr double kMinPayloadBodyMass_kg = 1e-6;
 
 class OdeRobot {
  public:
@@ -52,8 +50,11 @@ class OdeRobot {
   // links and velocities from the pinned model's kinematics.
   void place(const Vec7<double>& q, const Vec7<double>& qd, Leg stance, double toe_x, double toe_z);
 
+  // The payload at the hand: the forearm body's mass, inertia and centre of mass become the
+  // forearm's and the payload's together. The body's origin (its centre of mass) moves along the
+  // forearm, the motion of the rigid forearm unchanged, and the elbow keeps its anchors.
   void setPayloadMass(double kg);
-  double payloadBodyMass() const;
+  double payloadBodyMass() const { return payload_kg_; }
 
   // Removes the out-of-plane round-off ODE accumulates (y position and velocity, angular velocity
   // about x and z, rotation other than about y); see the README for why Plane2D is not used.
@@ -76,8 +77,10 @@ class OdeRobot {
 
  private:
   void placeBody(Part part, double x, double z, double phi, double vx, double vz, double omega);
-  // Where a body's centre of mass is (from the hip), with its COM error.
+  // Where a body's centre of mass is (from the hip), with its COM error; the forearm's with the payload.
   PointCoefficients comFromHip(const BodyDescription& d, Leg stance) const;
+  PointCoefficients forearmWithPayloadCom(double payload_kg) const;
+  void setForearmMass();
 
   std::array<double, kNumRobotBodies> com_scale_{};
 
@@ -88,7 +91,9 @@ class OdeRobot {
   dWorldID world_ = nullptr;
   std::array<dBodyID, kNumParts> bodies_{};
   std::array<dJointID, kNumPhysicalJoints> hinges_{};
-  dJointID hand_ = nullptr;  // fixed joint forearm-payload
+  double forearm_mass_ = 0.0, forearm_inertia_ = 0.0;  // the forearm's own (with truth errors)
+  PointCoefficients forearm_com_{};                      // the forearm's own COM, from the hip
+  double payload_kg_ = 0.0;
   dVector3 toe_local_[2] = {};
   dVector3 hip_local_ = {};
 };

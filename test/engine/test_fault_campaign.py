@@ -51,6 +51,12 @@ def main():
         check(info["shards"] == 4 * SEEDS, f"expected {4 * SEEDS} shards (4 levels x {SEEDS} seeds): {info}")
         two, text2, info2, cmd2 = run(tmp, "two", 2)
         check(len(info2["workers"]) == 2, f"2 workers did not both run shards: {info2['workers']}")
+        if one != two:
+            a, b = json.loads(one), json.loads(two)
+            for x, y in zip(a["levels"], b["levels"]):
+                for r, q in zip(x["runs"], y["runs"]):
+                    if r != q:
+                        print(f"{x['kind']} {x['level']} seed {r['seed']}:\n  1 worker  {r}\n  2 workers {q}", file=sys.stderr)
         check(one == two, "1 worker and 2 workers merged different bytes (lockstep runs must repeat)")
         levels = {(x["kind"], x["level"]): x for x in json.loads(one)["levels"]}
         none = levels[("none", "-")]

@@ -49,7 +49,7 @@ TEST(OdeAgreement, SteadyStepMatchesTheReferencePlant) {
   const int r = 5;  // the 250 g controller, the SIL scenario's
   const double payload = gains::kGaits[r].nominal_payload_kg;
   const int steps = 20, window = 10;
-  plant::ReferencePlant reference(plant::ReferencePlantOptions{}, PayloadSchedule(payload));
+  plant::ReferencePlant reference(plant::ReferencePlantOptions{}, plant::PayloadSchedule(payload));
   OdePlant ode(OdePlantOptions{}, [payload](int) { return payload; });
   const Steady a = walkSteady(reference, r, steps, window);
   const Steady b = walkSteady(ode, r, steps, window);

@@ -42,7 +42,7 @@ class Faults:
     kind = "faults"
     ok_exit_codes = (0, 3, 4)  # walked, fell, a process failed: each is a finding (the JSON must exist)
 
-    def __init__(self, faults, seeds, steps, build_dir, unanswered_ms=20.0):
+    def __init__(self, faults, seeds, steps, build_dir, unanswered_ms=200.0):
         self.faults, self.seeds, self.steps, self.unanswered_ms = faults, seeds, steps, unanswered_ms
         self.build_dir = build_dir
 

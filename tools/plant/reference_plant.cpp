@@ -15,6 +15,7 @@ ReferencePlant::ReferencePlant(ReferencePlantOptions options, PayloadSchedule pa
 void ReferencePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance) {
   q_ = q;
   qd_ = qd;
+  k1_valid_ = false;
   stance_ = stance;
   time_ = 0.0;
   step_start_ = 0.0;
@@ -33,11 +34,10 @@ ReferencePlant::State ReferencePlant::derivative(const State& x, const ModelTorq
   return {x.qd, qdd, power, u.squaredNorm()};
 }
 
-ReferencePlant::State ReferencePlant::rk4(const State& x, double h, const ModelTorqueLaw& law) const {
+ReferencePlant::State ReferencePlant::rk4(const State& x, const State& k1, double h, const ModelTorqueLaw& law) const {
   auto axpy = [](const State& a, double c, const State& k) {
     return State{a.q + c * k.q, a.qd + c * k.qd, a.energy + c * k.energy, a.u2 + c * k.u2};
   };
-  const State k1 = derivative(x, law);
   const State k2 = derivative(axpy(x, h / 2, k1), law);
   const State k3 = derivative(axpy(x, h / 2, k2), law);
   const State k4 = derivative(axpy(x, h, k3), law);
@@ -57,7 +57,11 @@ Vec2<double> swingToe(const Vec7<double>& q) {
 
 void ReferencePlant::substep(const ModelTorqueLaw& law, double h) {
   const State x0{q_, qd_, 0.0, 0.0};
-  State x1 = rk4(x0, h, law);
+  // The first RK4 stage is the derivative at x0: the end of the last substep's check computed it
+  // (same law, same state), and every trial step of the touchdown search below shares it.
+  const State k1 = k1_valid_ ? k1_ : derivative(x0, law);
+  k1_valid_ = false;
+  State x1 = rk4(x0, k1, h, law);
   const Vec2<double> toe0 = swingToe(x0.q), toe1 = swingToe(x1.q);
   double taken = h;
   bool impact = false;
@@ -66,13 +70,31 @@ void ReferencePlant::substep(const ModelTorqueLaw& law, double h) {
       fail("swing foot scuffed the ground behind the stance foot");
       return;
     }
-    double lo = 0.0, hi = h;  // the touchdown lies in (lo, hi]
-    for (int i = 0; i < 48; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      if (swingToe(rk4(x0, mid, law).q)[1] > 0.0) lo = mid; else hi = mid;
+    // The touchdown lies in (lo, hi], toe height z(lo) > 0 >= z(hi). Regula falsi with the Illinois
+    // modification (superlinear on the smooth toe height) until the toe is within kTouchdownToe_m
+    // below the ground at hi or the bracket is below kTouchdownTime_s; bisection's 48 halvings
+    // reached the same point at 48 RK4 steps instead of 3 to 5.
+    double lo = 0.0, hi = h, z_lo = toe0[1], z_hi = toe1[1];
+    int side = 0;
+    for (int i = 0; i < kMaxTouchdownIterations && -z_hi > kTouchdownToe_m && hi - lo > kTouchdownTime_s; ++i) {
+      double t = lo + (hi - lo) * z_lo / (z_lo - z_hi);
+      if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
+      const State x = rk4(x0, k1, t, law);
+      const double z = swingToe(x.q)[1];
+      if (z > 0.0) {
+        lo = t;
+        z_lo = z;
+        if (side == -1) z_hi *= 0.5;
+        side = -1;
+      } else {
+        hi = t;
+        z_hi = z;
+        x1 = x;
+        if (side == 1) z_lo *= 0.5;
+        side = 1;
+      }
     }
     taken = hi;
-    x1 = rk4(x0, taken, law);
     impact = true;
   } else if (toe1[1] < -1e-6) {
     fail("swing foot below the ground (the old stance foot did not lift off)");
@@ -95,6 +117,11 @@ void ReferencePlant::checkStep(const ModelTorqueLaw& law) {
   const Vec6<double> u = law(q_, qd_);
   const StanceSolution<double> s =
       solveStance<double>(q_, qd_, Vec6<double>(u - nominalJointFriction(qd_)), current_.payload_kg);
+  // The next substep's first RK4 stage (derivative() at this state with this law), kept.
+  double power = 0.0;
+  for (int i = 0; i < kNumActuated; ++i) power += std::abs(u[i] * qd_[i]);
+  k1_ = State{qd_, s.qdd, power, u.squaredNorm()};
+  k1_valid_ = true;
   const double fx = s.ground_reaction[0], fz = s.ground_reaction[1];
   current_.min_normal_force_N = std::min(current_.min_normal_force_N, fz);
   if (fz > 0.0) current_.max_friction_ratio = std::max(current_.max_friction_ratio, std::abs(fx) / fz);
@@ -127,6 +154,7 @@ void ReferencePlant::applyImpact() {
   stance_ = otherLeg(stance_);
   q_ = r.q_post;
   qd_ = r.qd_post;
+  k1_valid_ = false;
   step_start_ = time_;
   const int k = current_.k + 1;
   current_ = StepRecord{};
@@ -141,6 +169,7 @@ void ReferencePlant::fail(const std::string& reason) {
 }
 
 void ReferencePlant::advance(const ModelTorqueLaw& law, double duration) {
+  k1_valid_ = false;  // another law (a new held command) than the one the last check used
   double remaining = duration;
   while (remaining > 1e-12 && !failure_.failed) {
     const double h = std::min(options_.dt_s, remaining);

@@ -63,7 +63,8 @@ class ReferencePlant final : public sim::Plant {
     double energy, u2;
   };
   State derivative(const State& x, const ModelTorqueLaw& law) const;
-  State rk4(const State& x, double h, const ModelTorqueLaw& law) const;
+  // One RK4 step of length h from x, whose derivative (the first stage) is k1.
+  State rk4(const State& x, const State& k1, double h, const ModelTorqueLaw& law) const;
   void substep(const ModelTorqueLaw& law, double h);
   void checkStep(const ModelTorqueLaw& law);
   void applyImpact();
@@ -80,6 +81,14 @@ class ReferencePlant final : public sim::Plant {
   std::vector<StepRecord> steps_;
   Failure failure_;
   std::function<void(const StepRecord&)> on_step_;
+  State k1_{};             // derivative at (q_, qd_) under the law of the current advance()
+  bool k1_valid_ = false;  // k1_ holds it (set by checkStep, cleared by impact, reset and advance)
+
+  // The touchdown search stops when the swing toe is this little below the ground, or the
+  // bracket this short; at most this many trial steps.
+  static constexpr double kTouchdownToe_m = 1e-12;
+  static constexpr double kTouchdownTime_s = 1e-15;
+  static constexpr int kMaxTouchdownIterations = 64;
 };
 
 }  // namespace biped::plant
