@@ -85,7 +85,11 @@ class Faults:
                 "faulted_ticks": f.get("faulted_ticks", 0), "unanswered": f.get("unanswered", 0),
                 "drops": {k: v for k, v in sorted(fw.get("drops", {}).items()) if v},
                 "trips": {k: v for k, v in sorted(fw.get("trips", {}).items()) if v},
-                "safe_mode_entries": fw.get("safe_mode_entries")}
+                "safe_mode_entries": fw.get("safe_mode_entries"),
+                # How the machine kept up (real time only; 0 in lockstep): the plant's ticks on a
+                # command older than 10 ms, and the firmware's missed deadlines.
+                "zero_torque_ticks": r.get("stale_command_ticks", 0) or 0,
+                "missed_deadlines": fw.get("missed_deadlines", 0) or 0}
 
     def merge_records(self, records):
         levels, k = [], 0
@@ -146,7 +150,9 @@ def table_rows(merged):
             f"{statistics.median(r['faulted_ticks'] for r in runs):g} | {statistics.median(r['unanswered'] for r in runs):g} | "
             f"{counts_text([r['drops'] for r in runs])} | {counts_text([r['trips'] for r in runs])} | "
             f"{'; '.join(f'{k} ({v})' for k, v in sorted(reasons.items())) or '-'} | "
-            f"{statistics.mean(r['later_steps_off'] for r in runs):.1f} |")
+            f"{statistics.mean(r['later_steps_off'] for r in runs):.1f} | "
+            f"{statistics.median(r['missed_deadlines'] for r in runs):g} / {max(r['missed_deadlines'] for r in runs)} | "
+            f"{sum(1 for r in runs if r['zero_torque_ticks'])} |")
     return rows
 
 
