@@ -73,7 +73,7 @@ void ReferencePlant::substep(const ModelTorqueLaw& law, double h) {
     // The touchdown lies in (lo, hi], toe height z(lo) > 0 >= z(hi). Regula falsi with the Illinois
     // modification (superlinear on the smooth toe height) until the toe is within kTouchdownToe_m
     // below the ground at hi or the bracket is below kTouchdownTime_s; bisection's 48 halvings
-    // reached the same point at 48 RK4 steps instead of 3 to 5.
+    // reached the same point with 48 RK4 steps; this takes 3 (every touchdown of a 40-step walk).
     double lo = 0.0, hi = h, z_lo = toe0[1], z_hi = toe1[1];
     int side = 0;
     for (int i = 0; i < kMaxTouchdownIterations && -z_hi > kTouchdownToe_m && hi - lo > kTouchdownTime_s; ++i) {
