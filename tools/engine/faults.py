@@ -37,12 +37,22 @@ def random_input(plant_args):
                                          "--imu-noise", "--angle-noise", "--rate-noise", "--glitch-tick"))
 
 
+def fault_drops(drops, resent):
+    """The firmware's drops by reason, less the copies of a waiting state that the lockstep plant
+    sent again itself (every 100 ms of wall time without an answer, a stall of the machine): the
+    firmware drops each as a repeated seq, and how many there were says how the machine ran."""
+    out = dict(drops)
+    if resent and out.get("repeated_seq"):
+        out["repeated_seq"] = max(0, out["repeated_seq"] - resent)
+    return {k: v for k, v in sorted(out.items()) if v}
+
+
 class Faults:
     """Shards: (kind, level) x seeds 1..N, in the order of the fault list, seeds ascending."""
     kind = "faults"
     ok_exit_codes = (0, 3, 4)  # walked, fell, a process failed: each is a finding (the JSON must exist)
 
-    def __init__(self, faults, seeds, steps, build_dir, unanswered_ms=200.0):
+    def __init__(self, faults, seeds, steps, build_dir, unanswered_ms=400.0):
         self.faults, self.seeds, self.steps, self.unanswered_ms = faults, seeds, steps, unanswered_ms
         self.build_dir = build_dir
 
@@ -53,7 +63,8 @@ class Faults:
             args[i] = str(GLITCH_TICK0 + GLITCH_TICK_STRIDE * (seed - 1))
         args += ["--fault-seed", str(seed)]
         if mode == "lockstep":
-            # An answer later than this (a loaded machine) would count as unanswered and change the walk.
+            # An answer later than this (a stalled machine) counts as unanswered and changes the walk;
+            # it must stay below the firmware's lockstep staleness limit (500 ms of wall time).
             args += ["--unanswered-ms", f"{self.unanswered_ms:g}"]
         return " ".join(args)
 
@@ -83,7 +94,7 @@ class Faults:
                 "converged_within_3": len(ctrl) >= 4 and ctrl[3] == CONVERGED_CONTROLLER,
                 "later_steps_off": sum(1 for c in ctrl[4:] if c != CONVERGED_CONTROLLER), "controllers": ctrl,
                 "faulted_ticks": f.get("faulted_ticks", 0), "unanswered": f.get("unanswered", 0),
-                "drops": {k: v for k, v in sorted(fw.get("drops", {}).items()) if v},
+                "drops": fault_drops(fw.get("drops", {}), r.get("states_republished", 0) or 0),
                 "trips": {k: v for k, v in sorted(fw.get("trips", {}).items()) if v},
                 "safe_mode_entries": fw.get("safe_mode_entries"),
                 # How the machine kept up (real time only; 0 in lockstep): the plant's ticks on a
