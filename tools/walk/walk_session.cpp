@@ -92,7 +92,10 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   } else {
     SupervisorConfig sup = o.supervisor;
     if (sup.mode == SupervisorMode::kOff) sup.fixed_controller = o.controller;
-    WalkingController controller(library, count, sup, o.controller, kLeftLeg, TouchdownSettings{}, o.estimation);
+    // The firmware is configured for its robot's sensor latency (docs/estimation.md).
+    EstimationSettings estimation = o.estimation;
+    estimation.sensor_latency_ticks = o.robot.sensors.latency_ticks;
+    WalkingController controller(library, count, sup, o.controller, kLeftLeg, TouchdownSettings{}, estimation);
     auto record_window = [&](const WalkingController::Tick& t) {
       const WindowReport& w = controller.supervisor().lastWindow();
       const int k = t.step - 1;
