@@ -6,6 +6,7 @@ add_library(ode_plant STATIC
   ode_robot.cpp
   robot_measurement.cpp
   ground_contact.cpp
+  disturbances.cpp
   coulomb_bound.cpp
   ode_plant.cpp
   sensor_truth_source.cpp)

@@ -7,6 +7,7 @@
 #include "model/actuators.h"
 #include "model/robot_parameters.h"
 #include "ode/coulomb_bound.h"
+#include "ode/disturbances.h"
 #include "ode/robot_measurement.h"
 
 namespace biped::sim {
@@ -61,7 +62,7 @@ SensedState OdePlant::sense() const {
   // Contact switch: the toe's contact pushed on it in the last step, or the toe is on the plane.
   bool contact[2];
   for (Leg leg : {kLeftLeg, kRightLeg})
-    contact[leg] = contact_->loaded(leg) || ode::toePosition(*robot_, leg)[1] <= 0.0;
+    contact[leg] = contact_->loaded(leg) || ode::onOrBelowGround(options_.disturbances, ode::toePosition(*robot_, leg));
   return ode::sensedState(*robot_, time_, contact);
 }
 
@@ -88,7 +89,7 @@ bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7
   const Leg swing = otherLeg(stance_);
   bool in_contact[2];
   for (Leg leg : {kLeftLeg, kRightLeg})
-    in_contact[leg] = contact_->loaded(leg) || ode::toePosition(*robot_, leg)[1] <= 0.0;
+    in_contact[leg] = contact_->loaded(leg) || ode::onOrBelowGround(options_.disturbances, ode::toePosition(*robot_, leg));
   if (!in_contact[swing]) swing_left_ground_ = true;
 
   double remaining = h;
@@ -101,8 +102,9 @@ bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7
     double tau = remaining;
     for (Leg leg : {kLeftLeg, kRightLeg}) {
       if (in_contact[leg]) continue;
-      const double z1 = ode::toePosition(*robot_, leg)[1];
-      if (z1 > 0.0) continue;
+      const Vec2<double> toe1 = ode::toePosition(*robot_, leg);
+      const double z1 = toe1[1];
+      if (!ode::onOrBelowGround(options_.disturbances, toe1)) continue;  // above the plane, or over a hole
       // Linear in the toe height. z0 > 0 for a toe without contact, except one that the shortened
       // step before went a hair through the plane as well: that one lands at once.
       const double t = z0[leg] > 0.0 ? remaining * z0[leg] / (z0[leg] - z1) : 0.0;
@@ -142,6 +144,7 @@ bool OdePlant::worldStep(const double torque[kNumPhysicalJoints], double s, cons
     const double bound[2] = {coulomb[kLeftLeg].bound(), coulomb[kRightLeg].bound()};
     contact_->update(*robot_, in_contact, s, bound);
     driveJoints(torque, s);
+    ode::applyPush(*robot_, options_.disturbances, time_);
     const int ok = options_.use_quickstep ? dWorldQuickStep(robot_->world(), s) : dWorldStep(robot_->world(), s);
     if (ok == 0) {
       fail("ODE world step failed (memory)");
@@ -201,7 +204,7 @@ void OdePlant::substep(const double torque[kNumPhysicalJoints], double h) {
     if (ahead) {
       touchdown = late_enough;  // earlier, it is just a contact
     } else if (swing_left_ground_) {
-      return fail("swing foot scuffed the ground behind the stance foot");
+      if (options_.fail_on_scuff) return fail("swing foot scuffed the ground behind the stance foot");
     } else if (late_enough) {
       return fail("old stance foot did not lift off");
     }

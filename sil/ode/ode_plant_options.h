@@ -3,6 +3,7 @@
 
 #include <functional>
 
+#include "failure_limits.h"
 #include "io/sensed_state.h"
 
 namespace biped::sim {
@@ -17,6 +18,16 @@ struct PlantTruthErrors {
   double mass_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};
   double inertia_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};     // about the body's own COM
   double com_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};         // COM distance from the proximal joint
+};
+
+// Disturbances a fault campaign puts on the robot (sil/ode/disturbances.h): a horizontal push on
+// the torso and a hole in the ground. The defaults put none.
+struct PlantDisturbances {
+  double push_start_s = -1.0;    // simulated time the push starts; < 0: no push
+  double push_duration_s = 0.0;  // how long it lasts
+  double push_force_N = 0.0;     // along world +x (forward); negative pushes backward
+  double hole_start_m = 0.0;     // the ground is absent for world x in [start, start + width)
+  double hole_width_m = 0.0;     // 0: no hole
 };
 
 struct OdePlantOptions {
@@ -42,12 +53,15 @@ struct OdePlantOptions {
   double joint_erp = 0.2;
   double joint_cfm = 1e-10;
 
-  // Failures (the same limits as the reference plant).
-  double min_hip_height_m = 0.45;
-  double max_torso_pitch_rad = 1.0;
-  double max_step_duration_s = 3.0;
-  double max_stance_slip_m = 0.02;   // horizontal drift of the stance toe from where it touched down
+  // Failures (sil/failure_limits.h: the same limits as the reference plant).
+  double min_hip_height_m = kPlantFailureLimits.min_hip_height_m;
+  double max_torso_pitch_rad = kPlantFailureLimits.max_torso_pitch_rad;
+  double max_step_duration_s = kPlantFailureLimits.max_step_duration_s;
+  double max_stance_slip_m = kPlantFailureLimits.max_stance_slip_m;  // from where the stance toe touched down
   double clearance_window_m = 0.10;  // swing clearance counts while |x_swing - x_stance| <= this
+  // A swing toe that touches the ground behind the stance toe ends the walk (a scuff). false: it is
+  // just a contact, so a robot pushed over trips on and falls (fault campaigns: sil-plant --falls-only).
+  bool fail_on_scuff = true;
 
   // A swing toe contact ahead of the stance toe ends the step only this long after the last
   // touchdown (about a quarter of the library's 0.56 s nominal step).
@@ -56,6 +70,9 @@ struct OdePlantOptions {
   // Height of the stance toe at reset. 0: on the ground (the plant interface's post-impact start);
   // positive values start the robot in flight, at rest at the toe, for dynamics tests.
   double initial_toe_height_m = 0.0;
+
+  // A push and a hole (fault campaigns); none by default.
+  PlantDisturbances disturbances;
 
   // Plant-only errors (robot profiles); the default is the robot exactly as the model describes it.
   PlantTruthErrors truth_errors;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "failure_limits.h"
 #include "io/sensed_state.h"
 #include "model/model.h"
 #include "payload_schedule.h"
@@ -18,9 +19,10 @@ namespace biped::plant {
 struct ReferencePlantOptions {
   double dt_s = 1e-4;
   double friction_mu = 0.8;          // stance foot slips beyond this ratio
-  double min_hip_height_m = 0.45;
-  double max_torso_pitch_rad = 1.0;
-  double max_step_duration_s = 3.0;
+  // Failures: sil/failure_limits.h (the same limits as the ODE plant).
+  double min_hip_height_m = sim::kPlantFailureLimits.min_hip_height_m;
+  double max_torso_pitch_rad = sim::kPlantFailureLimits.max_torso_pitch_rad;
+  double max_step_duration_s = sim::kPlantFailureLimits.max_step_duration_s;
   double clearance_window_m = 0.10;  // swing clearance is measured while |x_swing| is within this
 };
 
