@@ -26,7 +26,7 @@ add_executable(gain-library-header hzd/gain_library_header_main.cpp)
 target_link_libraries(gain-library-header PRIVATE hzd_design project_warnings)
 
 add_library(walk_session STATIC walk/walk_session.cpp)
-target_link_libraries(walk_session PUBLIC reference_plant ode_plant biped_control PRIVATE project_warnings)
+target_link_libraries(walk_session PUBLIC reference_plant ode_plant step_report biped_control PRIVATE project_warnings)
 
 add_executable(walk walk/walk_main.cpp)
 target_link_libraries(walk PRIVATE walk_session gain_library project_warnings)

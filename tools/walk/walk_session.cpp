@@ -15,6 +15,7 @@
 #include "ode/sensor_truth_source.h"
 #include "plant/reference_plant.h"
 #include "sensors/robot_sensors.h"
+#include "step_report_json.h"
 
 namespace biped::walk {
 namespace {
@@ -147,27 +148,9 @@ void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r)
       << "  \"fell\": " << (r.fell ? "true" : "false") << ",\n"
       << "  \"fall_reason\": " << (r.fell ? json::quoted(r.fall_reason) : "null") << ",\n"
       << "  \"steady_energy_per_step_J\": " << json::number(steadyEnergyPerStep(r)) << ",\n"
-      << "  \"wall_seconds\": " << json::number(r.wall_seconds) << ",\n"
-      << "  \"steps\": [\n";
-  for (std::size_t i = 0; i < r.steps.size(); ++i) {
-    const StepReport& s = r.steps[i];
-    out << "    {\"k\": " << s.k << ", \"controller_index\": " << s.controller_index
-        << ", \"controller_payload_kg\": " << json::number(s.controller_payload_kg)
-        << ", \"payload_kg\": " << json::number(s.payload_kg) << ", \"energy_J\": " << json::number(s.energy_J)
-        << ", \"duration_s\": " << json::number(s.duration_s) << ", \"length_m\": " << json::number(s.length_m)
-        << ", \"min_normal_force_N\": " << json::number(s.min_normal_force_N)
-        << ", \"max_friction_ratio\": " << json::number(s.max_friction_ratio)
-        << ", \"max_abs_torque_Nm\": " << json::number(s.max_abs_torque_Nm)
-        << ", \"min_swing_clearance_m\": " << json::number(s.min_swing_clearance_m)
-        << ", \"fixed_point_distance\": " << json::number(s.fixed_point_distance);
-    if (s.p_hat_kg >= 0.0) {
-      out << ", \"p_hat_kg\": " << json::number(s.p_hat_kg) << ", \"at_edge\": " << (s.at_edge ? "true" : "false")
-          << ", \"estimator_set_kg\": " << json::array(s.estimator_set_kg) << ", \"monitoring\": " << json::array(s.monitoring);
-    }
-    out << "}"
-        << (i + 1 < r.steps.size() ? ",\n" : "\n");
-  }
-  out << "  ]\n}\n";
+      << "  \"wall_seconds\": " << json::number(r.wall_seconds) << ",\n";
+  sim::writeStepsJson(out, r.steps);
+  out << "\n}\n";
 }
 
 }  // namespace biped::walk

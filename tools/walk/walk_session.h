@@ -8,6 +8,7 @@
 #include "control/gait.h"
 #include "payload_schedule.h"
 #include "robot_profile.h"
+#include "step_report.h"
 #include "supervisor/supervisor_config.h"
 
 namespace biped::walk {
@@ -35,19 +36,8 @@ struct WalkOptions {
   }();
 };
 
-struct StepReport {
-  int k = 0;
-  int controller_index = 0;
-  double controller_payload_kg = 0.0;
-  double payload_kg = 0.0;  // the plant's true payload (for reports; never given to the firmware)
-  double energy_J = 0.0, duration_s = 0.0, length_m = 0.0;
-  double min_normal_force_N = 0.0, max_friction_ratio = 0.0, max_abs_torque_Nm = 0.0, min_swing_clearance_m = 0.0;
-  double fixed_point_distance = 0.0;  // |x+ - x*| / |x*| of the controller active in this step
-  // The supervisor's window in this step (empty for off and random).
-  double p_hat_kg = -1.0;
-  bool at_edge = false;
-  std::vector<double> estimator_set_kg, monitoring;
-};
+// One step of the walk: the report every per-step JSON shares (sil/step_report.h).
+using StepReport = sim::StepReport;
 
 struct WalkResult {
   std::string plant;
