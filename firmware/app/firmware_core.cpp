@@ -49,6 +49,7 @@ void FirmwareCore::arm(const ReceivedState& s) {
 void FirmwareCore::trip(Trip t, std::int64_t now_ns) {
   ++trip_counts_[static_cast<int>(t)];
   last_trip_ = t;
+  if (first_trip_ == Trip::kNone) first_trip_ = t;
   mode_ = FirmwareMode::kSafe;
   ++safe_entries_;
   if (t == Trip::kStale) {

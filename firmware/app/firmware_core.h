@@ -76,6 +76,7 @@ class FirmwareCore {
   std::int64_t safeModeEntries() const { return safe_entries_; }
   std::int64_t trips(Trip t) const { return trip_counts_[static_cast<int>(t)]; }
   Trip lastTrip() const { return last_trip_; }
+  Trip firstTrip() const { return first_trip_; }  // the first trip since start-up
   std::int64_t armings() const { return armings_; }
   std::int64_t armsExpired() const { return arms_expired_; }
   std::int64_t armsIgnored() const { return arms_ignored_; }  // while armed already
@@ -112,6 +113,7 @@ class FirmwareCore {
   std::int64_t safe_entries_ = 0, armings_ = 0, arms_expired_ = 0, arms_ignored_ = 0;
   std::array<std::int64_t, kNumTrips> trip_counts_{};
   Trip last_trip_ = Trip::kNone;
+  Trip first_trip_ = Trip::kNone;
   double last_safe_entry_after_ms_ = 0.0, max_safe_entry_after_ms_ = 0.0;
   MotorCommand held_{};
 };

@@ -43,6 +43,7 @@ void FirmwareLoop::stop() {
 }
 
 void FirmwareLoop::tickOnce(std::int64_t now_ns) {
+  const std::int64_t t_start = monotonicNs();
   const std::uint64_t v = mailbox_.readIfNewer(mailbox_version_, latest_);
   const bool fresh = v != 0;
   if (fresh) {
@@ -62,7 +63,9 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
   if (receiver_.consecutiveReceiveErrors() >= kReceiveErrorTrip) core_.reportFault(Trip::kReceiveError);
   const int controller_before = core_.walking().active();
   const bool walking_before = core_.mode() == FirmwareMode::kWalking || core_.mode() == FirmwareMode::kRampIn;
+  const std::int64_t t_input = monotonicNs();
   const FirmwareCore::Output out = core_.tick(fresh ? &latest_ : nullptr, now_ns);
+  const std::int64_t t_core = monotonicNs();
 
   biped_lcm::motor_command_t cmd;
   cmd.seq = ++command_seq_;
@@ -75,12 +78,18 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
                            : biped_lcm::motor_command_t::MODE_ZERO_TORQUE;
   cmd.controller_index = static_cast<std::int8_t>(out.controller);
   if (!publisher_.publish(command_channel_.c_str(), cmd)) ++publish_failures_;
+  const std::int64_t t_command = monotonicNs();
 
   // A step started this tick (touchdown, or the first tick after arming): its decision record.
   if (walking && (out.touchdown || !walking_before)) postDecision(now_ns, latest_, controller_before);
   if (out.touchdown || out.mode_changed || now_ns - last_status_ns_ >= 100000000LL) postStatus(now_ns);
   if (now_ns - last_timing_ns_ >= 100000000LL) postTiming(now_ns);
   timing_.addTick();
+  const std::int64_t t_end = monotonicNs();
+  profile_.add(TickPhase::kInput, t_input - t_start);
+  profile_.add(TickPhase::kCore, t_core - t_input);
+  profile_.add(TickPhase::kCommand, t_command - t_core);
+  profile_.add(TickPhase::kTelemetry, t_end - t_command);
 }
 
 void FirmwareLoop::postDecision(std::int64_t now_ns, const ReceivedState& s, int previous_controller) {

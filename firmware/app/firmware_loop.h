@@ -13,6 +13,7 @@
 #include "app/lcm_io.h"
 #include "app/loop_timing.h"
 #include "app/telemetry.h"
+#include "app/tick_profile.h"
 
 namespace biped {
 
@@ -40,6 +41,7 @@ class FirmwareLoop {
   void stop();
 
   const LoopTiming& timing() const { return timing_; }
+  const TickProfile& profile() const { return profile_; }
   const InputValidator& validator() const { return validator_; }
   const FirmwareCore& core() const { return core_; }
   const TelemetryPublisher& telemetry() const { return telemetry_; }
@@ -78,6 +80,7 @@ class FirmwareLoop {
   TelemetryPublisher telemetry_;
   FirmwareCore core_;
   LoopTiming timing_;
+  TickProfile profile_;
   std::uint64_t mailbox_version_ = 0;
   ReceivedState latest_{};
   std::int64_t arms_seen_ = 0, disarms_seen_ = 0;

@@ -47,9 +47,12 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
   const LoopTiming& t = loop.timing();
   const FirmwareCore& core = loop.core();
   const TripMargins& m = core.monitor().margins();
+  char hash[20];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(gains::kLibraryHash));
   o.precision(10);
   o << "{\n  \"rate_hz\": " << cfg.rate_hz << ",\n  \"clock\": \"" << (cfg.clock == ClockMode::kTimed ? "timed" : "lockstep")
-    << "\",\n  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks()
+    << "\",\n  \"library_hash\": \"" << hash << "\",\n  \"library_revision\": \""
+    << gains::kLibrarySourceRevision << "\",\n  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks()
     << ",\n  \"missed_deadlines\": " << t.missed() << ",\n  \"overruns\": " << t.overruns()
     << ",\n  \"clock_errors\": " << loop.clockErrors() << ",\n  \"receive_errors\": " << loop.receiveErrors()
     << ",\n  \"wakeup_latency_us\": {\"min\": " << t.latency().min << ", \"avg\": " << t.latency().avg()
@@ -57,7 +60,15 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
     << ", \"max\": " << t.latency().max << "},\n  \"exec_time_us\": {\"min\": " << t.execution().min
     << ", \"avg\": " << t.execution().avg() << ", \"p50\": " << t.executionHistogram().percentile(50)
     << ", \"p99\": " << t.executionHistogram().percentile(99) << ", \"max\": " << t.execution().max
-    << "},\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
+    << "},\n  \"exec_phases_us\": {";
+  for (int p = 0; p < kNumTickPhases; ++p) {
+    const TickPhase ph = static_cast<TickPhase>(p);
+    const TickProfile& prof = loop.profile();
+    o << (p ? ", " : "") << "\"" << tickPhaseName(ph) << "\": {\"avg\": " << prof.stat(ph).avg()
+      << ", \"p50\": " << prof.histogram(ph).percentile(50) << ", \"p99\": " << prof.histogram(ph).percentile(99)
+      << ", \"max\": " << prof.stat(ph).max << "}";
+  }
+  o << "},\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
     << ",\n  \"ticks_with_new_state\": " << loop.ticksWithNewState() << ",\n  \"ticks_without_new_state\": "
     << loop.ticks() - loop.ticksWithNewState() << ",\n  \"states_superseded\": " << loop.statesSuperseded()
     << ",\n  \"resyncs\": " << loop.validator().resyncs()
@@ -67,7 +78,8 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
   o << "},\n  \"trips\": {";
   for (int r = 1; r < kNumTrips; ++r)
     o << (r > 1 ? ", " : "") << "\"" << tripName(static_cast<Trip>(r)) << "\": " << core.trips(static_cast<Trip>(r));
-  o << "},\n  \"last_trip\": \"" << tripName(core.lastTrip()) << "\",\n  \"armings\": " << core.armings()
+  o << "},\n  \"last_trip\": \"" << tripName(core.lastTrip()) << "\",\n  \"first_trip\": \"" << tripName(core.firstTrip())
+    << "\",\n  \"armings\": " << core.armings()
     << ",\n  \"arm_requests\": " << loop.armRequests() << ",\n  \"arms_expired\": " << core.armsExpired()
     << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"trip_margins\": {\"max_torso_pitch_rad\": "
     << m.max_torso_pitch_rad << ", \"min_hip_height_m\": " << m.min_hip_height_m << ", \"max_phase\": " << m.max_phase
