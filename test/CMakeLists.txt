@@ -85,6 +85,8 @@ add_test(NAME sil_summary_repeatable COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE
 set_tests_properties(sil_summary_repeatable PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_process_faults COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_process_faults.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_process_faults PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)
+add_test(NAME sil_disturbance_trips COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_disturbance_trips.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_disturbance_trips PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 180)
 add_test(NAME lcm_spy_under_xvfb COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/lcm_spy_smoke.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(lcm_spy_under_xvfb PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME regenerate_gait_400g COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gains/regenerate_gait.sh ${CMAKE_BINARY_DIR}/bin

@@ -1,25 +1,68 @@
-// foreign-state: publishes one state from "another publisher" on STATE: seq 2^62 and utime 1e14 us
-// by default, joints at a standing pose (finite, in range). The firmware must drop it as
-// implausible, count it, and go on with the genuine stream. Usage: foreign-state [URL [SEQ UTIME]]
+// foreign-state: publishes one implausible state on STATE. The firmware must drop it, count it by
+// its reason, and go on with the genuine stream.
+//   foreign-state [URL [SEQ UTIME]]     seq 2^62 and utime 1e14 us by default, joints at a standing
+//                                       pose (finite, in range): a seq jump (and a utime jump)
+//   foreign-state URL --jump seq        a copy of the next genuine state with seq + 2^40 and
+//                                       utime + 1 ms: a seq jump only
+//   foreign-state URL --jump utime      a copy of the next genuine state with seq + 1 and
+//                                       utime + 1e14 us: a utime jump only
+// Exit code 0 when published, 1 otherwise (no genuine state within 2 s with --jump).
 #include <lcm/lcm.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "biped_lcm/robot_state_t.hpp"
 #include "channels.h"
 
+namespace {
+
+struct Follow {
+  biped_lcm::robot_state_t state{};
+  bool have = false;
+};
+
+void onState(const lcm_recv_buf_t* rbuf, const char*, void* user) {
+  auto* f = static_cast<Follow*>(user);
+  if (f->have) return;
+  f->have = f->state.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) >= 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   const char* url = argc > 1 ? argv[1] : biped::channels::kDefaultUrl;
-  biped_lcm::robot_state_t s{};
-  s.seq = argc > 3 ? std::atoll(argv[2]) : (std::int64_t{1} << 62);
-  s.utime = argc > 3 ? std::atoll(argv[3]) : 100'000'000'000'000;
-  s.joint_position[1] = s.joint_position[3] = 0.2;
-  s.foot_contact[0] = s.foot_contact[1] = true;
+  const bool follow = argc > 3 && std::strcmp(argv[2], "--jump") == 0;
+  if (follow && std::strcmp(argv[3], "seq") != 0 && std::strcmp(argv[3], "utime") != 0) {
+    std::fprintf(stderr, "foreign-state: --jump takes seq or utime\n");
+    return 2;
+  }
   lcm_t* lcm = lcm_create(url);
   if (lcm == nullptr) return 1;
+  biped_lcm::robot_state_t s{};
+  if (follow) {
+    Follow f;
+    lcm_subscription_t* sub = lcm_subscribe(lcm, biped::channels::kState, onState, &f);
+    for (int i = 0; i < 200 && !f.have; ++i) lcm_handle_timeout(lcm, 10);
+    lcm_unsubscribe(lcm, sub);
+    if (!f.have) {
+      std::fprintf(stderr, "foreign-state: no genuine state on %s within 2 s\n", biped::channels::kState);
+      lcm_destroy(lcm);
+      return 1;
+    }
+    s = f.state;
+    const bool seq_jump = std::strcmp(argv[3], "seq") == 0;
+    s.seq += seq_jump ? (std::int64_t{1} << 40) : 1;
+    s.utime += seq_jump ? 1000 : 100'000'000'000'000;
+  } else {
+    s.seq = argc > 3 ? std::atoll(argv[2]) : (std::int64_t{1} << 62);
+    s.utime = argc > 3 ? std::atoll(argv[3]) : 100'000'000'000'000;
+    s.joint_position[1] = s.joint_position[3] = 0.2;
+    s.foot_contact[0] = s.foot_contact[1] = true;
+  }
   std::vector<std::uint8_t> buf(static_cast<std::size_t>(s.getEncodedSize()));
   s.encode(buf.data(), 0, static_cast<int>(buf.size()));
   const int rc = lcm_publish(lcm, biped::channels::kState, buf.data(), static_cast<unsigned>(buf.size()));
