@@ -55,7 +55,8 @@ void writePlantJson(std::ostream& o, const PlantRun& run) {
     << ",\n  \"fall_time_s\": " << (plant.failure().failed ? json::number(plant.failure().time_s) : "null")
     << ",\n  \"firmware_lost\": " << (l.firmware_lost ? json::quoted(l.lost_reason) : "null")
     << ",\n  \"commands_received\": " << run.inbox.commands << ",\n  \"bad_commands\": " << run.inbox.bad_commands
-    << ",\n  \"stale_command_ticks\": " << l.stale_command_ticks << ",\n  \"states_republished\": " << l.republished
+    << ",\n  \"stale_command_ticks\": " << l.stale_command_ticks << ",\n  \"plant_stalls\": " << l.stalls
+    << ",\n  \"ticks_skipped\": " << l.ticks_skipped << ",\n  \"max_wakeup_late_s\": " << json::number(static_cast<double>(l.max_late_ns) * 1e-9) << ",\n  \"states_republished\": " << l.republished
     << ",\n  \"longest_command_wait_s\": " << json::number(static_cast<double>(l.longest_wait_ns) * 1e-9)
     << ",\n  \"step_records_kept\": " << run.steps.size() << ",\n  \"states_sent\": " << p.states_sent
     << ",\n  \"faults\": {\"faulted_ticks\": " << p.faulted_ticks << ", \"lost\": " << p.lost << ", \"duplicated\": " << p.duplicated

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace biped::sim {
 
@@ -46,6 +47,7 @@ TickLoopResult runTickLoop(const SilPlantOptions& o, OdePlant& plant, PlantBus& 
   TickLoopResult r;
   const auto wall_start = std::chrono::steady_clock::now();
   const std::int64_t period_ns = static_cast<std::int64_t>(o.control_dt_s * 1e9);
+  const std::int64_t stale_ticks = static_cast<std::int64_t>(std::llround(kStaleCommandS / o.control_dt_s));
   std::int64_t seq = 0, next = monoNs();
   while (running && plant.stepsCompleted() < o.steps && !plant.failure().failed &&
          (o.duration_s <= 0 || plant.time() < o.duration_s)) {
@@ -58,7 +60,10 @@ TickLoopResult runTickLoop(const SilPlantOptions& o, OdePlant& plant, PlantBus& 
       }
     }
     const Inbox& in = bus.inbox();
-    const bool fresh = in.have_command && (!o.realtime || monoNs() - in.command_ns <= kStaleCommandNs);
+    // Real time: the command's age in the plant's own ticks since the state it answers, so a stall
+    // of the plant (no ticks, no states) does not age it and a silent firmware does.
+    const std::int64_t age_ticks = seq - in.command.state_seq;
+    const bool fresh = in.have_command && (!o.realtime || (age_ticks >= 0 && age_ticks <= stale_ticks));
     MotorCommand cmd{};
     if (fresh) {
       for (int j = 0; j < kNumPhysicalJoints; ++j) cmd.torque[j] = in.command.torque[j];
@@ -73,6 +78,15 @@ TickLoopResult runTickLoop(const SilPlantOptions& o, OdePlant& plant, PlantBus& 
       next += period_ns;
       const timespec ts{static_cast<time_t>(next / 1000000000LL), static_cast<long>(next % 1000000000LL)};
       clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
+      const std::int64_t late = monoNs() - next;
+      r.max_late_ns = std::max(r.max_late_ns, late);
+      if (late > kMaxCatchUpPeriods * period_ns) {
+        // The plant stalled (its CPU did not run it): simulated time pauses instead of racing to
+        // catch up on commands the firmware could not have computed. Counted.
+        ++r.stalls;
+        r.ticks_skipped += late / period_ns;
+        next += (late / period_ns) * period_ns;
+      }
     }
   }
   publisher.publishTruth(++seq);

@@ -4,6 +4,7 @@ latency is what the machine does to any thread on that CPU in the same run (its 
 longest stall), so loop figures can be judged against it."""
 import json
 import shutil
+import signal
 import subprocess
 
 
@@ -21,9 +22,13 @@ def start(seconds, cpus_priorities, tag):
 
 
 def results(handles, timeout_s=30):
-    """{"cpu0": {"max_us", "avg_us", "p50_us", "p99_us", "cycles", "over_2ms"}, ...} for the sleepers that finished."""
+    """{"cpu0": {"max_us", "avg_us", "p50_us", "p99_us", "cycles", "over_2ms"}, ...} for the sleepers that finished.
+    A sleeper still running (the measurement ended early) is stopped with SIGINT: cyclictest then writes its
+    results for the time it ran."""
     res = {}
     for cpu, path, p in handles:
+        if p.poll() is None:
+            p.send_signal(signal.SIGINT)
         try:
             p.wait(timeout=timeout_s)
             t = json.load(open(path))["thread"]["0"]
