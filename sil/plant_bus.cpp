@@ -71,12 +71,12 @@ bool PlantBus::open(const std::string& url, const std::string& prefix, int keep_
   return true;
 }
 
-void PlantBus::publishState(const std::uint8_t* data, int len) {
-  lcm_publish(lcm_, state_channel_.c_str(), data, static_cast<unsigned>(len));
+bool PlantBus::publishState(const std::uint8_t* data, int len) {
+  return lcm_publish(lcm_, state_channel_.c_str(), data, static_cast<unsigned>(len)) == 0;
 }
 
-void PlantBus::publishTruth(const std::uint8_t* data, int len) {
-  lcm_publish(lcm_, truth_channel_.c_str(), data, static_cast<unsigned>(len));
+bool PlantBus::publishTruth(const std::uint8_t* data, int len) {
+  return lcm_publish(lcm_, truth_channel_.c_str(), data, static_cast<unsigned>(len)) == 0;
 }
 
 }  // namespace biped::sim

@@ -46,8 +46,9 @@ class PlantBus {
   bool open(const std::string& url, const std::string& prefix, int keep_steps, std::string& error);
   // Handles what arrives within timeout_ms; > 0 if a message was handled.
   int handle(int timeout_ms) { return lcm_handle_timeout(lcm_, timeout_ms); }
-  void publishState(const std::uint8_t* data, int len);
-  void publishTruth(const std::uint8_t* data, int len);
+  // false if LCM did not send it (counted by the caller).
+  bool publishState(const std::uint8_t* data, int len);
+  bool publishTruth(const std::uint8_t* data, int len);
 
   const Inbox& inbox() const { return inbox_; }
 

@@ -31,6 +31,7 @@ std::vector<cli::OptionSpec> optionSpecs() {
       {"duration", true, "or after this much simulated time", "S"},
       {"controller", true, "start on this library controller's limit cycle (default 0)", "R"},
       {"command-timeout", true, "lockstep: give up when a command takes longer (default 2 s)", "S"},
+      {"command-stale-ms", true, "real time: zero torque once the newest command answers a state older than this, simulated (the motor drivers' watchdog; default 10)", "MS"},
       {"angle-noise", true, "sensor noise on angles, rad (default 0)", "RAD"},
       {"rate-noise", true, "sensor noise on rates, rad/s (default 0)", "RAD/S"},
       {"quantization", true, "encoder resolution, rad (default 0)", "RAD"},
@@ -72,7 +73,7 @@ int parseRun(cli::Args& args, SilPlantOptions& o) {
       !args.number("friction", p.friction_mu, p.friction_mu) || !args.number("steps", 30, steps) ||
       !args.number("duration", 0, o.duration_s) || !args.number("controller", 0, controller) ||
       !args.number("command-timeout", 2, o.command_timeout_s) || !args.number("unanswered-ms", 2, o.unanswered_ms) ||
-      !args.number("republish-ms", 100, o.republish_ms))
+      !args.number("republish-ms", 100, o.republish_ms) || !args.number("command-stale-ms", 10, o.command_stale_ms))
     return usageError(args.error());
   const std::string mode = args.string("mode", "lockstep");
   if (mode != "lockstep" && mode != "realtime") return usageError("--mode must be lockstep or realtime");
@@ -85,6 +86,8 @@ int parseRun(cli::Args& args, SilPlantOptions& o) {
   if (controller < 0 || controller >= gains::kGaitCount || !isCount(controller))
     return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
   if (o.unanswered_ms <= 0 || o.republish_ms <= 0) return usageError("--unanswered-ms and --republish-ms must be > 0");
+  if (o.command_stale_ms < o.control_dt_s * 1e3 || o.command_stale_ms > 10000)
+    return usageError("--command-stale-ms must be within [one tick, 10000]");
   o.steps = static_cast<int>(steps);
   o.controller = static_cast<int>(controller);
 

@@ -21,6 +21,7 @@ struct SilPlantOptions {
   double duration_s = 0.0;    // 0: until the steps are walked
   int controller = 0;         // start on this library controller's limit cycle
   double command_timeout_s = 2.0;
+  double command_stale_ms = 10.0;  // real time: zero torque on a command answering an older state
   double control_dt_s = 1e-3;
   SensorFaultOptions sensor_faults;
   TransportFaultOptions transport_faults;

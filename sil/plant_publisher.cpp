@@ -33,7 +33,7 @@ PlantPublisher::PlantPublisher(const SilPlantOptions& o, const OdePlant& plant, 
 
 void PlantPublisher::send(const std::uint8_t* data, int len) {
   ++counts_.states_sent;
-  bus_.publishState(data, len);
+  if (!bus_.publishState(data, len)) ++counts_.state_publish_failures;
 }
 
 bool PlantPublisher::resendState() {
@@ -122,7 +122,7 @@ void PlantPublisher::publishTruth(std::int64_t seq) {
   t.foot_contact[0] = exact.foot_contact[0];
   t.foot_contact[1] = exact.foot_contact[1];
   const int n = t.encode(truth_buf_.data(), 0, static_cast<int>(truth_buf_.size()));
-  bus_.publishTruth(truth_buf_.data(), n);
+  if (!bus_.publishTruth(truth_buf_.data(), n)) ++counts_.truth_publish_failures;
 }
 
 }  // namespace biped::sim

@@ -16,6 +16,8 @@ namespace biped::sim {
 
 struct PublishCounts {
   std::int64_t states_sent = 0;  // every state message put on the bus (copies and re-sends too)
+  std::int64_t state_publish_failures = 0;  // of those, the ones LCM failed to send
+  std::int64_t truth_publish_failures = 0;
   std::int64_t faulted_ticks = 0, lost = 0, duplicated = 0, reordered = 0, delayed = 0;
 };
 

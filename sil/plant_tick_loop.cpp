@@ -47,7 +47,7 @@ TickLoopResult runTickLoop(const SilPlantOptions& o, OdePlant& plant, PlantBus& 
   TickLoopResult r;
   const auto wall_start = std::chrono::steady_clock::now();
   const std::int64_t period_ns = static_cast<std::int64_t>(o.control_dt_s * 1e9);
-  const std::int64_t stale_ticks = static_cast<std::int64_t>(std::llround(kStaleCommandS / o.control_dt_s));
+  const std::int64_t stale_ticks = static_cast<std::int64_t>(std::llround(o.command_stale_ms * 1e-3 / o.control_dt_s));
   std::int64_t seq = 0, next = monoNs();
   while (running && plant.stepsCompleted() < o.steps && !plant.failure().failed &&
          (o.duration_s <= 0 || plant.time() < o.duration_s)) {
@@ -69,7 +69,7 @@ TickLoopResult runTickLoop(const SilPlantOptions& o, OdePlant& plant, PlantBus& 
       for (int j = 0; j < kNumPhysicalJoints; ++j) cmd.torque[j] = in.command.torque[j];
       controller = in.command.controller_index;
     } else if (in.have_command) {
-      ++r.stale_command_ticks;  // older than 10 ms: zero torque
+      ++r.stale_command_ticks;  // older than --command-stale-ms: zero torque
     }
     plant.advanceHeld(cmd, o.control_dt_s);
     publisher.publishTruth(seq);

@@ -2,7 +2,8 @@
 // faults injected, go on with the last command after --unanswered-ms; else give up after
 // --command-timeout, re-sending the waiting state every --republish-ms), integrate one tick.
 // Real time: paced by CLOCK_MONOTONIC, the newest command held, zero torque once the state it
-// answers is more than 10 ms of simulated time old (counted: the motor drivers' watchdog); a plant
+// answers is more than --command-stale-ms (default 10) of simulated time old (counted: the motor
+// drivers' watchdog); a plant
 // more than two periods late (a stall of its CPU) pauses simulated time instead of catching up
 // (counted). Stops after the steps, the duration, a fall, or when asked.
 #pragma once
@@ -32,8 +33,6 @@ struct TickLoopResult {
   double wall_s = 0.0;
 };
 
-// The real-time plant zeroes the torque of a command answering a state older than this (simulated).
-inline constexpr double kStaleCommandS = 0.010;
 // A wake-up later than this many periods is a stall: the plant skips instead of catching up.
 inline constexpr std::int64_t kMaxCatchUpPeriods = 2;
 

@@ -1,7 +1,7 @@
 // sil-plant: the ODE plant as a process on LCM (see --help). Publishes STATE and PLANT_TRUTH,
 // applies COMMAND. Lockstep: state k, wait for the command answering k, integrate one tick.
 // Real time: wall-clock paced, last command held, zero torque when the state it answers is more
-// than 10 ms (simulated) old; a stall of the plant pauses simulated time.
+// than --command-stale-ms (default 10, simulated) old; a stall of the plant pauses simulated time.
 // Exit codes: 0 all steps walked, 3 fall, 5 the firmware stopped answering, 1 set-up failure, 2 usage.
 // The parts: plant_cli (options), plant_bus (the bus and its inbox), plant_publisher (state and
 // truth messages, with the injected faults), plant_tick_loop (the loop), plant_report (summary
