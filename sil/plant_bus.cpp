@@ -25,7 +25,6 @@ void onCommand(const lcm_recv_buf_t* rbuf, const char*, void* user) {
     }
   in->command = c;
   in->have_command = true;
-  in->command_ns = monoNs();
   ++in->commands;
 }
 

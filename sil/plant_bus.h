@@ -26,7 +26,6 @@ struct StepWindow {
 struct Inbox {
   biped_lcm::motor_command_t command{};
   bool have_command = false;
-  std::int64_t command_ns = 0;  // when it arrived
   std::int64_t commands = 0, bad_commands = 0;
   std::map<int, StepWindow> window_by_step;  // 1-based step index
   int keep_steps = 0;  // record windows only for the first this many steps (0: all)

@@ -11,12 +11,15 @@ bin=$1; out=$(mktemp -d)
 trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 
 # 1. Plant dies under a running timed firmware.
-"$bin/firmware" --arm-at-start --stale-ms 20 --quiet --stats-json "$out/fw1.json" > /dev/null &
+# --stale-ms 200 (the SIL's limits, docs/safety.md): with 20 a best-effort firmware on the loaded
+# 2-core machine (load 7-8: wake-up latency up to 79 ms) tripped within 0.5 s and the plant fell and
+# exited before the kill this case is about.
+"$bin/firmware" --arm-at-start --stale-ms 200 --quiet --stats-json "$out/fw1.json" > /dev/null &
 fw=$!
-"$bin/sil-plant" --mode realtime --steps 100 --quiet > /dev/null &
+"$bin/sil-plant" --mode realtime --steps 100 --command-stale-ms 200 --quiet > /dev/null &
 plant=$!
 sleep 2
-kill -9 $plant
+kill -9 $plant 2>/dev/null || echo "plant had already stopped before the kill"
 sleep 0.5
 kill -0 $fw  # still running
 kill -INT $fw
