@@ -135,6 +135,23 @@ TEST(FirmwareSafety, StaleStreamTripsAndLatchesUntilReArmed) {
   EXPECT_EQ(r.core->walking().supervisor().step(), 0);  // the supervisor restarted its search
 }
 
+// first_trip (in the statistics) is the trip that latched safe mode first; later trips after a
+// re-arming change last_trip only.
+TEST(FirmwareSafety, FirstTripIsKeptAcrossLaterTrips) {
+  Rig r;
+  EXPECT_EQ(r.core->firstTrip(), Trip::kNone);
+  r.armAndWalk();
+  r.core->requestDisarm();
+  EXPECT_EQ(r.tick().trip, Trip::kDisarm);
+  r.core->requestArm(r.now);
+  r.armAndWalk();
+  FirmwareCore::Output o{};
+  while ((o = r.tick(false)).mode == FirmwareMode::kWalking) ASSERT_LT(r.seq, 100000);
+  EXPECT_EQ(o.trip, Trip::kStale);
+  EXPECT_EQ(r.core->lastTrip(), Trip::kStale);
+  EXPECT_EQ(r.core->firstTrip(), Trip::kDisarm);
+}
+
 // A machine stall that froze the loop as well (one 30 ms gap between ticks) is not a dead stream:
 // with the timed loop's cap of two periods per tick, only the loop's own running time counts.
 TEST(FirmwareSafety, AStalledLoopIsNotAStaleStream) {
