@@ -211,6 +211,7 @@ int main(int argc, char** argv) {
   RealtimeReport rt = setupRealtime(args.has("rt"), static_cast<int>(cpu));
   rt.text += "; " + setupReceiveThread(loop.receiveThread(), args.has("rt"), static_cast<int>(cpu));
   rt.text += "; " + setupTelemetryThread(loop.telemetryThread(), static_cast<int>(cpu));
+  rt.text += "; " + setupLibraryThreads(args.has("rt"), static_cast<int>(cpu));
   if (!quiet)
     std::fprintf(stderr, "firmware: %s, %s clock at %.0f Hz, supervisor %s, LCM %s, channels prefix '%s'\n",
                  rt.text.c_str(), clock.c_str(), cfg.rate_hz, supervisorModeName(cfg.firmware.supervisor.mode),

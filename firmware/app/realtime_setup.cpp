@@ -1,12 +1,15 @@
 #include "app/realtime_setup.h"
 
+#include <dirent.h>
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
-
 #include <sys/prctl.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace biped {
@@ -45,7 +48,11 @@ RealtimeReport setupRealtime(bool request, int cpu, int priority) {
   return r;
 }
 
+constexpr const char* kReceiveThreadName = "fw-receive";
+constexpr const char* kTelemetryThreadName = "fw-telemetry";
+
 std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int loop_priority) {
+  pthread_setname_np(thread, kReceiveThreadName);
   std::string text = "receive thread";
   if (cpu >= 0) {
     const cpu_set_t set = onlyCpu(cpu);
@@ -65,11 +72,50 @@ std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int
 }
 
 std::string setupTelemetryThread(pthread_t thread, int cpu) {
+  pthread_setname_np(thread, kTelemetryThreadName);
   if (cpu < 0) return "telemetry thread default scheduling";
   const cpu_set_t set = onlyCpu(cpu);
   const int rc = pthread_setaffinity_np(thread, sizeof set, &set);
   return rc == 0 ? "telemetry thread on CPU " + std::to_string(cpu) + " default scheduling"
                  : "telemetry thread CPU affinity refused (" + std::string(std::strerror(rc)) + ")";
+}
+
+std::string setupLibraryThreads(bool request_fifo, int cpu, int loop_priority) {
+  DIR* tasks = opendir("/proc/self/task");
+  if (tasks == nullptr) return "LCM threads not found (/proc/self/task)";
+  const pid_t main_tid = getpid();
+  int found = 0, set = 0;
+  while (const dirent* e = readdir(tasks)) {
+    const pid_t tid = static_cast<pid_t>(std::atoi(e->d_name));
+    if (tid <= 0 || tid == main_tid) continue;
+    char path[64], name[32] = {};
+    std::snprintf(path, sizeof path, "/proc/self/task/%d/comm", static_cast<int>(tid));
+    if (FILE* f = std::fopen(path, "r")) {
+      if (std::fgets(name, sizeof name, f) == nullptr) name[0] = '\0';
+      std::fclose(f);
+    }
+    name[std::strcspn(name, "\n")] = '\0';
+    if (std::strcmp(name, kReceiveThreadName) == 0 || std::strcmp(name, kTelemetryThreadName) == 0) continue;
+    ++found;
+    bool ok = true;
+    if (cpu >= 0) {
+      const cpu_set_t one = onlyCpu(cpu);
+      ok = sched_setaffinity(tid, sizeof one, &one) == 0;
+    }
+    if (request_fifo) {
+      sched_param p{};
+      p.sched_priority = loop_priority - 1;
+      ok = sched_setscheduler(tid, SCHED_FIFO, &p) == 0 && ok;
+    }
+    set += ok;
+  }
+  closedir(tasks);
+  std::string text = std::to_string(found) + " LCM thread(s)";
+  if (found == 0) return text;
+  if (cpu >= 0) text += " on CPU " + std::to_string(cpu);
+  text += request_fifo ? " SCHED_FIFO priority " + std::to_string(loop_priority - 1) : " default scheduling";
+  if (set < found) text += " (" + std::to_string(found - set) + " refused)";
+  return text;
 }
 
 }  // namespace biped
