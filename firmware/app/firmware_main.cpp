@@ -91,7 +91,7 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
     << "\",\n  \"steps\": " << core.walking().stepsCompleted() << ",\n  \"p_hat_kg\": " << core.walking().supervisor().pHat()
     << ",\n  \"publish_failures\": " << loop.publishFailures() << ",\n  \"telemetry_published\": " << loop.telemetry().published()
     << ",\n  \"decisions_posted\": " << loop.decisionsPosted() << ",\n  \"decisions_dropped\": " << loop.decisionsDropped()
-    << ",\n  \"decisions\": ";
+    << ",\n  \"decisions_not_kept\": " << loop.telemetry().decisionsNotKept() << ",\n  \"decisions\": ";
   writeDecisions(o, loop);
   o << "\n}\n";
 }

@@ -8,6 +8,7 @@ namespace biped {
 
 bool TelemetryPublisher::start(const std::string& url, const std::string& prefix, std::string& error) {
   if (!publisher_.open(url, error)) return false;
+  kept_.reserve(kDecisionsKept);
   status_channel_ = prefix + channels::kSupervisorStatus;
   timing_channel_ = prefix + channels::kLoopTiming;
   decision_channel_ = prefix + channels::kStepDecision;
@@ -35,6 +36,7 @@ void TelemetryPublisher::drain() {
   while (decisions_.pop(d)) {
     count(publisher_.publish(decision_channel_.c_str(), d));
     if (kept_.size() < kDecisionsKept) kept_.push_back(d);
+    else ++not_kept_;
   }
   if (const std::uint64_t v = status_.readIfNewer(status_version_, status_copy_); v != 0) {
     status_version_ = v;

@@ -33,9 +33,12 @@ class TelemetryPublisher {
   bool postDecision(const biped_lcm::step_decision_t& d) { return decisions_.push(d); }
 
   // Every decision published, in order (kept by the telemetry thread, for --stats-json; read it
-  // after stop()). At most kDecisionsKept.
-  static constexpr std::size_t kDecisionsKept = 100000;
+  // after stop()). The first kDecisionsKept (about 4 hours of steps), reserved at start() so the
+  // process's memory does not grow with the walk (a soak saw RSS grow in steps from this record);
+  // later ones are published and counted in decisionsNotKept().
+  static constexpr std::size_t kDecisionsKept = 20000;
   const std::vector<biped_lcm::step_decision_t>& decisions() const { return kept_; }
+  std::int64_t decisionsNotKept() const { return not_kept_; }
 
   // The telemetry thread (valid after start()), for its CPU affinity.
   std::thread::native_handle_type threadHandle() { return thread_.native_handle(); }
@@ -54,7 +57,8 @@ class TelemetryPublisher {
   std::uint64_t status_version_ = 0, timing_version_ = 0;
   biped_lcm::supervisor_status_t status_copy_{};
   biped_lcm::loop_timing_t timing_copy_{};
-  std::vector<biped_lcm::step_decision_t> kept_;  // telemetry thread only (allocates off the loop)
+  std::vector<biped_lcm::step_decision_t> kept_;  // telemetry thread only, reserved in start()
+  std::int64_t not_kept_ = 0;                      // telemetry thread only (read after stop())
   std::atomic<bool> running_{false};
   std::atomic<std::int64_t> published_{0}, failures_{0};
   std::thread thread_;
