@@ -49,7 +49,11 @@ void FirmwareCore::arm(const ReceivedState& s) {
 void FirmwareCore::trip(Trip t, std::int64_t now_ns) {
   ++trip_counts_[static_cast<int>(t)];
   last_trip_ = t;
-  if (first_trip_ == Trip::kNone) first_trip_ = t;
+  last_trip_time_s_ = have_valid_ ? latest_.state.time_s : 0.0;
+  if (first_trip_ == Trip::kNone) {
+    first_trip_ = t;
+    first_trip_time_s_ = last_trip_time_s_;
+  }
   mode_ = FirmwareMode::kSafe;
   ++safe_entries_;
   if (t == Trip::kStale) {

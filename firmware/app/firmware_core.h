@@ -77,6 +77,10 @@ class FirmwareCore {
   std::int64_t trips(Trip t) const { return trip_counts_[static_cast<int>(t)]; }
   Trip lastTrip() const { return last_trip_; }
   Trip firstTrip() const { return first_trip_; }  // the first trip since start-up
+  // Sensor time (s) of the newest state when the first and the last trip fired (-1: none yet), so
+  // a run's report can tell a trip mid-walk from the stale trip after the plant stopped.
+  double firstTripSensorTime() const { return first_trip_time_s_; }
+  double lastTripSensorTime() const { return last_trip_time_s_; }
   std::int64_t armings() const { return armings_; }
   std::int64_t armsExpired() const { return arms_expired_; }
   std::int64_t armsIgnored() const { return arms_ignored_; }  // while armed already
@@ -114,6 +118,7 @@ class FirmwareCore {
   std::array<std::int64_t, kNumTrips> trip_counts_{};
   Trip last_trip_ = Trip::kNone;
   Trip first_trip_ = Trip::kNone;
+  double first_trip_time_s_ = -1.0, last_trip_time_s_ = -1.0;
   double last_safe_entry_after_ms_ = 0.0, max_safe_entry_after_ms_ = 0.0;
   MotorCommand held_{};
 };

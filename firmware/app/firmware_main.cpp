@@ -79,7 +79,8 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
   for (int r = 1; r < kNumTrips; ++r)
     o << (r > 1 ? ", " : "") << "\"" << tripName(static_cast<Trip>(r)) << "\": " << core.trips(static_cast<Trip>(r));
   o << "},\n  \"last_trip\": \"" << tripName(core.lastTrip()) << "\",\n  \"first_trip\": \"" << tripName(core.firstTrip())
-    << "\",\n  \"armings\": " << core.armings()
+    << "\",\n  \"first_trip_sensor_time_s\": " << core.firstTripSensorTime()
+    << ",\n  \"last_trip_sensor_time_s\": " << core.lastTripSensorTime() << ",\n  \"armings\": " << core.armings()
     << ",\n  \"arm_requests\": " << loop.armRequests() << ",\n  \"arms_expired\": " << core.armsExpired()
     << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"trip_margins\": {\"max_torso_pitch_rad\": "
     << m.max_torso_pitch_rad << ", \"min_hip_height_m\": " << m.min_hip_height_m << ", \"max_phase\": " << m.max_phase

@@ -140,9 +140,12 @@ TEST(FirmwareSafety, StaleStreamTripsAndLatchesUntilReArmed) {
 TEST(FirmwareSafety, FirstTripIsKeptAcrossLaterTrips) {
   Rig r;
   EXPECT_EQ(r.core->firstTrip(), Trip::kNone);
+  EXPECT_EQ(r.core->firstTripSensorTime(), -1.0);
   r.armAndWalk();
   r.core->requestDisarm();
   EXPECT_EQ(r.tick().trip, Trip::kDisarm);
+  const double disarm_time = r.core->firstTripSensorTime();
+  EXPECT_GT(disarm_time, 0.0);
   r.core->requestArm(r.now);
   r.armAndWalk();
   FirmwareCore::Output o{};
@@ -150,6 +153,8 @@ TEST(FirmwareSafety, FirstTripIsKeptAcrossLaterTrips) {
   EXPECT_EQ(o.trip, Trip::kStale);
   EXPECT_EQ(r.core->lastTrip(), Trip::kStale);
   EXPECT_EQ(r.core->firstTrip(), Trip::kDisarm);
+  EXPECT_EQ(r.core->firstTripSensorTime(), disarm_time);
+  EXPECT_GT(r.core->lastTripSensorTime(), disarm_time);  // the newest state before the stream stopped
 }
 
 // A machine stall that froze the loop as well (one 30 ms gap between ticks) is not a dead stream:
