@@ -63,6 +63,7 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
 project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_common biped_control gain_library allocation_counter)
 project_gtest(test_ode_agreement sil sil/test_ode_agreement.cpp LIBS ode_plant reference_plant biped_control gain_library)
+project_gtest(test_plant_disturbances sil sil/test_plant_disturbances.cpp LIBS ode_plant biped_control gain_library)
 
 project_gtest(test_lcm_messages unit firmware/test_lcm_messages.cpp LIBS lcmtypes_cpp)
 project_gtest(test_firmware_input unit firmware/test_firmware_input.cpp LIBS firmware_app gain_library)
@@ -89,6 +90,8 @@ add_test(NAME sil_summary_repeatable COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE
 set_tests_properties(sil_summary_repeatable PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_process_faults COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_process_faults.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_process_faults PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)
+add_test(NAME sil_disturbance_trips COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_disturbance_trips.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_disturbance_trips PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 180)
 add_test(NAME lcm_spy_under_xvfb COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/lcm_spy_smoke.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(lcm_spy_under_xvfb PROPERTIES LABELS sil RUN_SERIAL TRUE TIMEOUT 120)
 add_test(NAME regenerate_gait_400g COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gains/regenerate_gait.sh ${CMAKE_BINARY_DIR}/bin

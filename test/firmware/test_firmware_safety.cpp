@@ -135,6 +135,28 @@ TEST(FirmwareSafety, StaleStreamTripsAndLatchesUntilReArmed) {
   EXPECT_EQ(r.core->walking().supervisor().step(), 0);  // the supervisor restarted its search
 }
 
+// first_trip (in the statistics) is the trip that latched safe mode first; later trips after a
+// re-arming change last_trip only.
+TEST(FirmwareSafety, FirstTripIsKeptAcrossLaterTrips) {
+  Rig r;
+  EXPECT_EQ(r.core->firstTrip(), Trip::kNone);
+  EXPECT_EQ(r.core->firstTripSensorTime(), -1.0);
+  r.armAndWalk();
+  r.core->requestDisarm();
+  EXPECT_EQ(r.tick().trip, Trip::kDisarm);
+  const double disarm_time = r.core->firstTripSensorTime();
+  EXPECT_GT(disarm_time, 0.0);
+  r.core->requestArm(r.now);
+  r.armAndWalk();
+  FirmwareCore::Output o{};
+  while ((o = r.tick(false)).mode == FirmwareMode::kWalking) ASSERT_LT(r.seq, 100000);
+  EXPECT_EQ(o.trip, Trip::kStale);
+  EXPECT_EQ(r.core->lastTrip(), Trip::kStale);
+  EXPECT_EQ(r.core->firstTrip(), Trip::kDisarm);
+  EXPECT_EQ(r.core->firstTripSensorTime(), disarm_time);
+  EXPECT_GT(r.core->lastTripSensorTime(), disarm_time);  // the newest state before the stream stopped
+}
+
 // A machine stall that froze the loop as well (one 30 ms gap between ticks) is not a dead stream:
 // with the timed loop's cap of two periods per tick, only the loop's own running time counts.
 TEST(FirmwareSafety, AStalledLoopIsNotAStaleStream) {
