@@ -28,7 +28,7 @@ template <typename T> struct LowPass2State {
   T x1, x2, y1, y2;
   void settle(const T& v) { x1 = x2 = y1 = y2 = v; }  // at rest at v (unit DC gain)
   T step(const LowPass2Coefficients& c, const T& x) {
-    const T y = c.b0 * x + c.b1 * x1 + c.b2 * x2 - c.a1 * y1 - c.a2 * y2;
+    T y = c.b0 * x + c.b1 * x1 + c.b2 * x2 - c.a1 * y1 - c.a2 * y2;
     x2 = x1;
     x1 = x;
     y2 = y1;
