@@ -19,13 +19,6 @@
 namespace biped::walk {
 namespace {
 
-double fixedPointDistance(const GaitParameters& g, const Vec7<double>& q, const Vec7<double>& qd) {
-  Eigen::Map<const Eigen::Matrix<double, 14, 1>> star(g.fixed_point);
-  Eigen::Matrix<double, 14, 1> x;
-  x << q, qd;
-  return (x - star).norm() / star.norm();
-}
-
 void writeTraceRow(std::ostream& out, double time, const WalkingController::Tick& t, const Supervisor& sup) {
   const EstimatorBank& bank = sup.bank();
   out << time << ',' << t.step << ',' << t.active_index << ',' << stanceLegAngle<double>(t.q) << ',' << bank.count();
@@ -67,20 +60,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
 
   int step_controller = o.controller;  // the controller active during the plant's current step
   plant.onStep([&](const sim::StepRecord& r) {
-    StepReport s;
-    s.k = r.k;
-    s.controller_index = step_controller;
-    s.controller_payload_kg = library[step_controller].nominal_payload_kg;
-    s.payload_kg = r.payload_kg;
-    s.energy_J = r.energy_J;
-    s.duration_s = r.duration_s;
-    s.length_m = r.length_m;
-    s.min_normal_force_N = r.min_normal_force_N;
-    s.max_friction_ratio = r.max_friction_ratio;
-    s.max_abs_torque_Nm = r.max_abs_torque_Nm;
-    s.min_swing_clearance_m = r.min_swing_clearance_m;
-    s.fixed_point_distance = fixedPointDistance(library[step_controller], r.q_post, r.qd_post);
-    result.steps.push_back(s);
+    result.steps.push_back(sim::stepReport(r, library, step_controller));
   });
 
   const double tick = 1.0 / o.rate_hz;
