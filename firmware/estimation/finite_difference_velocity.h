@@ -1,7 +1,7 @@
 // Joint velocities by plain finite differences of successive encoder angles over the measured
-// time between them: what today's firmware gets when the robot measures positions only. Static
-// memory, no filtering. A stand-in: the real state estimator (filtered velocities, IMU biases,
-// pitch from leg kinematics) is the next issue's (docs/ARCHITECTURE section 9).
+// time between them. Static memory, no filtering. The receive thread uses them only to validate
+// an encoder-only state (an encoder jump gives an implausible rate and is dropped); the walking
+// tick's velocities come from the state estimator (state_estimator.h).
 #pragma once
 
 #include <cstdint>

@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "estimation/toe_line_pitch.h"
-#include "io/joint_map.h"
+#include "control/stance_tracker.h"
 
 namespace biped {
 
@@ -29,15 +29,6 @@ bool parseEstimationMode(const char* text, EstimationMode& out) {
 StateEstimator::StateEstimator(const EstimationSettings& s)
     : settings_(s), velocity_(s.velocity), pitch_(s.pitch), low_pass_(s.velocity.lowPass()) {}
 
-namespace {
-Vec7<double> modelCoordinates(const SensedState& s, Leg stance, double torso_pitch) {
-  Vec7<double> q;
-  for (int c = 0; c < kNumActuated; ++c) q[c] = s.joint_position[physicalIndex(c, stance)];
-  q[kTorsoPitch] = torso_pitch;
-  return q;
-}
-}  // namespace
-
 SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
   velocity_.reset(raw.joint_position, raw.has_joint_velocity ? raw.joint_velocity : nullptr);
   for (int j = 0; j < kNumPhysicalJoints; ++j) {
@@ -50,7 +41,12 @@ SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
   have_contact_error_ = false;
   rate_filter_.settle(raw.torso_pitch_rate);
   rate_low_passed_ = raw.torso_pitch_rate;
-  if (raw.foot_contact[kLeftLeg] && raw.foot_contact[kRightLeg]) touchdownFix(modelCoordinates(raw, stance, pitch_.pitch()));
+  if (raw.foot_contact[kLeftLeg] && raw.foot_contact[kRightLeg]) {
+    Vec7<double> q, qd;
+    StanceTracker(stance).toModel(raw, q, qd);
+    q[kTorsoPitch] = pitch_.pitch();
+    touchdownFix(q);
+  }
   return output(raw);
 }
 

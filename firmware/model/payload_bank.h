@@ -27,6 +27,8 @@ class PayloadBankSolver {
   }
 
   bool ok() const { return llt_.info() == Eigen::Success; }
+  // M0^-1 rhs with the factorization prepare() made (for others that need the same solve).
+  template <typename Rhs> auto solveM0(const Eigen::MatrixBase<Rhs>& rhs) const { return llt_.solve(rhs); }
 
   Vec7<double> accelerations(double p) const {
     const Vec7<double> x = a0_ - p * a1_;

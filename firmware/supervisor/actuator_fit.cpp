@@ -1,6 +1,5 @@
 #include "supervisor/actuator_fit.h"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "model/actuators.h"
@@ -22,13 +21,8 @@ void ActuatorFit::reset(int count) {
   settled_ = have_data_ = solved_ = false;
 }
 
-void ActuatorFit::update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u_joint, double decay, double gain,
+void ActuatorFit::update(const Eigen::Matrix<double, 7, kNumActuated>& response, const Vec7<double>& qd, const Vec6<double>& u_joint, double decay, double gain,
                          const LowPass2Coefficients* filter, bool in_window, double dt) {
-  // M^-1 B: the payload-free mass matrix's response to a unit torque on each actuated joint.
-  const Eigen::LDLT<Mat7<double>> ldlt(terms.M0);
-  Eigen::Matrix<double, 7, kNumActuated> b = Eigen::Matrix<double, 7, kNumActuated>::Zero();
-  b.topRows<kNumActuated>().setIdentity();
-  const Eigen::Matrix<double, 7, kNumActuated> response = ldlt.solve(b);
   ActuatorRegressor phi;
   const Vec6<double> motor = u_joint + nominalJointFriction(qd);
   for (int c = 0; c < kNumActuated; ++c) {

@@ -6,7 +6,7 @@
 // e_p - Phi c, and the best c for candidate p leaves the monitoring signal
 //   l_p* = l_p - g_p^T (A + R)^-1 g_p,   A = int Phi^T Phi dt,   g_p = int Phi^T e_p dt,
 // R a small ridge on the coefficients' physical range. Phi is computed with the payload-free M
-// (one factorization a tick for every candidate). Static memory.
+// (the bank's factorization, shared by every candidate). Static memory.
 #pragma once
 
 #include <Eigen/Core>
@@ -29,8 +29,10 @@ class ActuatorFit {
   void reset(int count);
   // One tick, before the candidates accumulate: the regressors at this state, through the same
   // low-pass (if any) and the same error filter (decay, gain) as the estimators' errors.
-  // u_joint: the joint torque applied during the tick that ended (motor torque less nominal friction).
-  void update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u_joint, double decay, double gain,
+  // response: M0^-1 B (the payload-free mass matrix's answer to a unit torque on each actuated
+  // joint, from the bank's own factorization); u_joint: the joint torque applied during the tick
+  // that ended (motor torque less nominal friction).
+  void update(const Eigen::Matrix<double, 7, kNumActuated>& response, const Vec7<double>& qd, const Vec6<double>& u_joint, double decay, double gain,
               const LowPass2Coefficients* filter, bool in_window, double dt);
   // Candidate i's filtered error this tick (in the window only).
   void accumulate(int i, const Vec7<double>& error, double dt) { g_[i].noalias() += filtered_.transpose() * error * dt; }

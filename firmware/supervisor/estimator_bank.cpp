@@ -45,7 +45,11 @@ void EstimatorBank::update(const DynamicsTerms<double>& terms, const Vec7<double
       const double decay = std::exp(-lambda * dt);
       const double gain = lambda > 0.0 ? (1.0 - decay) / lambda : dt;
       const Vec7<double> measured = (qd - previous_qd_) / dt;
-      if (fit_on_) fit_.update(terms, qd, previous_u_, decay, gain, filter_on_ ? &filter_ : nullptr, in_window, dt);
+      if (fit_on_) {
+        Eigen::Matrix<double, 7, kNumActuated> unit = Eigen::Matrix<double, 7, kNumActuated>::Zero();
+        unit.topRows<kNumActuated>().setIdentity();
+        fit_.update(solver_.solveM0(unit), qd, previous_u_, decay, gain, filter_on_ ? &filter_ : nullptr, in_window, dt);
+      }
       for (int i = 0; i < count_; ++i) {
         Vec7<double> predicted = 0.5 * (qdd_start_[i] + qdd_scratch_[i]);
         if (filter_on_) {
