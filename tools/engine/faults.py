@@ -47,6 +47,12 @@ def fault_drops(drops, resent):
     return {k: v for k, v in sorted(out.items()) if v}
 
 
+def fault_fields(fault):
+    """(kind, level, plant args, plant mode, firmware args): a fault tuple's firmware args are optional."""
+    kind, level, plant_args, mode = fault[:4]
+    return kind, level, plant_args, mode, (fault[4] if len(fault) > 4 else "")
+
+
 class Faults:
     """Shards: (kind, level) x seeds 1..N, in the order of the fault list, seeds ascending."""
     kind = "faults"
@@ -70,10 +76,13 @@ class Faults:
 
     def shards(self):
         out = []
-        for kind, level, plant_args, mode in self.faults:
+        for fault in self.faults:
+            _, _, plant_args, mode, firmware_args = fault_fields(fault)
             for seed in range(1, self.seeds + 1):
                 args = ["--no-build", "--steps", str(self.steps), "--mode", mode, "--log-dir", "{shard_dir}",
                         "--plant-args", self.plant_args(plant_args, mode, seed)]
+                if firmware_args:
+                    args += ["--firmware-args", firmware_args]
                 if mode == "realtime":
                     args.append("--rt")  # SCHED_FIFO where allowed; no CPU pinning: shards run side by side
                 out.append((args, 1))
@@ -104,12 +113,14 @@ class Faults:
 
     def merge_records(self, records):
         levels, k = [], 0
-        for kind, level, plant_args, mode in self.faults:
+        for fault in self.faults:
+            kind, level, plant_args, mode, firmware_args = fault_fields(fault)
             runs = []
             for seed in range(1, self.seeds + 1):
                 runs.append(dict(seed=seed, **self.run_result(records[k])))
                 k += 1
-            levels.append({"kind": kind, "level": level, "mode": mode, "plant_args": plant_args,
+            firmware = {"firmware_args": firmware_args} if firmware_args else {}
+            levels.append({"kind": kind, "level": level, "mode": mode, "plant_args": plant_args, **firmware,
                            "random_input": random_input(plant_args), **self.level_summary(runs), "runs": runs})
         return {"campaign": "faults", "steps": self.steps, "seeds": self.seeds, "unanswered_ms_lockstep": self.unanswered_ms,
                 "levels": levels}
