@@ -22,7 +22,7 @@ std::vector<cli::OptionSpec> optionSpecs() {
       {"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
       {"channel-prefix", true, "prefix of every channel name", "P"},
       {"payload-kg", true, "fixed true payload (default 0)", "KG"},
-      {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25:0 (step:kg)", "SPEC"},
+      {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25+0.4:0 (STEP:KG at a step's start, STEP+SECONDS:KG within it)", "SPEC"},
       {"mode", true, "lockstep (default) or realtime", "MODE"},
       {"dt", true, "ODE time step (default 1e-4 s)", "S"},
       {"control-dt", true, "one tick (default 1e-3 s)", "S"},

@@ -14,7 +14,7 @@ namespace biped::sim {
 
 struct StepRecord {
   int k = 0;                  // 0-based step index
-  double payload_kg = 0.0;    // the plant's true payload during the step
+  double payload_kg = 0.0;    // the plant's true payload at the step's end (it may change within it)
   double start_time_s = 0.0;
   double duration_s = 0.0;
   double length_m = 0.0;      // new stance toe x minus old stance toe x

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
 
   const plant::PayloadSchedule schedule = o.payload;
-  sim::OdePlant plant(o.plant, [schedule](int k) { return schedule.massAtStep(k); });
+  sim::OdePlant plant(o.plant, [schedule](int k, double t) { return schedule.massAt(k, t); });
   const GaitParameters& start = gains::kGaits[o.controller];
   plant.reset(Eigen::Map<const Vec7<double>>(start.fixed_point), Eigen::Map<const Vec7<double>>(start.fixed_point + 7), kLeftLeg);
   sim::PlantPublisher publisher(o, plant, bus);

@@ -111,6 +111,7 @@ endif()
 # The robot as it is: sensor models, robot profiles, finite-difference velocities.
 project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_common)
 project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_common)
+project_gtest(test_payload_schedule unit sil/test_payload_schedule.cpp LIBS sil_common)
 project_gtest(test_robot_walks sil sil/test_robot_walks.cpp LIBS walk_session gain_library)
 
 # The campaign engine (tools/campaign-engine) on tiny dwell campaigns, Dask on 127.0.0.1 only.

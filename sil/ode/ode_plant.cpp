@@ -24,7 +24,7 @@ double torqueLimit(int physical_joint) { return actuatorOf(physical_joint).torqu
 OdePlant::OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step)
     : options_(options), payload_at_step_(std::move(payload_at_step)) {
   if (!(options_.dt_s > 0.0)) throw std::invalid_argument("OdePlant: dt_s must be positive");
-  if (!payload_at_step_) payload_at_step_ = [](int) { return 0.0; };
+  if (!payload_at_step_) payload_at_step_ = [](int, double) { return 0.0; };
   robot_ = std::make_unique<ode::OdeRobot>(options_.truth_errors);
   contact_ = std::make_unique<ode::GroundContact>(
       ode::ContactSurface{options_.contact_erp, options_.contact_cfm, options_.dt_s});
@@ -54,8 +54,19 @@ void OdePlant::startStep(int k) {
   current_ = StepRecord{};
   current_.k = k;
   current_.start_time_s = step_start_;
-  current_.payload_kg = payload_at_step_(k);
+  current_.payload_kg = payload_at_step_(k, 0.0);
   robot_->setPayloadMass(current_.payload_kg);
+}
+
+// A change within the step: the payload joins (or leaves) the forearm moving with the hand, the
+// robot's velocities unchanged (OdeRobot::setPayloadMass). A release is exactly that; a pick-up
+// is one at rest relative to the hand (handed over, or already swinging with it): a payload at
+// rest in the world would add an impact at the hand, a disturbance of its own (sil/ode/README.md).
+void OdePlant::updatePayload() {
+  const double kg = payload_at_step_(current_.k, time_ - step_start_);
+  if (kg == current_.payload_kg) return;
+  current_.payload_kg = kg;
+  robot_->setPayloadMass(kg);
 }
 
 SensedState OdePlant::sense() const {
@@ -184,6 +195,7 @@ void OdePlant::driveJoints(const double torque[kNumPhysicalJoints], double s) {
 }
 
 void OdePlant::substep(const double torque[kNumPhysicalJoints], double h) {
+  updatePayload();
   double rate_before[kNumPhysicalJoints];
   for (int p = 0; p < kNumPhysicalJoints; ++p) rate_before[p] = ode::jointRate(*robot_, p);
   Vec7<double> pre_q, pre_qd;

@@ -19,7 +19,7 @@ namespace biped::sim {
 
 class OdePlant final : public Plant {
  public:
-  // `payload_at_step(k)`: the true payload (kg) during 0-based step k.
+  // `payload_at_step(k, t)`: the true payload (kg) during 0-based step k, t seconds after its start.
   OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step);
 
   const char* name() const override { return "ode"; }
@@ -65,6 +65,7 @@ class OdePlant final : public Plant {
   void checkFailures();
   void finishStep(double touchdown_time);
   void startStep(int k);
+  void updatePayload();  // a change within the step, before a substep
   void fail(const std::string& reason);
 
   OdePlantOptions options_;

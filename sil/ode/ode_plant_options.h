@@ -88,7 +88,8 @@ struct OdePlantOptions {
   double quickstep_sor_w = 1.3;
 };
 
-// True payload (kg) as a function of the 0-based step index; it changes only when a step starts.
-using PayloadAtStep = std::function<double(int step)>;
+// True payload (kg) during the 0-based step `step`, `time_in_step_s` after its start. The plant
+// asks at every step's start and before every substep, so a change takes effect within one substep.
+using PayloadAtStep = std::function<double(int step, double time_in_step_s)>;
 
 }  // namespace biped::sim

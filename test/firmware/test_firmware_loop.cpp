@@ -36,7 +36,7 @@ const std::vector<SensedState>& recordedWalk(double seconds) {
   static std::vector<SensedState> states;
   if (static_cast<double>(states.size()) >= seconds * 1000) return states;
   states.clear();
-  sim::OdePlant plant(sim::OdePlantOptions{}, [](int) { return kPayloadKg; });
+  sim::OdePlant plant(sim::OdePlantOptions{}, [](int, double) { return kPayloadKg; });
   const GaitParameters& g = gains::kGaits[0];
   plant.reset(Eigen::Map<const Vec7<double>>(g.fixed_point), Eigen::Map<const Vec7<double>>(g.fixed_point + 7),
               kLeftLeg);

@@ -50,7 +50,7 @@ TEST(OdeAgreement, SteadyStepMatchesTheReferencePlant) {
   const double payload = gains::kGaits[r].nominal_payload_kg;
   const int steps = 20, window = 10;
   plant::ReferencePlant reference(plant::ReferencePlantOptions{}, plant::PayloadSchedule(payload));
-  OdePlant ode(OdePlantOptions{}, [payload](int) { return payload; });
+  OdePlant ode(OdePlantOptions{}, [payload](int, double) { return payload; });
   const Steady a = walkSteady(reference, r, steps, window);
   const Steady b = walkSteady(ode, r, steps, window);
   ASSERT_FALSE(HasFailure());

@@ -17,6 +17,7 @@
 #include "gait_library.h"
 #include "model/model.h"
 #include "ode/ode_plant.h"
+#include "ode/robot_measurement.h"
 
 namespace biped::sim {
 namespace {
@@ -25,7 +26,7 @@ Vec7<double> fixedPointQ(int r = 0) { return Eigen::Map<const Vec7<double>>(gain
 Vec7<double> fixedPointQd(int r = 0) { return Eigen::Map<const Vec7<double>>(gains::kGaits[r].fixed_point + kNumCoords); }
 
 PayloadAtStep constantPayload(double kg) {
-  return [kg](int) { return kg; };
+  return [kg](int, double) { return kg; };
 }
 
 // Limits that never trigger, for the flight tests.
@@ -239,7 +240,7 @@ TEST(OdePlant, WalksWithTheFirmwareController) {
 }
 
 TEST(OdePlant, PayloadChangesWhenAStepStarts) {
-  OdePlant plant(OdePlantOptions{}, [](int k) { return k < 2 ? 0.0 : 0.3; });
+  OdePlant plant(OdePlantOptions{}, [](int k, double) { return k < 2 ? 0.0 : 0.3; });
   std::vector<double> body_mass_at_step_start;
   plant.onStep([&](const StepRecord&) { body_mass_at_step_start.push_back(plant.payloadBodyMass()); });
   EXPECT_NEAR(plant.payloadBodyMass(), 0.0, 1e-5);
@@ -253,6 +254,45 @@ TEST(OdePlant, PayloadChangesWhenAStepStarts) {
   EXPECT_DOUBLE_EQ(body_mass_at_step_start[1], 0.3);    // step 2 starts
   EXPECT_DOUBLE_EQ(plant.currentPayload(), 0.3);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(plant.steps()[k].k, k);
+}
+
+// Mid-step: the payload joins the forearm moving with the hand, so no body's velocity jumps (the
+// model state is the same before and after), and the walk goes on with the new mass.
+TEST(OdePlant, PayloadChangesWithinAStep) {
+  ode::OdeRobot robot;
+  robot.place(fixedPointQ(), fixedPointQd(), kLeftLeg, 0.0, 0.0);
+  Vec7<double> q0, qd0, q1, qd1;
+  ode::modelState(robot, kLeftLeg, q0, qd0);
+  robot.setPayloadMass(0.25);
+  ode::modelState(robot, kLeftLeg, q1, qd1);
+  EXPECT_LT((q1 - q0).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((qd1 - qd0).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_DOUBLE_EQ(robot.payloadBodyMass(), 0.25);
+
+  constexpr double kAt = 0.3;  // s into step 1
+  OdePlant plant(OdePlantOptions{}, [](int k, double t) { return k > 1 || (k == 1 && t >= kAt) ? 0.3 : 0.0; });
+  double mass_before = -1.0, mass_after = -1.0;
+  plant.onStep([&](const StepRecord& r) {
+    if (r.k == 0) mass_before = plant.payloadBodyMass();  // step 1 has started: not yet
+  });
+  SupervisorConfig cfg;
+  cfg.mode = SupervisorMode::kOff;
+  WalkingController ctrl(gains::kGaits, gains::kGaitCount, cfg, 0);
+  plant.reset(fixedPointQ(), fixedPointQd(), kLeftLeg);
+  double step1_start = -1.0;
+  while (plant.stepsCompleted() < 4 && !plant.failure().failed && plant.time() < 5.0) {
+    if (plant.stepsCompleted() == 1 && step1_start < 0.0) step1_start = plant.time();
+    if (plant.stepsCompleted() == 1 && mass_after < 0.0 && plant.payloadBodyMass() > 0.0) {
+      EXPECT_NEAR(plant.time() - step1_start, kAt, 1.5e-3) << "changed within the tick after " << kAt << " s";
+    }
+    if (plant.payloadBodyMass() > 0.0) mass_after = plant.payloadBodyMass();
+    plant.advanceHeld(ctrl.tick(plant.sense()).command, 1e-3);
+  }
+  ASSERT_FALSE(plant.failure().failed) << plant.failure().reason;
+  EXPECT_EQ(mass_before, 0.0);
+  EXPECT_DOUBLE_EQ(mass_after, 0.3);
+  EXPECT_EQ(plant.steps()[0].payload_kg, 0.0);
+  EXPECT_EQ(plant.steps()[1].payload_kg, 0.3);  // the payload at the step's end
 }
 
 // Each world has its own threading implementation, so worlds step in parallel threads. Before,

@@ -35,7 +35,7 @@ Scores walkAndScore(std::uint64_t seed) {
   const RobotProfile robot = drawRobotProfile(options, seed);
   OdePlantOptions plant_options;
   plant_options.truth_errors = robot.truth;
-  OdePlant plant(plant_options, [](int) { return 0.25; });
+  OdePlant plant(plant_options, [](int, double) { return 0.25; });
   const GaitParameters& gait = gains::kGaits[0];
   plant.reset(Eigen::Map<const Vec7<double>>(gait.fixed_point), Eigen::Map<const Vec7<double>>(gait.fixed_point + 7), kLeftLeg);
   RobotSensors sensors(robot.sensors, 1000.0, robot.sensor_seed);

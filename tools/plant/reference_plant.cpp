@@ -56,6 +56,13 @@ Vec2<double> swingToe(const Vec7<double>& q) {
 }  // namespace
 
 void ReferencePlant::substep(const ModelTorqueLaw& law, double h) {
+  // A change within the step (PayloadSchedule): the state stays, so the payload joins or leaves
+  // moving with the hand, as in the ODE plant (sil/ode/ode_plant.cpp).
+  const double payload = payload_.massAt(current_.k, time_ - step_start_);
+  if (payload != current_.payload_kg) {
+    current_.payload_kg = payload;
+    k1_valid_ = false;  // computed with the old payload
+  }
   const State x0{q_, qd_, 0.0, 0.0};
   // The first RK4 stage is the derivative at x0: the end of the last substep's check computed it
   // (same law, same state), and every trial step of the touchdown search below shares it.

@@ -56,7 +56,7 @@ class ReferencePlant final : public sim::Plant {
   int stepsCompleted() const override { return static_cast<int>(steps_.size()); }
   const std::vector<StepRecord>& steps() const override { return steps_; }
   const Failure& failure() const override { return failure_; }
-  double currentPayload() const override { return payload_.massAtStep(stepsCompleted()); }
+  double currentPayload() const override { return current_.payload_kg; }
   Vec2<double> hipPosition() const;  // world frame (stance toe position tracked across steps)
 
  private:

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   using namespace biped;
   std::vector<cli::OptionSpec> specs = {{"plant", true, "reference (the exact hybrid model; default) or ode (the SIL rigid-body plant)", "NAME"},
                   {"payload-kg", true, "true payload of the plant (default 0)", "KG"},
-                  {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25:0 (step:kg)", "SPEC"},
+                  {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25+0.4:0 (STEP:KG at a step's start, STEP+SECONDS:KG within it)", "SPEC"},
                   {"steps", true, "steps to walk (default 30)", "N"},
                   {"controller", true, "library controller index, 0 = lightest (default 0)", "R"},
                   {"rate-hz", true, "firmware control rate (default 1000)", "HZ"},

@@ -42,7 +42,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   oopt.truth_errors = o.robot.truth;  // the robot as it is (all 1 for the ideal profile)
   const plant::PayloadSchedule schedule = o.payload;
   std::unique_ptr<sim::OdePlant> ode;
-  if (o.plant == "ode") ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k) { return schedule.massAtStep(k); });
+  if (o.plant == "ode") ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k, double t) { return schedule.massAt(k, t); });
   sim::Plant& plant = ode ? static_cast<sim::Plant&>(*ode) : reference;
   if (!ode && !o.robot.ideal()) throw std::invalid_argument("runWalk: robot profiles other than ideal need the ODE plant");
   // The robot's sensors, as sil-plant applies them, stamped as the bus stamps them (utime in
