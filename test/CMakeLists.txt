@@ -55,6 +55,7 @@ target_compile_definitions(test_walk PRIVATE WALK_BIN="$<TARGET_FILE:walk>")
 add_dependencies(test_walk walk)
 
 project_gtest(test_estimator_bank unit supervisor/test_estimator_bank.cpp LIBS biped_control gain_library allocation_counter)
+project_gtest(test_settled_level unit supervisor/test_settled_level.cpp)
 project_gtest(test_supervisor_walks integration supervisor/test_supervisor_walks.cpp LIBS walk_session gain_library)
 
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${CMAKE_SOURCE_DIR})
@@ -113,6 +114,7 @@ project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_common
 project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_common)
 project_gtest(test_payload_schedule unit sil/test_payload_schedule.cpp LIBS sil_common)
 project_gtest(test_robot_walks sil sil/test_robot_walks.cpp LIBS walk_session gain_library)
+project_gtest(test_midstep_pickup sil sil/test_midstep_pickup.cpp LIBS walk_session gain_library)
 
 # The campaign engine (tools/campaign-engine) on tiny dwell campaigns, Dask on 127.0.0.1 only.
 foreach(engine_test workers kinds resume kill external)

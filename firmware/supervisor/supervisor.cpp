@@ -96,7 +96,22 @@ void Supervisor::startSearch() {
   strategy().start();
   settled_ = false;
   settled_level_ = 0.0;
+  settled_levels_.reset();
   restart_pending_ = false;
+}
+
+// Exact velocities (the paper's setting): 20 x the settled level, whose signal is ~1e-8 against
+// ~1e-2 for a 50 g error. Estimating, the settled level is the noise level (~2e-4 under the
+// realistic profile, its 50 g neighbours only ~2x that), so the threshold is a multiple of the
+// measured level itself, without the exact model's floor.
+bool Supervisor::restartDue(double winner_level) const {
+  if (!filtered_) return winner_level > std::max(config_.restart_factor * settled_level_, config_.restart_floor);
+  return winner_level > config_.restart_noise_factor * settled_levels_.median();
+}
+
+void Supervisor::noteSettledLevel(double winner_level) {
+  settled_level_ = std::max(settled_level_, winner_level);
+  settled_levels_.add(winner_level);
 }
 
 int Supervisor::onStepStart() {
@@ -190,16 +205,17 @@ void Supervisor::closeWindow() {
   bool restarted = false;
   if (search.restarts()) {
     if (settled_) {
-      if (winner_level > std::max(config_.restart_factor * settled_level_, config_.restart_floor)) {
+      if (restartDue(winner_level)) {
         restart_pending_ = true;
         restarted = true;
       } else {
-        settled_level_ = std::max(settled_level_, winner_level);
+        noteSettledLevel(winner_level);
       }
     }
     if (!restarted && search.onWindow(bank_, best) && !settled_) {
       settled_ = true;
       settled_level_ = winner_level;
+      settled_levels_.add(winner_level);
     }
   }
 

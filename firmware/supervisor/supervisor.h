@@ -11,6 +11,7 @@
 #include "control/gait.h"
 #include "supervisor/estimator_bank.h"
 #include "supervisor/search_strategy.h"
+#include "supervisor/settled_level.h"
 #include "supervisor/supervisor_config.h"
 
 namespace biped {
@@ -67,6 +68,9 @@ class Supervisor {
 
  private:
   void closeWindow();
+  // Re-adaptation: a settled search's winner with this level restarts the search.
+  bool restartDue(double winner_level) const;
+  void noteSettledLevel(double winner_level);
   double refineEstimate(int best) const;
   void startSearch();
   // The active mode's search (the one place that looks at the mode).
@@ -98,7 +102,8 @@ class Supervisor {
   LibraryBank library_bank_;
   GramBank gram_bank_;
   bool settled_ = false;
-  double settled_level_ = 0.0;
+  double settled_level_ = 0.0;     // exact velocities: the largest settled winner's level
+  SettledLevel settled_levels_;    // estimating: the noise level of recent settled windows
   bool restart_pending_ = false;
   int restarts_ = 0;
   std::uint64_t rng_ = 1;

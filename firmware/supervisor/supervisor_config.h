@@ -32,6 +32,10 @@ struct SupervisorConfig {
   // restart_factor times its settled level (and restart_floor) restarts the search.
   double restart_factor = 20.0;
   double restart_floor = 1e-4;
+  // Estimating (filtered velocities): the settled level is the window's noise level, measured
+  // (SettledLevel: the median of the last settled windows' winners), and the winner's signal
+  // exceeding restart_noise_factor times it restarts the search (docs/supervisor.md, "Under noise").
+  double restart_noise_factor = 4.0;
   // With estimated (filtered) velocities the impact's jump takes the filter a few time constants
   // to pass: the window starts this long after touchdown (exact velocities: at touchdown).
   double filtered_settle_s = 0.01;
