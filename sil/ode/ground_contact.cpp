@@ -28,8 +28,13 @@ void GroundContact::update(const OdeRobot& robot, const bool in_contact[2], doub
     if (!in_contact[leg]) continue;
     const Vec2<double> toe = toePosition(robot, leg);
     dContact c{};
-    c.surface.mode = dContactApprox0 | dContactSoftERP | dContactSoftCFM;
-    c.surface.mu = friction_bound_N[leg];  // N, the same bound for both friction directions
+    // One friction row, along x: the motion is in the x-z plane, so the out-of-plane row's force
+    // is zero but for round-off (projectToPlane removes that drift anyway), and one row fewer in
+    // every solve. dContactMu2 with mu2 = 0 is ODE's way of dropping the second direction.
+    c.surface.mode = dContactApprox0 | dContactSoftERP | dContactSoftCFM | dContactFDir1 | dContactMu2;
+    c.surface.mu = friction_bound_N[leg];  // N
+    c.surface.mu2 = 0.0;
+    c.fdir1[0] = 1.0;
     c.surface.soft_erp = surface_.erp * scale;
     c.surface.soft_cfm = surface_.cfm * scale;
     c.surface.bounce = 0.0;

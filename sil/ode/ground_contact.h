@@ -1,7 +1,7 @@
 // Point contact of the two toes with the ground plane z = 0, without ODE geoms. For every world
 // step the plant says which toes are in contact and this creates one ODE contact joint per such
-// toe at the toe: normal +z, depth -z, Coulomb friction with a force bound per friction direction
-// (a pyramid), the softness of OdePlantOptions, no bounce. A toe that is not in contact gets no
+// toe at the toe: normal +z, depth -z, Coulomb friction along x with a force bound (the pyramid's
+// in-plane edge; no row out of the plane), the softness of OdePlantOptions, no bounce. A toe that is not in contact gets no
 // joint, so a foot that lifts off is released without any bookkeeping. The forces come back
 // through joint feedback.
 //
@@ -31,10 +31,11 @@
 
 namespace biped::sim::ode {
 
+// The softness at the nominal step (OdePlantOptions: contact_erp, contact_cfm, dt_s).
 struct ContactSurface {
-  double erp = 0.2;          // at the nominal step
-  double cfm = 1e-8;         // at the nominal step
-  double nominal_step_s = 1e-4;
+  double erp = 0.0;
+  double cfm = 0.0;
+  double nominal_step_s = 0.0;
 };
 
 class GroundContact {
