@@ -24,7 +24,7 @@ std::vector<cli::OptionSpec> optionSpecs() {
       {"payload-kg", true, "fixed true payload (default 0)", "KG"},
       {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25:0 (step:kg)", "SPEC"},
       {"mode", true, "lockstep (default) or realtime", "MODE"},
-      {"dt", true, "ODE time step (default 1e-4 s)", "S"},
+      {"dt", true, "ODE time step (default: OdePlantOptions, sil/ode/README.md)", "S"},
       {"control-dt", true, "one tick (default 1e-3 s)", "S"},
       {"friction", true, "ground friction coefficient (default 0.8)", "MU"},
       {"steps", true, "stop after this many steps (default 30)", "N"},
@@ -58,6 +58,7 @@ std::vector<cli::OptionSpec> optionSpecs() {
       {"republish-ms", true, "lockstep: send the waiting state again this often (default 100)", "MS"},
       {"json", true, "write the walk report here (walk's format)", "FILE"},
       {"quiet", false, "no per-step output", ""},
+      {"no-truth", false, "do not publish PLANT_TRUTH (when nothing on the bus records or reads it: speed runs)", ""},
       {"help", false, "show this help", ""}};
   for (const cli::OptionSpec& o : robotProfileOptionSpecs()) specs.push_back(o);
   return specs;
@@ -189,6 +190,7 @@ int parseSilPlantOptions(int argc, char** argv, SilPlantOptions& o) {
   o.channel_prefix = args.string("channel-prefix");
   o.json_path = args.string("json");
   o.quiet = args.has("quiet");
+  o.publish_truth = !args.has("no-truth");
   return -1;
 }
 

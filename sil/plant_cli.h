@@ -30,6 +30,9 @@ struct SilPlantOptions {
   int keep_steps = 0;         // per-step records kept (0: all)
   std::string json_path;      // empty: no JSON report
   bool quiet = false;
+  // PLANT_TRUTH each tick. Only a log or a harness reads it (the firmware never does), so a run
+  // without one skips it: one send and a delivery to every socket on the bus fewer a tick.
+  bool publish_truth = true;
 
   // Any fault or disturbance that can leave a state unanswered (lockstep then advances on the last
   // command after unanswered_ms instead of giving up).

@@ -27,6 +27,7 @@ PlantPublisher::PlantPublisher(const SilPlantOptions& o, const OdePlant& plant, 
     : plant_(plant),
       bus_(bus),
       realtime_(o.realtime),
+      publish_truth_(o.publish_truth),
       robot_sensors_(o.robot.sensors, 1.0 / o.control_dt_s, o.robot.sensor_seed),
       sensor_faults_(o.sensor_faults),
       transport_faults_(o.transport_faults) {}
@@ -90,6 +91,7 @@ void PlantPublisher::publishState(std::int64_t seq) {
 }
 
 void PlantPublisher::publishTruth(std::int64_t seq) {
+  if (!publish_truth_) return;
   biped_lcm::plant_truth_t t{};
   t.seq = seq;
   t.utime = static_cast<std::int64_t>(std::llround(plant_.time() * 1e6));

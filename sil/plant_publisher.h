@@ -29,6 +29,7 @@ class PlantPublisher {
   void publishState(std::int64_t seq);
   // The last state again, the same bytes (lockstep: a restarted firmware never saw it).
   bool resendState();
+  // PLANT_TRUTH, unless --no-truth.
   void publishTruth(std::int64_t seq);
 
   const PublishCounts& counts() const { return counts_; }
@@ -39,6 +40,7 @@ class PlantPublisher {
   const OdePlant& plant_;
   PlantBus& bus_;
   bool realtime_;
+  bool publish_truth_;
   RobotSensors robot_sensors_;
   SensorFaults sensor_faults_;  // fault injection, on top of the profile's sensors
   TransportFaults transport_faults_;

@@ -60,6 +60,7 @@ void writePlantJson(std::ostream& o, const PlantRun& run) {
     << ",\n  \"longest_command_wait_s\": " << json::number(static_cast<double>(l.longest_wait_ns) * 1e-9)
     << ",\n  \"step_records_kept\": " << run.steps.size() << ",\n  \"states_sent\": " << p.states_sent
     << ",\n  \"state_publish_failures\": " << p.state_publish_failures
+    << ",\n  \"truth_published\": " << (opt.publish_truth ? "true" : "false")
     << ",\n  \"truth_publish_failures\": " << p.truth_publish_failures << ",\n  \"command_stale_ms\": " << json::number(opt.command_stale_ms)
     << ",\n  \"faults\": {\"faulted_ticks\": " << p.faulted_ticks << ", \"lost\": " << p.lost << ", \"duplicated\": " << p.duplicated
     << ", \"reordered\": " << p.reordered << ", \"delayed\": " << p.delayed << ", \"unanswered\": " << l.unanswered << "}"
