@@ -31,18 +31,20 @@ struct PlantDisturbances {
 };
 
 struct OdePlantOptions {
-  // Integration step of dWorldStep / dWorldQuickStep. 0.1 ms: ten substeps per 1 kHz control tick,
-  // the reference plant's step, and small enough that a touchdown lands at most ~0.05 mm deep.
-  double dt_s = 1e-4;
+  // Integration step of dWorldStep / dWorldQuickStep. 0.25 ms: four substeps per 1 kHz control
+  // tick (the reference plant's campaign step). Against the reference plant the steady step moves
+  // by 0.14 % in energy, 0.02 % in length and 0.13 % in duration from 0.1 ms (to -0.23 %, -0.04 %
+  // and +0.21 %, within test_ode_agreement's bounds) at 2.1x less ODE time: sil/ode/README.md.
+  double dt_s = 2.5e-4;
 
   // Coulomb friction of the toe contacts (ODE's pyramid approximation, dContactApprox1:
   // |f_t| <= mu f_n per friction direction, f_n from the same solve).
   double friction_mu = 0.8;
 
   // Contact softness (ODE soft_erp / soft_cfm). As a spring-damper, k = ERP / (h CFM) and
-  // c = (1 - ERP) / CFM: with h = 1e-4 s these give k = 2e11 N/m and c = 8e7 N s/m, a damping
-  // ratio of about 15 for the whole robot on one toe. Effectively rigid and fully inelastic: the
-  // static penetration under the robot's weight is ~2e-9 m, the normal velocity is stopped within
+  // c = (1 - ERP) / CFM: with h = 2.5e-4 s these give k = 8e10 N/m and c = 8e7 N s/m, a damping
+  // ratio of about 24 for the whole robot on one toe. Effectively rigid and fully inelastic: the
+  // static penetration under the robot's weight is ~4e-9 m, the normal velocity is stopped within
   // the step of touchdown, no bounce (dContactBounce is never set).
   double contact_erp = 0.2;
   double contact_cfm = 1e-8;

@@ -1,7 +1,8 @@
 // The ODE plant against the reference plant (the exact hybrid model): the same controller, the
-// same payload, the same start; the steady step's energy, length and duration agree within a few
-// times what docs/results-ode.md measures over 100 steps (energy -0.09%, length -0.02%,
-// duration +0.06 to +0.09%), so a change to either plant that moves them apart fails here.
+// same payload, the same start; the steady step's energy, length and duration agree within bounds
+// above what docs/results-ode.md measures over 100 steps at ODE's 0.25 ms (about -0.22 %, -0.04 %,
+// +0.21 %; at 0.1 ms -0.09 %, -0.02 %, +0.08 %: the gap is ODE's first-order integration, linear in
+// the step), so a change to either plant that moves them apart fails here.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -85,8 +85,8 @@ TEST(OdePlant, ResetThenSenseReturnsTheModelState) {
 // At rest in flight, one substep's change of the joint rates is the model's acceleration under
 // the torque (no velocity terms, no contact): M_e qdd_e + h_e = B u, the extended model. Fails if
 // a torque sign, a joint sign or a parameter differs. The tolerance is ODE's joint softness: the
-// solver adds CFM/h = 1e-10 / 1e-4 to the constraint matrix, which moves the accelerations by
-// ~4e-6 of their size (with a joint CFM of 1e-14 the agreement is 6e-8).
+// solver adds CFM/h = 1e-10 / h to the constraint matrix, which moves the accelerations by
+// ~4e-6 of their size at h = 0.1 ms (with a joint CFM of 1e-14 the agreement is 6e-8).
 TEST(OdePlant, InitialAccelerationsMatchTheFlightModel) {
   const Vec7<double> q = fixedPointQ();
   const double payload = 0.25;
@@ -225,7 +225,7 @@ TEST(OdePlant, WalksWithTheFirmwareController) {
 
   // The contact's impact is the rigid, inelastic impact map of the model: compare the last
   // touchdown with the map applied to the pre-impact state. The ODE state is measured at the end
-  // of the substep of the impact, up to one substep (0.1 ms) of motion after it.
+  // of the substep of the impact, up to one substep (dt_s) of motion after it.
   const ImpactResult<double> m = impactMap<double>(plant.preTouchdownQ(), plant.preTouchdownQd(), 0.0);
   const double q_err = (m.q_post - steps.back().q_post).cwiseAbs().maxCoeff();
   const double qd_err = (m.qd_post - steps.back().qd_post).cwiseAbs().maxCoeff();

@@ -14,6 +14,7 @@
 #include "common/json_writer.h"
 #include "common/parallel_for.h"
 #include "gait_library.h"
+#include "ode/ode_plant_options.h"
 #include "walk/walk_session.h"
 
 namespace {
@@ -34,7 +35,7 @@ struct CampaignOptions {
 };
 
 // The step the plant really integrates with (ODE's is fixed; --plant-dt is for the reference plant).
-double plantStep(const CampaignOptions& c) { return c.plant == "ode" ? 1e-4 : c.plant_dt; }
+double plantStep(const CampaignOptions& c) { return c.plant == "ode" ? sim::OdePlantOptions{}.dt_s : c.plant_dt; }
 
 walk::WalkOptions baseWalk(const CampaignOptions& c, double payload, int steps, int seed_index = 0) {
   walk::WalkOptions o;

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
                   {"steps", true, "steps to walk (default 30)", "N"},
                   {"controller", true, "library controller index, 0 = lightest (default 0)", "R"},
                   {"rate-hz", true, "firmware control rate (default 1000)", "HZ"},
-                  {"plant-dt", true, "plant integration step (default 1e-4)", "S"},
+                  {"plant-dt", true, "plant integration step (default: the plant's own, sil/ode/README.md and tools/plant)", "S"},
                   {"friction", true, "ground friction coefficient (default 0.8)", "MU"},
                   {"control-mode", true, "firmware (ticks at --rate-hz) or ideal (law at every RK4 stage)", "MODE"},
                   {"supervisor", true, "off (default), binary, bracket, bank9 or bank401", "MODE"},
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   walk::WalkOptions o;
   double steps = 30, controller = 0, payload = 0.0;
   if (!args.number("steps", 30, steps) || !args.number("controller", 0, controller) ||
-      !args.number("rate-hz", 1000, o.rate_hz) || !args.number("plant-dt", 1e-4, o.plant_dt_s) ||
+      !args.number("rate-hz", 1000, o.rate_hz) || !args.number("plant-dt", 0.0, o.plant_dt_s) ||
       !args.number("payload-kg", 0.0, payload) || !args.number("friction", 0.8, o.friction_mu))
     return usageError(args.error());
   o.plant = args.string("plant", "reference");
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
   if (controller < 0 || controller >= gains::kGaitCount || controller != static_cast<int>(controller))
     return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
   if (o.rate_hz < 100 || o.rate_hz > 20000) return usageError("--rate-hz must be within [100, 20000]");
-  if (o.plant_dt_s <= 0 || o.plant_dt_s > 1.0 / o.rate_hz) return usageError("--plant-dt must be in (0, 1/rate]");
+  if (args.has("plant-dt") && (o.plant_dt_s <= 0 || o.plant_dt_s > 1.0 / o.rate_hz)) return usageError("--plant-dt must be in (0, 1/rate]");
   if (o.friction_mu <= 0.0 || o.friction_mu > 5.0) return usageError("--friction must be in (0, 5]");
   const std::string mode = args.string("control-mode", "firmware");
   if (mode == "ideal") o.mode = walk::ControlMode::kIdeal;

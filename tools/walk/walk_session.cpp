@@ -33,11 +33,11 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   WalkResult result;
   result.plant = o.plant;
   plant::ReferencePlantOptions popt;
-  popt.dt_s = o.plant_dt_s;
+  if (o.plant_dt_s > 0.0) popt.dt_s = o.plant_dt_s;
   popt.friction_mu = o.friction_mu;
   plant::ReferencePlant reference(popt, o.payload);
   sim::OdePlantOptions oopt;
-  oopt.dt_s = o.plant_dt_s;
+  if (o.plant_dt_s > 0.0) oopt.dt_s = o.plant_dt_s;
   oopt.friction_mu = o.friction_mu;
   oopt.truth_errors = o.robot.truth;  // the robot as it is (all 1 for the ideal profile)
   const plant::PayloadSchedule schedule = o.payload;
