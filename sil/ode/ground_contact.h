@@ -1,9 +1,9 @@
 // Point contact of the two toes with the ground plane z = 0, without ODE geoms. For every world
 // step the plant says which toes are in contact and this creates one ODE contact joint per such
-// toe at the toe: normal +z, depth -z, Coulomb friction along x with a force bound (the pyramid's
-// in-plane edge; no row out of the plane), the softness of OdePlantOptions, no bounce. A toe that is not in contact gets no
-// joint, so a foot that lifts off is released without any bookkeeping. The forces come back
-// through joint feedback.
+// toe at the toe: normal +z, depth -z, Coulomb friction along x with a force bound (no friction
+// row out of the plane, where nothing moves), the softness of OdePlantOptions, no bounce. A toe
+// that is not in contact gets no joint, so a foot that lifts off is released without any
+// bookkeeping. The forces come back through joint feedback.
 //
 // Friction: ODE's dContactApprox1 (bound = mu times the normal force) is not used because ODE's
 // Dantzig solver takes the normal force for that bound before the friction rows have been added,
