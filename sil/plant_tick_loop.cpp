@@ -49,16 +49,10 @@ TickLoopResult runTickLoop(const SilPlantOptions& o, OdePlant& plant, PlantBus& 
   const std::int64_t period_ns = static_cast<std::int64_t>(o.control_dt_s * 1e9);
   const std::int64_t stale_ticks = static_cast<std::int64_t>(std::llround(o.command_stale_ms * 1e-3 / o.control_dt_s));
   std::int64_t seq = 0, next = monoNs();
-  // Lockstep: the truth after a tick goes out just after the next state, not before it, so its send
-  // (a delivery to every socket on the bus) overlaps the firmware's work instead of delaying it. The
-  // plant does not move in between: the same message.
-  bool truth_pending = false;
   while (running && plant.stepsCompleted() < o.steps && !plant.failure().failed &&
          (o.duration_s <= 0 || plant.time() < o.duration_s)) {
     ++seq;
     publisher.publishState(seq);
-    if (truth_pending) publisher.publishTruth(seq - 1);
-    truth_pending = false;
     if (!o.realtime) {
       if (!waitForAnswer(o, seq, bus, publisher, running, r)) break;
     } else {
@@ -78,8 +72,7 @@ TickLoopResult runTickLoop(const SilPlantOptions& o, OdePlant& plant, PlantBus& 
       ++r.stale_command_ticks;  // older than --command-stale-ms: zero torque
     }
     plant.advanceHeld(cmd, o.control_dt_s);
-    if (o.realtime) publisher.publishTruth(seq);
-    else truth_pending = true;
+    publisher.publishTruth(seq);
     ++r.ticks;
     if (o.realtime) {
       next += period_ns;
@@ -96,7 +89,6 @@ TickLoopResult runTickLoop(const SilPlantOptions& o, OdePlant& plant, PlantBus& 
       }
     }
   }
-  if (truth_pending) publisher.publishTruth(seq);
   publisher.publishTruth(++seq);
   for (int i = 0; i < 20; ++i) bus.handle(5);  // the last supervisor status
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -1,7 +1,6 @@
 // sil-plant's tick loop. Lockstep: publish state k, wait for the command that answers k (with
 // faults injected, go on with the last command after --unanswered-ms; else give up after
-// --command-timeout, re-sending the waiting state every --republish-ms), integrate one tick; that
-// tick's truth goes out after the next state.
+// --command-timeout, re-sending the waiting state every --republish-ms), integrate one tick.
 // Real time: paced by CLOCK_MONOTONIC, the newest command held, zero torque once the state it
 // answers is more than --command-stale-ms (default 10) of simulated time old (counted: the motor
 // drivers' watchdog); a plant
