@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   if (controller < 0 || controller >= gains::kGaitCount || controller != static_cast<int>(controller))
     return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
   if (o.rate_hz < 100 || o.rate_hz > 20000) return usageError("--rate-hz must be within [100, 20000]");
-  if (args.has("plant-dt") && (o.plant_dt_s <= 0 || o.plant_dt_s > 1.0 / o.rate_hz)) return usageError("--plant-dt must be in (0, 1/rate]");
+  if (args.has("plant-dt") && (o.plant_dt_s <= 0 || o.plant_dt_s > 1.0 / o.rate_hz))
+    return usageError("--plant-dt must be in (0, 1/rate]");
   if (o.friction_mu <= 0.0 || o.friction_mu > 5.0) return usageError("--friction must be in (0, 5]");
   const std::string mode = args.string("control-mode", "firmware");
   if (mode == "ideal") o.mode = walk::ControlMode::kIdeal;
