@@ -34,7 +34,7 @@ struct OdePlantOptions {
   // Integration step of dWorldStep / dWorldQuickStep. 0.25 ms: four substeps per 1 kHz control
   // tick (the reference plant's campaign step). Against the reference plant the steady step moves
   // by 0.14 % in energy, 0.02 % in length and 0.13 % in duration from 0.1 ms (to -0.23 %, -0.04 %
-  // and +0.21 %, within test_ode_agreement's bounds) at 2.1x less ODE time: sil/ode/README.md.
+  // and +0.21 %, within test_ode_agreement's bounds) for 2.4x less CPU: sil/ode/README.md.
   double dt_s = 2.5e-4;
 
   // Coulomb friction of the toe contacts (ODE's pyramid approximation, dContactApprox1:
