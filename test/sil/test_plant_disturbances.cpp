@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "app/trips.h"
 #include "walking/walking_controller.h"
@@ -86,16 +87,22 @@ TEST(Disturbances, NoStepLandsInTheHole) {
   cfg.mode = SupervisorMode::kOff;
   WalkingController ctrl(gains::kGaits, gains::kGaitCount, cfg, 0);
   plant.reset(fixedPointQ(), fixedPointQd(), kLeftLeg);
+  // Where each new stance toe is at its touchdown (the sum of step lengths would also count the
+  // old stance toe's slip, which is not limited here).
+  std::vector<double> landings;
+  plant.onStep([&](const StepRecord&) { landings.push_back(plant.toePosition(plant.stance())[0]); });
   while (plant.stepsCompleted() < 12 && !plant.failure().failed && plant.time() < 12.0)
     plant.advanceHeld(ctrl.tick(plant.sense()).command, 1e-3);
-  double toe_x = 0.0;
-  for (const StepRecord& s : plant.steps()) {
-    toe_x += s.length_m;
-    EXPECT_TRUE(ode::groundUnder(o.disturbances, toe_x)) << "step " << s.k << " landed at x = " << toe_x;
-  }
-  std::printf("hole [1.2, 1.8) m: %d steps, last landing at %.3f m, then '%s' at %.2f s\n", plant.stepsCompleted(), toe_x,
-              plant.failure().reason.c_str(), plant.failure().time_s);
-  EXPECT_LT(toe_x, o.disturbances.hole_start_m);
+  ASSERT_FALSE(landings.empty());
+  for (std::size_t k = 0; k < landings.size(); ++k)
+    EXPECT_TRUE(ode::groundUnder(o.disturbances, landings[k])) << "step " << k << " landed at x = " << landings[k];
+  // The walk ends at the hole: every step lands before it, except that the falling robot's swing
+  // toe may reach the far rim first (at 0.25 ms substeps it does, at 1.94 m, before the torso
+  // passes its limit; at 0.1 ms the torso went first), which is ground, not a step into the hole.
+  for (std::size_t k = 0; k + 1 < landings.size(); ++k) EXPECT_LT(landings[k], o.disturbances.hole_start_m);
+  std::printf("hole [1.2, 1.8) m: %d steps, landings at", plant.stepsCompleted());
+  for (double x : landings) std::printf(" %.3f", x);
+  std::printf(" m, then '%s' at %.2f s\n", plant.failure().reason.c_str(), plant.failure().time_s);
   EXPECT_LT(plant.stepsCompleted(), 12);
   EXPECT_TRUE(plant.failure().failed);
 }
