@@ -29,6 +29,7 @@ add_library(firmware_app STATIC
   app/telemetry.cpp
   app/loop_timing.cpp
   app/lcm_io.cpp
+  app/command_sender.cpp
   app/firmware_loop.cpp
   app/realtime_setup.cpp
   app/stack_watermark.cpp)

@@ -33,13 +33,16 @@ FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64
 FirmwareLoop::~FirmwareLoop() { stop(); }
 
 bool FirmwareLoop::start(std::string& error) {
-  return publisher_.open(config_.lcm_url, error) && telemetry_.start(config_.lcm_url, config_.channel_prefix, error) &&
+  const bool command_ok = threadSend() ? sender_.start(config_.lcm_url, command_channel_, error)
+                                        : publisher_.open(config_.lcm_url, error);
+  return command_ok && telemetry_.start(config_.lcm_url, config_.channel_prefix, error) &&
          receiver_.start(config_.lcm_url, state_channel_, arm_channel_, error);
 }
 
 void FirmwareLoop::stop() {
   receiver_.stop();
   telemetry_.stop();
+  sender_.stop();
 }
 
 void FirmwareLoop::tickOnce(std::int64_t now_ns) {
@@ -77,8 +80,23 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
              : out.damping ? biped_lcm::motor_command_t::MODE_SAFE_DAMPING
                            : biped_lcm::motor_command_t::MODE_ZERO_TORQUE;
   cmd.controller_index = static_cast<std::int8_t>(out.controller);
-  if (!publisher_.publish(command_channel_.c_str(), cmd)) ++publish_failures_;
-  const std::int64_t t_command = monotonicNs();
+  std::int64_t t_command;
+  if (threadSend()) {
+    sender_.post(cmd, now_ns);
+    t_command = monotonicNs();
+  } else {
+    const bool sent = publisher_.publish(command_channel_.c_str(), cmd);
+    t_command = monotonicNs();
+    if (sent) ++commands_sent_;
+    else ++publish_failures_;
+    // now_ns is the wake-up in the timed loop: the same latency the sender thread reports.
+    const double latency_us = static_cast<double>(t_command - now_ns) * 1e-3;
+    const double send_us = static_cast<double>(t_command - t_core) * 1e-3;
+    command_latency_.add(latency_us);
+    command_latency_hist_.add(latency_us);
+    command_send_.add(send_us);
+    command_send_hist_.add(send_us);
+  }
 
   // A step started this tick (touchdown, or the first tick after arming): its decision record.
   if (walking && (out.touchdown || !walking_before)) postDecision(now_ns, latest_, controller_before);

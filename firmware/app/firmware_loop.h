@@ -1,7 +1,8 @@
 // The firmware process's loop: a hard timed loop on absolute CLOCK_MONOTONIC deadlines (or one
 // tick per received state in lockstep), reading the newest valid state from the mailbox and the
-// arm requests, running FirmwareCore and publishing the command. Status, timing and step
-// decisions go to the telemetry thread (app/telemetry.h), not onto the bus from here.
+// arm requests, running FirmwareCore and publishing the command (or, with CommandSend::kThread,
+// handing it to the sender thread of app/command_sender.h). Status, timing and step decisions go
+// to the telemetry thread (app/telemetry.h), not onto the bus from here.
 // After start() returns, a tick allocates nothing.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include <cstdint>
 #include <string>
 
+#include "app/command_sender.h"
 #include "app/firmware_core.h"
 #include "app/lcm_io.h"
 #include "app/loop_timing.h"
@@ -18,6 +20,10 @@
 namespace biped {
 
 enum class ClockMode { kTimed, kLockstep };
+// Who sends the motor command: the loop thread itself (default) or a sender thread at the loop's
+// priority fed through a lock-free slot (docs/timing.md compares them).
+enum class CommandSend { kLoop, kThread };
+inline const char* commandSendName(CommandSend c) { return c == CommandSend::kLoop ? "loop" : "thread"; }
 
 struct LoopConfig {
   std::string lcm_url;
@@ -25,6 +31,7 @@ struct LoopConfig {
   double rate_hz = 1000.0;
   ClockMode clock = ClockMode::kTimed;
   double duration_s = 0.0;  // 0: until stopped
+  CommandSend command_send = CommandSend::kLoop;
   FirmwareConfig firmware;
 };
 
@@ -45,7 +52,23 @@ class FirmwareLoop {
   const InputValidator& validator() const { return validator_; }
   const FirmwareCore& core() const { return core_; }
   const TelemetryPublisher& telemetry() const { return telemetry_; }
-  std::int64_t publishFailures() const { return publish_failures_ + telemetry_.publishFailures(); }
+  std::int64_t publishFailures() const {
+    return publish_failures_ + telemetry_.publishFailures() + sender_.failures();
+  }
+  // The command from the loop's wake-up to the end of its send, and the send itself (encode and
+  // lcm_publish), whichever thread sends it; final after stop().
+  const LoopTiming::Stat& commandLatency() const { return threadSend() ? sender_.latency() : command_latency_; }
+  const Histogram& commandLatencyHistogram() const {
+    return threadSend() ? sender_.latencyHistogram() : command_latency_hist_;
+  }
+  const LoopTiming::Stat& commandSendTime() const { return threadSend() ? sender_.sendTime() : command_send_; }
+  const Histogram& commandSendTimeHistogram() const {
+    return threadSend() ? sender_.sendTimeHistogram() : command_send_hist_;
+  }
+  std::int64_t commandsSent() const { return threadSend() ? sender_.sent() : commands_sent_; }
+  // Commands overwritten in the sender's slot before it sent them (always 0 with kLoop).
+  std::int64_t commandsSuperseded() const { return sender_.superseded(); }
+  std::thread::native_handle_type commandThread() { return sender_.threadHandle(); }
   std::int64_t ticks() const { return timing_.ticks(); }
   std::int64_t clockErrors() const { return clock_errors_; }
   std::int64_t receiveErrors() const { return receiver_.receiveErrors(); }
@@ -65,6 +88,7 @@ class FirmwareLoop {
   LcmStateReceiver& receiver() { return receiver_; }
 
  private:
+  bool threadSend() const { return config_.command_send == CommandSend::kThread; }
   void postStatus(std::int64_t now_ns);
   void postTiming(std::int64_t now_ns);
   void postDecision(std::int64_t now_ns, const ReceivedState& s, int previous_controller);
@@ -76,7 +100,8 @@ class FirmwareLoop {
   StateMailbox<ReceivedState> mailbox_;
   InputValidator validator_;
   LcmStateReceiver receiver_;
-  LcmPublisher publisher_;
+  LcmPublisher publisher_;  // CommandSend::kLoop
+  CommandSender sender_;    // CommandSend::kThread
   TelemetryPublisher telemetry_;
   FirmwareCore core_;
   LoopTiming timing_;
@@ -86,7 +111,9 @@ class FirmwareLoop {
   std::int64_t arms_seen_ = 0, disarms_seen_ = 0;
   std::int64_t command_seq_ = 0, status_seq_ = 0, timing_seq_ = 0, decision_seq_ = 0;
   std::int64_t last_status_ns_ = 0, last_timing_ns_ = 0;
-  std::int64_t publish_failures_ = 0, clock_errors_ = 0;
+  std::int64_t publish_failures_ = 0, clock_errors_ = 0, commands_sent_ = 0;
+  LoopTiming::Stat command_latency_, command_send_;  // CommandSend::kLoop
+  Histogram command_latency_hist_, command_send_hist_;
   std::int64_t decisions_posted_ = 0, decisions_dropped_ = 0;
   int consecutive_overruns_ = 0;
   std::int64_t ticks_with_new_state_ = 0;

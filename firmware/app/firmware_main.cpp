@@ -68,7 +68,16 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
       << ", \"p50\": " << prof.histogram(ph).percentile(50) << ", \"p99\": " << prof.histogram(ph).percentile(99)
       << ", \"max\": " << prof.stat(ph).max << "}";
   }
-  o << "},\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
+  auto stat = [&o](const char* name, const LoopTiming::Stat& st, const Histogram& h) {
+    o << ",\n  \"" << name << "\": {\"avg\": " << st.avg() << ", \"p50\": " << h.percentile(50) << ", \"p99\": "
+      << h.percentile(99) << ", \"max\": " << st.max << ", \"n\": " << st.n << "}";
+  };
+  o << "},\n  \"command_send\": \"" << commandSendName(cfg.command_send) << "\"";
+  // Wake-up to the end of the command's send, and the send (encode + lcm_publish), either thread.
+  stat("command_latency_us", loop.commandLatency(), loop.commandLatencyHistogram());
+  stat("command_send_us", loop.commandSendTime(), loop.commandSendTimeHistogram());
+  o << ",\n  \"commands_sent\": " << loop.commandsSent() << ",\n  \"commands_superseded\": " << loop.commandsSuperseded();
+  o << ",\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
     << ",\n  \"ticks_with_new_state\": " << loop.ticksWithNewState() << ",\n  \"ticks_without_new_state\": "
     << loop.ticks() - loop.ticksWithNewState() << ",\n  \"states_superseded\": " << loop.statesSuperseded()
     << ",\n  \"resyncs\": " << loop.validator().resyncs()
@@ -105,6 +114,7 @@ int main(int argc, char** argv) {
                   {"channel-prefix", true, "prefix of every channel name (keeps runs apart)", "P"},
                   {"rate-hz", true, "control rate, 500-5000 (default 1000)", "HZ"},
                   {"clock", true, "timed (hard timed loop, default) or lockstep (one tick per state)", "MODE"},
+                  {"command-send", true, "who sends the motor command: loop (the loop thread, default) or thread (a sender thread at the loop's priority, fed through a lock-free slot; docs/timing.md)", "WHO"},
                   {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
                   {"cpu", true, "pin the loop to this CPU", "N"},
                   {"stale-ms", true, "no valid state this long trips safe mode, and after it a new consistent stream (a restarted publisher) is accepted (default 20; 500 with --clock lockstep)", "MS"},
@@ -179,6 +189,9 @@ int main(int argc, char** argv) {
   const std::string clock = args.string("clock", "timed");
   if (clock == "lockstep") cfg.clock = ClockMode::kLockstep;
   else if (clock != "timed") return usageError("--clock must be timed or lockstep");
+  const std::string command_send = args.string("command-send", "loop");
+  if (command_send == "thread") cfg.command_send = CommandSend::kThread;
+  else if (command_send != "loop") return usageError("--command-send must be loop or thread");
   const std::string safe = args.string("safe-mode", "damping");
   if (safe == "zero") cfg.firmware.safe_action = SafeAction::kZeroTorque;
   else if (safe != "damping") return usageError("--safe-mode must be damping or zero");
@@ -220,6 +233,8 @@ int main(int argc, char** argv) {
   RealtimeReport rt = setupRealtime(args.has("rt"), static_cast<int>(cpu));
   rt.text += "; " + setupReceiveThread(loop.receiveThread(), args.has("rt"), static_cast<int>(cpu));
   rt.text += "; " + setupTelemetryThread(loop.telemetryThread(), static_cast<int>(cpu));
+  if (cfg.command_send == CommandSend::kThread)
+    rt.text += "; " + setupCommandThread(loop.commandThread(), args.has("rt"), static_cast<int>(cpu));
   rt.text += "; " + setupLibraryThreads(args.has("rt"), static_cast<int>(cpu));
   if (!quiet)
     std::fprintf(stderr, "firmware: %s, %s clock at %.0f Hz, supervisor %s, LCM %s, channels prefix '%s'\n",

@@ -50,10 +50,14 @@ RealtimeReport setupRealtime(bool request, int cpu, int priority) {
 
 constexpr const char* kReceiveThreadName = "fw-receive";
 constexpr const char* kTelemetryThreadName = "fw-telemetry";
+constexpr const char* kCommandThreadName = "fw-command";
 
-std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int loop_priority) {
-  pthread_setname_np(thread, kReceiveThreadName);
-  std::string text = "receive thread";
+namespace {
+
+// Pins a named thread to cpu and, with request_fifo, gives it SCHED_FIFO priority; says what it got.
+std::string placeThread(pthread_t thread, const char* name, const char* label, bool request_fifo, int cpu, int priority) {
+  pthread_setname_np(thread, name);
+  std::string text = label;
   if (cpu >= 0) {
     const cpu_set_t set = onlyCpu(cpu);
     const int rc = pthread_setaffinity_np(thread, sizeof set, &set);
@@ -61,14 +65,23 @@ std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int
   }
   if (request_fifo) {
     sched_param p{};
-    p.sched_priority = loop_priority - 1;
+    p.sched_priority = priority;
     const int rc = pthread_setschedparam(thread, SCHED_FIFO, &p);
-    text += rc == 0 ? " SCHED_FIFO priority " + std::to_string(p.sched_priority)
-                    : " SCHED_FIFO refused (" + std::string(std::strerror(rc)) + ")";
+    text += rc == 0 ? " SCHED_FIFO priority " + std::to_string(priority) : " SCHED_FIFO refused (" + std::string(std::strerror(rc)) + ")";
   } else {
     text += " default scheduling";
   }
   return text;
+}
+
+}  // namespace
+
+std::string setupReceiveThread(pthread_t thread, bool request_fifo, int cpu, int loop_priority) {
+  return placeThread(thread, kReceiveThreadName, "receive thread", request_fifo, cpu, loop_priority - 1);
+}
+
+std::string setupCommandThread(pthread_t thread, bool request_fifo, int cpu, int loop_priority) {
+  return placeThread(thread, kCommandThreadName, "command sender thread", request_fifo, cpu, loop_priority);
 }
 
 std::string setupTelemetryThread(pthread_t thread, int cpu) {
@@ -95,7 +108,9 @@ std::string setupLibraryThreads(bool request_fifo, int cpu, int loop_priority) {
       std::fclose(f);
     }
     name[std::strcspn(name, "\n")] = '\0';
-    if (std::strcmp(name, kReceiveThreadName) == 0 || std::strcmp(name, kTelemetryThreadName) == 0) continue;
+    if (std::strcmp(name, kReceiveThreadName) == 0 || std::strcmp(name, kTelemetryThreadName) == 0 ||
+        std::strcmp(name, kCommandThreadName) == 0)
+      continue;
     ++found;
     bool ok = true;
     if (cpu >= 0) {

@@ -1,0 +1,79 @@
+// --command-send thread: the motor command leaves the loop thread through a single-slot lock-free
+// mailbox, and a sender thread at the loop's own SCHED_FIFO priority (on its CPU) publishes it.
+// The loop's tick then ends when the command is in the slot and the sender is woken; the UDP
+// multicast send (docs/timing.md: most of a tick with the send in the loop) runs after the tick,
+// before the loop's next wake-up (equal FIFO priority: the sender does not preempt the tick).
+//
+// Nothing is hidden: every command carries the loop's wake-up time, and the sender records the
+// command latency from that wake-up to the end of its send (the figure that matters to the
+// plant), the send's own duration, and the commands it never sent because a newer one overwrote
+// the slot first (superseded). Loop side: never blocks, never allocates.
+#pragma once
+
+#include <semaphore.h>
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <thread>
+
+#include "app/lcm_io.h"
+#include "app/loop_timing.h"
+#include "app/state_mailbox.h"
+#include "biped_lcm/motor_command_t.hpp"
+
+namespace biped {
+
+struct PendingCommand {
+  biped_lcm::motor_command_t message;
+  std::int64_t wake_ns = 0;  // the loop's wake-up for the tick that computed it
+};
+
+class CommandSender {
+ public:
+  CommandSender() { sem_init(&wake_, 0, 0); }
+  ~CommandSender() {
+    stop();
+    sem_destroy(&wake_);
+  }
+  bool start(const std::string& url, const std::string& channel, std::string& error);
+  // Sends what is still in the slot, then ends the thread. The statistics are final after it.
+  void stop();
+
+  // Loop side: the slot's seqlock write (release), then one wake-up. The semaphore counts at
+  // most one pending wake-up: the slot holds only the newest command anyway.
+  void post(const biped_lcm::motor_command_t& message, std::int64_t wake_ns) {
+    slot_.write(PendingCommand{message, wake_ns});
+    posted_.fetch_add(1, std::memory_order_relaxed);
+    int waiting = 0;
+    if (sem_getvalue(&wake_, &waiting) == 0 && waiting == 0) sem_post(&wake_);
+  }
+
+  std::thread::native_handle_type threadHandle() { return thread_.native_handle(); }
+  std::int64_t posted() const { return posted_.load(std::memory_order_relaxed); }
+  std::int64_t sent() const { return sent_.load(std::memory_order_relaxed); }
+  std::int64_t failures() const { return failures_.load(std::memory_order_relaxed); }
+  std::int64_t superseded() const { return superseded_.load(std::memory_order_relaxed); }
+  // Sender thread only; read them after stop().
+  const LoopTiming::Stat& latency() const { return latency_; }
+  const Histogram& latencyHistogram() const { return latency_hist_; }
+  const LoopTiming::Stat& sendTime() const { return send_; }
+  const Histogram& sendTimeHistogram() const { return send_hist_; }
+
+ private:
+  void sendNewest();
+
+  StateMailbox<PendingCommand> slot_;
+  PendingCommand copy_{};     // sender thread only
+  std::uint64_t version_ = 0;  // sender thread only
+  sem_t wake_;
+  LcmPublisher publisher_;  // sender thread only after start()
+  std::string channel_;
+  LoopTiming::Stat latency_, send_;
+  Histogram latency_hist_, send_hist_;
+  std::atomic<bool> running_{false};
+  std::atomic<std::int64_t> posted_{0}, sent_{0}, failures_{0}, superseded_{0};
+  std::thread thread_;
+};
+
+}  // namespace biped
