@@ -22,7 +22,8 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
     error = "cannot open LCM at '" + url + "' (for udpm, a multicast route is needed: see README)";
     return false;
   }
-  if (lcm_subscribe(lcm_, state_channel.c_str(), &LcmStateReceiver::onMessage, this) == nullptr) {
+  lcm_subscription_t* states = lcm_subscribe(lcm_, state_channel.c_str(), &LcmStateReceiver::onMessage, this);
+  if (states == nullptr || lcm_subscription_set_queue_capacity(states, kStateQueueCapacity) != 0) {
     error = "cannot subscribe to " + state_channel;
     lcm_destroy(lcm_);
     lcm_ = nullptr;

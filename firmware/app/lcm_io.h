@@ -24,6 +24,13 @@ std::int64_t monotonicNs();
 
 class LcmStateReceiver {
  public:
+  // States LCM may hold for this thread (lcm_subscription_set_queue_capacity). LCM 1.3's default
+  // is 30: its own socket-reading thread drops any state beyond 30 waiting for lcm_handle, without
+  // counting it anywhere. A stall of the loop's CPU longer than ~31 ms at 1 kHz (the shared VM
+  // stalls for up to 100 ms) then lost states silently: a soak lost 67 after a 97.9 ms stall. 1000
+  // states (1 s at 1 kHz, 10x the SIL's stale limit) fit LCM's 1000 kB ring (~0.4 kB each).
+  static constexpr int kStateQueueCapacity = 1000;
+
   LcmStateReceiver(StateMailbox<ReceivedState>& mailbox, InputValidator& validator) : mailbox_(mailbox), validator_(validator) {
     sem_init(&arrivals_, 0, 0);
   }
