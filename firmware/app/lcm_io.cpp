@@ -15,6 +15,15 @@ std::int64_t monotonicNs() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
+lcm_subscription_t* subscribeQueued(lcm_t* lcm, const char* channel, lcm_msg_handler_t handler, void* user, int capacity) {
+  lcm_subscription_t* sub = lcm_subscribe(lcm, channel, handler, user);
+  if (sub != nullptr && lcm_subscription_set_queue_capacity(sub, capacity) != 0) {
+    lcm_unsubscribe(lcm, sub);
+    return nullptr;
+  }
+  return sub;
+}
+
 bool LcmStateReceiver::start(const std::string& url, const std::string& state_channel, const std::string& arm_channel,
                              std::string& error) {
   lcm_ = lcm_create(url.c_str());
@@ -22,8 +31,7 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
     error = "cannot open LCM at '" + url + "' (for udpm, a multicast route is needed: see README)";
     return false;
   }
-  lcm_subscription_t* states = lcm_subscribe(lcm_, state_channel.c_str(), &LcmStateReceiver::onMessage, this);
-  if (states == nullptr || lcm_subscription_set_queue_capacity(states, kStateQueueCapacity) != 0) {
+  if (subscribeQueued(lcm_, state_channel.c_str(), &LcmStateReceiver::onMessage, this, kStateQueueCapacity) == nullptr) {
     error = "cannot subscribe to " + state_channel;
     lcm_destroy(lcm_);
     lcm_ = nullptr;

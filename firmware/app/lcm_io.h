@@ -22,6 +22,10 @@ namespace biped {
 
 std::int64_t monotonicNs();
 
+// lcm_subscribe, then the subscription's queue capacity: how many messages LCM's own reading
+// thread keeps for lcm_handle before it drops the rest (uncounted). nullptr on failure.
+lcm_subscription_t* subscribeQueued(lcm_t* lcm, const char* channel, lcm_msg_handler_t handler, void* user, int capacity);
+
 class LcmStateReceiver {
  public:
   // States LCM may hold for this thread (lcm_subscription_set_queue_capacity). LCM 1.3's default

@@ -109,7 +109,7 @@ struct Sleeper {
   }
 };
 
-void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
+void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend send = CommandSend::kLoop) {
   const std::vector<SensedState>& walk = recordedWalk(seconds + 1.0);
   ASSERT_GE(walk.size(), static_cast<std::size_t>(seconds * 1000));
   LoopConfig cfg;
@@ -120,6 +120,7 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
   cfg.firmware.supervisor.mode = mode;
   cfg.firmware.stale_ms = 200;  // the replay is a best-effort thread
   cfg.firmware.arm_at_start = true;
+  cfg.command_send = send;
   FirmwareLoop loop(gains::kGaits, gains::kGaitCount, gains::kLibraryHash, cfg);
   std::string error;
   ASSERT_TRUE(loop.start(error)) << error;
@@ -196,11 +197,26 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode) {
   EXPECT_GT(loop.validator().accepted(), static_cast<std::int64_t>(0.5 * seconds * 1000));
   EXPECT_EQ(loop.publishFailures(), 0);
   EXPECT_GT(loop.telemetry().published(), static_cast<std::int64_t>(seconds * 10) - 2);
+  // Every tick's command was sent, or (sender thread only) overwritten by the next one; the
+  // command latency is counted for each one sent.
+  std::printf("command send %s: %lld sent, %lld superseded, latency p50/p99/max %.0f/%.0f/%.1f us\n",
+              commandSendName(send), static_cast<long long>(loop.commandsSent()),
+              static_cast<long long>(loop.commandsSuperseded()), loop.commandLatencyHistogram().percentile(50),
+              loop.commandLatencyHistogram().percentile(99), loop.commandLatency().max);
+  EXPECT_EQ(loop.commandsSent() + loop.commandsSuperseded(), t.ticks());
+  EXPECT_EQ(loop.commandLatency().n, loop.commandsSent());
+  if (send == CommandSend::kLoop) {
+    EXPECT_EQ(loop.commandsSuperseded(), 0);
+  }
+  EXPECT_LE(static_cast<double>(loop.commandsSuperseded()), 0.01 * expected + static_cast<double>(sleeper.lost_periods));
 }
 
 TEST(FirmwareLoop, WalksAtOneKilohertzWithoutAllocating) { runTimed(1000, 4, SupervisorMode::kBracket); }
 TEST(FirmwareLoop, WalksWithTheDenseBank) { runTimed(1000, 3, SupervisorMode::kBank401); }
 TEST(FirmwareLoop, WalksAtTwoKilohertz) { runTimed(2000, 3, SupervisorMode::kBracket); }
+TEST(FirmwareLoop, WalksWithTheCommandSenderThread) {
+  runTimed(1000, 3, SupervisorMode::kBracket, CommandSend::kThread);
+}
 
 }  // namespace
 }  // namespace biped
