@@ -7,7 +7,10 @@
 // Nothing is hidden: every command carries the loop's wake-up time, and the sender records the
 // command latency from that wake-up to the end of its send (the figure that matters to the
 // plant), the send's own duration, and the commands it never sent because a newer one overwrote
-// the slot first (superseded). Loop side: never blocks, never allocates.
+// the slot first (superseded). Loop side: never blocks, never allocates. Sender side: its first
+// send cycle allocates once (measured: one malloc in the process, none on a thread that publishes
+// through its own LcmPublisher; source not pinned down), every later one nothing
+// (CommandSender.SendsEveryCommandPostedAPeriodApartWithoutAllocating).
 #pragma once
 
 #include <semaphore.h>

@@ -33,8 +33,12 @@ TEST(CommandSender, SendsEveryCommandPostedAPeriodApartWithoutAllocating) {
   CommandSender sender;
   std::string error;
   ASSERT_TRUE(sender.start(kUrl, "TEST_CMDSEND_COMMAND", error)) << error;
-  sender.post(command(1), monotonicNs());  // LCM's first publish sets up its transmit lock
-  sleepUs(5000);
+  // Start-up: the sender's first send (LCM sets up its transmit lock then). Waited for, not slept
+  // for: on a loaded machine the sender may not run for tens of ms.
+  sender.post(command(1), monotonicNs());
+  for (int i = 0; i < 2000 && sender.sent() < 1; ++i) sleepUs(1000);
+  ASSERT_EQ(sender.sent(), 1);
+  sleepUs(1000);
   // Only this thread and the sender thread run here (a publish-only LCM instance has no thread of
   // its own): the process-wide count covers the sender's publishing.
   const std::uint64_t before = test::allocationCount();
