@@ -8,8 +8,9 @@
 // command latency from that wake-up to the end of its send (the figure that matters to the
 // plant), the send's own duration, and the commands it never sent because a newer one overwrote
 // the slot first (superseded). Loop side: never blocks, never allocates. Sender side: its first
-// send cycle allocates once (measured: one malloc in the process, none on a thread that publishes
-// through its own LcmPublisher; source not pinned down), every later one nothing
+// send allocates once, inside LCM: the udpm transmit lock (a GStaticMutex) creates its GMutex on
+// first use through g_slice, whose per-thread cache this new thread does not have yet (2 KB,
+// seen in gdb); every later send allocates nothing
 // (CommandSender.SendsEveryCommandPostedAPeriodApartWithoutAllocating).
 #pragma once
 
