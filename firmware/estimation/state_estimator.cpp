@@ -41,11 +41,17 @@ SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
   have_contact_error_ = false;
   rate_filter_.settle(raw.torso_pitch_rate);
   rate_low_passed_ = raw.torso_pitch_rate;
-  if (raw.foot_contact[kLeftLeg] && raw.foot_contact[kRightLeg]) {
+  // Arming starts a step (the step count, the supervisor's first window): the robot stands in a
+  // step's start, the gait's post-impact state, with both toes on the ground. The new swing foot
+  // carries no load there, so its switch may read open (it does at every ODE start); with the
+  // stance switch closed and the swing toe behind the stance toe the toe line is taken all the
+  // same. Without it the first step would walk on the IMU's pitch, its unknown mounting offset
+  // and all (docs/estimation.md, "Start-up").
+  if (raw.foot_contact[stance]) {
     Vec7<double> q, qd;
     StanceTracker(stance).toModel(raw, q, qd);
     q[kTorsoPitch] = pitch_.pitch();
-    touchdownFix(q);
+    if (raw.foot_contact[otherLeg(stance)] || swingToeAtZeroPitch(q)[0] < 0.0) touchdownFix(q);
   }
   return output(raw);
 }

@@ -12,11 +12,16 @@
 
 namespace biped {
 
+// The swing toe relative to the stance toe with the torso pitch set to zero (x forward, z up).
+inline Vec2<double> swingToeAtZeroPitch(Vec7<double> q) {
+  q[kTorsoPitch] = 0.0;
+  return pointPosition<double>(pinned::kSwingToe, LinkTrig<double>(q, Vec7<double>::Zero()));
+}
+
 // q: model coordinates (stance leg = the leg that was stance before the touchdown); q's torso
 // pitch is ignored. Returns the pitch that puts both toes at the same height.
-inline double toeLinePitch(Vec7<double> q) {
-  q[kTorsoPitch] = 0.0;
-  const Vec2<double> d = pointPosition<double>(pinned::kSwingToe, LinkTrig<double>(q, Vec7<double>::Zero()));
+inline double toeLinePitch(const Vec7<double>& q) {
+  const Vec2<double> d = swingToeAtZeroPitch(q);
   // Turning every link by phi maps (x, z) to (x cos phi + z sin phi, -x sin phi + z cos phi):
   // the swing toe is level with the stance toe (the origin) for tan phi = z / x, whichever toe is
   // ahead (before an impact the swing toe is, after it the old stance toe is behind).

@@ -4,6 +4,10 @@
 
 #include "estimation/state_estimator.h"
 
+#include "estimation/toe_line_pitch.h"
+#include "gait_library.h"
+#include "io/joint_map.h"
+
 namespace biped {
 namespace {
 
@@ -75,6 +79,66 @@ TEST(StateEstimator, TakesPlausibleToeLineFixesAndRefusesOthers) {
   q[kTorsoPitch] = e.pitchFilter().pitch();
   EXPECT_FALSE(e.touchdownFix(q));
   EXPECT_EQ(e.counters().toe_line_refused, 1);
+}
+
+// A gait's start (its post-impact fixed point) as the sensors show it: the stance switch closed,
+// the new swing foot unloaded (its switch open, as at every ODE start), the IMU `imu_error` off.
+SensedState stepStart(const GaitParameters& g, double imu_error) {
+  SensedState s;
+  for (int c = 0; c < kNumActuated; ++c) s.joint_position[physicalIndex(c, kLeftLeg)] = g.fixed_point[c];
+  s.has_joint_velocity = false;  // a robot's raw stream: the pitch is estimated
+  s.torso_pitch = g.fixed_point[kTorsoPitch] + imu_error;
+  s.foot_contact[kLeftLeg] = true;
+  return s;
+}
+
+// Arming starts a step: at a step's start the toes are level though the swing switch reads open,
+// and the toe line fixes the pitch at once (docs/estimation.md, "Start-up"); without it the first
+// step walked on the IMU's mounting offset (robot seeds 4 and 6 fell in step 1).
+TEST(StateEstimator, ArmingAtAStepsStartFixesThePitchWithTheSwingSwitchOpen) {
+  for (int k = 0; k < gains::kGaitCount; ++k) {
+    const GaitParameters& g = gains::kGaits[k];
+    const double pitch = g.fixed_point[kTorsoPitch];
+    StateEstimator e;
+    SensedState s = stepStart(g, 0.02);
+    Vec7<double> q = Eigen::Map<const Vec7<double>>(g.fixed_point);
+    ASSERT_LT(swingToeAtZeroPitch(q)[0], 0.0) << k;  // the new swing toe behind the stance toe
+    const SensedState out = e.reset(s, kLeftLeg);
+    EXPECT_EQ(e.counters().toe_line_fixes, 1) << k;
+    EXPECT_NEAR(out.torso_pitch, pitch, 1e-6) << k;
+    // Standing still, the IMU's 0.02 rad is the mounting offset, and the pitch stays.
+    for (int i = 1; i <= 200; ++i) {
+      s.time_s = i * 1e-3;
+      e.update(s);
+    }
+    EXPECT_NEAR(e.pitchFilter().pitch(), pitch, 1e-5) << k;
+    EXPECT_NEAR(e.pitchFilter().mountingOffset(), 0.02, 1e-5) << k;
+  }
+}
+
+TEST(StateEstimator, ArmingElsewhereKeepsTheImuPitch) {
+  const GaitParameters& g = gains::kGaits[0];
+  // The swing toe ahead of the stance toe with its switch open: a step's end (or mid-air), not a start.
+  SensedState ahead = stepStart(g, 0.02);
+  ahead.joint_position[physicalIndex(kSwingHip, kLeftLeg)] = -0.6;
+  Vec7<double> q = Vec7<double>::Zero();
+  for (int c = 0; c < kNumActuated; ++c) q[c] = ahead.joint_position[physicalIndex(c, kLeftLeg)];
+  ASSERT_GT(swingToeAtZeroPitch(q)[0], 0.0);
+  StateEstimator e;
+  EXPECT_EQ(e.reset(ahead, kLeftLeg).torso_pitch, ahead.torso_pitch);
+  EXPECT_EQ(e.counters().toe_line_fixes, 0);
+  EXPECT_EQ(e.counters().toe_line_refused, 0);
+  // No foot down: nothing to fix on.
+  SensedState flying = stepStart(g, 0.02);
+  flying.foot_contact[kLeftLeg] = false;
+  StateEstimator f;
+  EXPECT_EQ(f.reset(flying, kLeftLeg).torso_pitch, flying.torso_pitch);
+  EXPECT_EQ(f.counters().toe_line_fixes, 0);
+  // A start the IMU contradicts by more than a fix may jump (the IMU 0.2 rad off): refused, counted.
+  StateEstimator r;
+  r.reset(stepStart(g, 0.2), kLeftLeg);
+  EXPECT_EQ(r.counters().toe_line_fixes, 0);
+  EXPECT_EQ(r.counters().toe_line_refused, 1);
 }
 
 }  // namespace
