@@ -31,7 +31,7 @@ project_gtest(test_model_impact unit model/test_impact.cpp)
 project_gtest(test_model_actuators unit model/test_actuators.cpp)
 project_gtest(test_joint_velocity_filter unit estimation/test_joint_velocity_filter.cpp)
 project_gtest(test_torso_pitch_filter unit estimation/test_torso_pitch_filter.cpp LIBS gain_library)
-project_gtest(test_state_estimator unit estimation/test_state_estimator.cpp LIBS biped_control)
+project_gtest(test_state_estimator unit estimation/test_state_estimator.cpp LIBS biped_control gain_library)
 project_gtest(test_model_payload_bank unit model/test_payload_bank.cpp)
 project_gtest(test_model_allocations unit model/test_model_allocations.cpp LIBS allocation_counter)
 
@@ -62,6 +62,7 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
 project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_common biped_control gain_library allocation_counter)
+project_gtest(test_startup_pitch sil estimation/test_startup_pitch.cpp LIBS ode_plant sil_common biped_control gain_library)
 project_gtest(test_ode_agreement sil sil/test_ode_agreement.cpp LIBS ode_plant reference_plant biped_control gain_library)
 project_gtest(test_plant_disturbances sil sil/test_plant_disturbances.cpp LIBS ode_plant biped_control gain_library)
 
