@@ -43,7 +43,7 @@ SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
   rate_low_passed_ = raw.torso_pitch_rate;
   // Arming starts a step (the step count, the supervisor's first window): the robot stands in a
   // step's start, the gait's post-impact state, with both toes on the ground. The new swing foot
-  // carries no load there, so its switch may read open (it does at every ODE start); with the
+  // carries next to no load there, so its switch may read open (48 of 180 ODE starts); with the
   // stance switch closed and the swing toe behind the stance toe the toe line is taken all the
   // same. Without it the first step would walk on the IMU's pitch, its unknown mounting offset
   // and all (docs/estimation.md, "Start-up").

@@ -82,7 +82,7 @@ TEST(StateEstimator, TakesPlausibleToeLineFixesAndRefusesOthers) {
 }
 
 // A gait's start (its post-impact fixed point) as the sensors show it: the stance switch closed,
-// the new swing foot unloaded (its switch open, as at every ODE start), the IMU `imu_error` off.
+// the new swing foot unloaded (its switch open, as on some ODE starts), the IMU `imu_error` off.
 SensedState stepStart(const GaitParameters& g, double imu_error) {
   SensedState s;
   for (int c = 0; c < kNumActuated; ++c) s.joint_position[physicalIndex(c, kLeftLeg)] = g.fixed_point[c];
