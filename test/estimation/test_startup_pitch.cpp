@@ -6,7 +6,9 @@
 // robot seeds 4 and 6, which fell in step 2 with controllers 2 and 6.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 
