@@ -37,7 +37,7 @@ FirstSteps walkTwoSteps(std::uint64_t seed, int controller) {
   plant_options.truth_errors = robot.truth;
   const GaitParameters& gait = gains::kGaits[controller];
   const double payload = gait.nominal_payload_kg;
-  OdePlant plant(plant_options, [payload](int) { return payload; });
+  OdePlant plant(plant_options, [payload](int, double) { return payload; });
   plant.reset(Eigen::Map<const Vec7<double>>(gait.fixed_point), Eigen::Map<const Vec7<double>>(gait.fixed_point + 7), kLeftLeg);
   RobotSensors sensors(robot.sensors, 1000.0, robot.sensor_seed);
   SupervisorConfig supervisor;
