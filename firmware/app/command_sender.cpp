@@ -36,12 +36,7 @@ void CommandSender::sendNewest() {
   const bool ok = publisher_.publish(channel_.c_str(), copy_.message);
   const std::int64_t t1 = monotonicNs();
   (ok ? sent_ : failures_).fetch_add(1, std::memory_order_relaxed);
-  const double latency_us = static_cast<double>(t1 - copy_.wake_ns) * 1e-3;
-  const double send_us = static_cast<double>(t1 - t0) * 1e-3;
-  latency_.add(latency_us);
-  latency_hist_.add(latency_us);
-  send_.add(send_us);
-  send_hist_.add(send_us);
+  timing_.add(copy_.wake_ns, t0, t1);
 }
 
 }  // namespace biped

@@ -28,6 +28,21 @@
 
 namespace biped {
 
+// The command's timing, whichever thread sends it: from the loop's wake-up to the end of the send
+// (latency), and the send itself (encode and lcm_publish).
+struct CommandTiming {
+  LoopTiming::Stat latency, send;
+  Histogram latency_hist, send_hist;
+  void add(std::int64_t wake_ns, std::int64_t send_start_ns, std::int64_t send_end_ns) {
+    const double latency_us = static_cast<double>(send_end_ns - wake_ns) * 1e-3;
+    const double send_us = static_cast<double>(send_end_ns - send_start_ns) * 1e-3;
+    latency.add(latency_us);
+    latency_hist.add(latency_us);
+    send.add(send_us);
+    send_hist.add(send_us);
+  }
+};
+
 struct PendingCommand {
   biped_lcm::motor_command_t message;
   std::int64_t wake_ns = 0;  // the loop's wake-up for the tick that computed it
@@ -59,10 +74,10 @@ class CommandSender {
   std::int64_t failures() const { return failures_.load(std::memory_order_relaxed); }
   std::int64_t superseded() const { return superseded_.load(std::memory_order_relaxed); }
   // Sender thread only; read them after stop().
-  const LoopTiming::Stat& latency() const { return latency_; }
-  const Histogram& latencyHistogram() const { return latency_hist_; }
-  const LoopTiming::Stat& sendTime() const { return send_; }
-  const Histogram& sendTimeHistogram() const { return send_hist_; }
+  const CommandTiming& timing() const { return timing_; }
+  const LoopTiming::Stat& latency() const { return timing_.latency; }
+  const Histogram& latencyHistogram() const { return timing_.latency_hist; }
+  const LoopTiming::Stat& sendTime() const { return timing_.send; }
 
  private:
   void sendNewest();
@@ -73,8 +88,7 @@ class CommandSender {
   sem_t wake_;
   LcmPublisher publisher_;  // sender thread only after start()
   std::string channel_;
-  LoopTiming::Stat latency_, send_;
-  Histogram latency_hist_, send_hist_;
+  CommandTiming timing_;  // sender thread only
   std::atomic<bool> running_{false};
   std::atomic<std::int64_t> posted_{0}, sent_{0}, failures_{0}, superseded_{0};
   std::thread thread_;

@@ -90,12 +90,7 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
     if (sent) ++commands_sent_;
     else ++publish_failures_;
     // now_ns is the wake-up in the timed loop: the same latency the sender thread reports.
-    const double latency_us = static_cast<double>(t_command - now_ns) * 1e-3;
-    const double send_us = static_cast<double>(t_command - t_core) * 1e-3;
-    command_latency_.add(latency_us);
-    command_latency_hist_.add(latency_us);
-    command_send_.add(send_us);
-    command_send_hist_.add(send_us);
+    command_timing_.add(now_ns, t_core, t_command);
   }
 
   // A step started this tick (touchdown, or the first tick after arming): its decision record.

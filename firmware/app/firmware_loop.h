@@ -57,14 +57,9 @@ class FirmwareLoop {
   }
   // The command from the loop's wake-up to the end of its send, and the send itself (encode and
   // lcm_publish), whichever thread sends it; final after stop().
-  const LoopTiming::Stat& commandLatency() const { return threadSend() ? sender_.latency() : command_latency_; }
-  const Histogram& commandLatencyHistogram() const {
-    return threadSend() ? sender_.latencyHistogram() : command_latency_hist_;
-  }
-  const LoopTiming::Stat& commandSendTime() const { return threadSend() ? sender_.sendTime() : command_send_; }
-  const Histogram& commandSendTimeHistogram() const {
-    return threadSend() ? sender_.sendTimeHistogram() : command_send_hist_;
-  }
+  const CommandTiming& commandTiming() const { return threadSend() ? sender_.timing() : command_timing_; }
+  const LoopTiming::Stat& commandLatency() const { return commandTiming().latency; }
+  const Histogram& commandLatencyHistogram() const { return commandTiming().latency_hist; }
   std::int64_t commandsSent() const { return threadSend() ? sender_.sent() : commands_sent_; }
   // Commands overwritten in the sender's slot before it sent them (always 0 with kLoop).
   std::int64_t commandsSuperseded() const { return sender_.superseded(); }
@@ -112,8 +107,7 @@ class FirmwareLoop {
   std::int64_t command_seq_ = 0, status_seq_ = 0, timing_seq_ = 0, decision_seq_ = 0;
   std::int64_t last_status_ns_ = 0, last_timing_ns_ = 0;
   std::int64_t publish_failures_ = 0, clock_errors_ = 0, commands_sent_ = 0;
-  LoopTiming::Stat command_latency_, command_send_;  // CommandSend::kLoop
-  Histogram command_latency_hist_, command_send_hist_;
+  CommandTiming command_timing_;  // CommandSend::kLoop
   std::int64_t decisions_posted_ = 0, decisions_dropped_ = 0;
   int consecutive_overruns_ = 0;
   std::int64_t ticks_with_new_state_ = 0;

@@ -74,8 +74,9 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
   };
   o << "},\n  \"command_send\": \"" << commandSendName(cfg.command_send) << "\"";
   // Wake-up to the end of the command's send, and the send (encode + lcm_publish), either thread.
-  stat("command_latency_us", loop.commandLatency(), loop.commandLatencyHistogram());
-  stat("command_send_us", loop.commandSendTime(), loop.commandSendTimeHistogram());
+  const CommandTiming& command = loop.commandTiming();
+  stat("command_latency_us", command.latency, command.latency_hist);
+  stat("command_send_us", command.send, command.send_hist);
   o << ",\n  \"commands_sent\": " << loop.commandsSent() << ",\n  \"commands_superseded\": " << loop.commandsSuperseded();
   o << ",\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
     << ",\n  \"ticks_with_new_state\": " << loop.ticksWithNewState() << ",\n  \"ticks_without_new_state\": "
