@@ -78,12 +78,15 @@ project_gtest_plain(test_firmware_loop firmware/test_firmware_loop.cpp LIBS firm
 target_include_directories(test_firmware_loop PRIVATE ${CMAKE_SOURCE_DIR}/sil)
 add_test(NAME firmware_timed_loop COMMAND ${NETNS_RUN} $<TARGET_FILE:test_firmware_loop>)
 set_tests_properties(firmware_timed_loop PROPERTIES LABELS timing RUN_SERIAL TRUE TIMEOUT 120)
-project_gtest_plain(test_command_sender firmware/test_command_sender.cpp LIBS firmware_app allocation_counter)
+project_gtest_plain(test_command_sender firmware/test_command_sender.cpp LIBS firmware_app gain_library allocation_counter)
 add_test(NAME firmware_command_sender COMMAND ${NETNS_RUN} $<TARGET_FILE:test_command_sender>)
 set_tests_properties(firmware_command_sender PROPERTIES LABELS integration TIMEOUT 120)
 add_test(NAME sil_lockstep_equivalence COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_lockstep_equivalence.sh
                                                ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME sil_recorder_complete COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_recorder_complete.sh
+                                            ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_recorder_complete PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_realistic_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/realistic_walk.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_realistic_walk PROPERTIES LABELS sil TIMEOUT 300)
 add_executable(foreign-state sil/foreign_state_main.cpp)

@@ -39,3 +39,6 @@ target_link_libraries(campaign PRIVATE walk_session gain_library Threads::Thread
 
 add_executable(lcm-log-csv log/lcm_log_csv_main.cpp)
 target_link_libraries(lcm-log-csv PRIVATE lcmtypes_cpp project_warnings)
+
+add_executable(lcm-record log/lcm_record_main.cpp)
+target_link_libraries(lcm-record PRIVATE lcmtypes_cpp project_warnings)

@@ -36,7 +36,10 @@ bool FirmwareLoop::start(std::string& error) {
   const bool command_ok = threadSend() ? sender_.start(config_.lcm_url, command_channel_, error)
                                         : publisher_.open(config_.lcm_url, error);
   return command_ok && telemetry_.start(config_.lcm_url, config_.channel_prefix, error) &&
-         receiver_.start(config_.lcm_url, state_channel_, arm_channel_, error);
+         receiver_.start(config_.lcm_url, state_channel_, arm_channel_,
+                         config_.clock == ClockMode::kLockstep ? LcmStateReceiver::ReceiveOn::kCaller
+                                                               : LcmStateReceiver::ReceiveOn::kOwnThread,
+                         error);
 }
 
 void FirmwareLoop::stop() {

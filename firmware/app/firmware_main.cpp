@@ -232,7 +232,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   RealtimeReport rt = setupRealtime(args.has("rt"), static_cast<int>(cpu));
-  rt.text += "; " + setupReceiveThread(loop.receiveThread(), args.has("rt"), static_cast<int>(cpu));
+  rt.text += "; " + (loop.receiver().hasOwnThread() ? setupReceiveThread(loop.receiveThread(), args.has("rt"), static_cast<int>(cpu))
+                                                    : std::string("states received on the loop thread (lockstep)"));
   rt.text += "; " + setupTelemetryThread(loop.telemetryThread(), static_cast<int>(cpu));
   if (cfg.command_send == CommandSend::kThread)
     rt.text += "; " + setupCommandThread(loop.commandThread(), args.has("rt"), static_cast<int>(cpu));

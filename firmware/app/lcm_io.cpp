@@ -2,6 +2,9 @@
 
 #include <time.h>
 
+#include <cerrno>
+
+#include <algorithm>
 #include <chrono>
 
 #include "biped_lcm/arm_command_t.hpp"
@@ -25,7 +28,7 @@ lcm_subscription_t* subscribeQueued(lcm_t* lcm, const char* channel, lcm_msg_han
 }
 
 bool LcmStateReceiver::start(const std::string& url, const std::string& state_channel, const std::string& arm_channel,
-                             std::string& error) {
+                             ReceiveOn on, std::string& error) {
   lcm_ = lcm_create(url.c_str());
   if (lcm_ == nullptr) {
     error = "cannot open LCM at '" + url + "' (for udpm, a multicast route is needed: see README)";
@@ -44,18 +47,34 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
     return false;
   }
   running_ = true;
+  if (on == ReceiveOn::kCaller) {
+    // LCM makes its socket and reading thread at the first handle; make them now, at start-up,
+    // where the thread placement (setupLibraryThreads) finds the thread.
+    if (lcm_get_fileno(lcm_) < 0) {
+      error = "cannot receive on LCM at '" + url + "'";
+      stop();
+      return false;
+    }
+    return true;
+  }
   thread_ = std::thread([this] {
     while (running_.load(std::memory_order_relaxed)) {
-      if (lcm_handle_timeout(lcm_, 50) >= 0) {
-        consecutive_errors_.store(0, std::memory_order_relaxed);
-        continue;
-      }
-      receive_errors_.fetch_add(1, std::memory_order_relaxed);
-      consecutive_errors_.fetch_add(1, std::memory_order_relaxed);
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));  // never spin on a broken socket
+      if (handleOnce(50) == Handled::kFailed) std::this_thread::sleep_for(std::chrono::milliseconds(10));  // never spin on a broken socket
     }
   });
   return true;
+}
+
+LcmStateReceiver::Handled LcmStateReceiver::handleOnce(int timeout_ms) {
+  errno = 0;
+  if (lcm_handle_timeout(lcm_, timeout_ms) >= 0) {
+    consecutive_errors_.store(0, std::memory_order_relaxed);
+    return Handled::kOk;
+  }
+  if (errno == EINTR) return Handled::kInterrupted;  // a signal (SIGINT to stop), not a broken socket
+  receive_errors_.fetch_add(1, std::memory_order_relaxed);
+  consecutive_errors_.fetch_add(1, std::memory_order_relaxed);
+  return Handled::kFailed;
 }
 
 void LcmStateReceiver::stop() {
@@ -131,6 +150,21 @@ bool LcmStateReceiver::waitForArrival(std::int64_t timeout_ns) {
   // sem_clockwait on CLOCK_MONOTONIC: a wall-clock step (NTP, settimeofday) cannot stretch or
   // cut the wait as it could with sem_timedwait's CLOCK_REALTIME.
   const std::int64_t until = monotonicNs() + timeout_ns;
+  if (!thread_.joinable()) {
+    // Received here: handle what LCM delivers until a valid state has posted, or time is up.
+    while (sem_trywait(&arrivals_) != 0) {
+      const std::int64_t left_ns = until - monotonicNs();
+      if (left_ns <= 0 || !running_.load(std::memory_order_relaxed)) return false;
+      const int left_ms = static_cast<int>(std::min<std::int64_t>((left_ns + 999999) / 1000000, 1000));
+      const Handled h = handleOnce(left_ms);
+      if (h == Handled::kInterrupted) return false;  // let the loop see why (it may be told to stop)
+      if (h == Handled::kFailed) {
+        const timespec pause{0, 10000000};  // a broken socket: back off, never spin
+        nanosleep(&pause, nullptr);
+      }
+    }
+    return true;
+  }
   const timespec deadline{static_cast<time_t>(until / 1000000000LL), static_cast<long>(until % 1000000000LL)};
   if (sem_clockwait(&arrivals_, CLOCK_MONOTONIC, &deadline) != 0) return false;  // timeout or a signal
   while (sem_trywait(&arrivals_) == 0) {

@@ -1,5 +1,7 @@
-// LCM transport of the firmware. Reception runs on its own thread with its own LCM instance:
-// decode, validate, hand the state to the loop through the mailbox and wake a lockstep loop;
+// LCM transport of the firmware. Reception has its own LCM instance and, for the timed loop, its
+// own thread: decode, validate, hand the state to the loop through the mailbox and wake it;
+// a lockstep loop, which has nothing to do until a state arrives, receives on its own thread
+// instead (one hand-over fewer a tick: LCM's reading thread wakes the loop directly);
 // arm/disarm requests are counted into atomics the loop reads. A failing lcm_handle_timeout is
 // counted and backed off (10 ms), never retried hot.
 // Publishing uses a second instance owned by the loop, encoding into a fixed buffer (no heap).
@@ -42,11 +44,15 @@ class LcmStateReceiver {
     stop();
     sem_destroy(&arrivals_);
   }
-  // False (with a message) if LCM cannot be set up on this URL.
-  bool start(const std::string& url, const std::string& state_channel, const std::string& arm_channel, std::string& error);
+  enum class ReceiveOn { kOwnThread, kCaller };
+  // False (with a message) if LCM cannot be set up on this URL. kCaller: no thread of its own;
+  // messages are handled inside waitForArrival, on the thread that calls it.
+  bool start(const std::string& url, const std::string& state_channel, const std::string& arm_channel, ReceiveOn on,
+             std::string& error);
   void stop();
   // Lockstep: waits up to timeout_ns (CLOCK_MONOTONIC) for a state to arrive (true if one did).
   bool waitForArrival(std::int64_t timeout_ns);
+  bool hasOwnThread() const { return thread_.joinable(); }
   // Handles one raw message (also the fuzzing entry point).
   void handle(const void* data, std::uint32_t size, std::int64_t received_ns);
   // Handles one raw arm_command_t (undecodable ones are counted in badArms()).
@@ -64,6 +70,9 @@ class LcmStateReceiver {
  private:
   static void onMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
   static void onArm(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
+  enum class Handled { kOk, kInterrupted, kFailed };
+  // One lcm_handle_timeout; a failure is counted, an interrupted wait is not.
+  Handled handleOnce(int timeout_ms);
 
   StateMailbox<ReceivedState>& mailbox_;
   InputValidator& validator_;

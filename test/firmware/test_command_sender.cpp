@@ -1,6 +1,6 @@
-// The command's hand-over to the sender thread (--command-send thread, app/command_sender.h) and
-// the state subscription's queue (app/lcm_io.h), on the real LCM udpm transport inside a private
-// network namespace (tools/netns-run).
+// The command's hand-over to the sender thread (--command-send thread, app/command_sender.h), the
+// state subscription's queue and the lockstep loop's reception on its own thread (app/lcm_io.h),
+// on the real LCM udpm transport inside a private network namespace (tools/netns-run).
 #include <gtest/gtest.h>
 #include <lcm/lcm.h>
 #include <time.h>
@@ -12,6 +12,8 @@
 
 #include "app/command_sender.h"
 #include "app/lcm_io.h"
+#include "biped_lcm/robot_state_t.hpp"
+#include "gait_library.h"
 #include "support/allocation_counter.h"
 
 namespace biped {
@@ -124,6 +126,61 @@ TEST(StateQueue, LcmsDefaultCapacityDropsABacklogBeyondThirtyOne) {
 TEST(StateQueue, TheFirmwaresCapacityKeepsAStallsBacklog) {
   // 150 states: a 150 ms stall at 1 kHz, beyond the SIL's 100 ms stale limit.
   EXPECT_EQ(handledAfterBacklog(LcmStateReceiver::kStateQueueCapacity, 150), 150);
+}
+
+// A state the validator accepts: controller 0's fixed point, left stance.
+std::vector<std::uint8_t> validState(std::int64_t seq) {
+  biped_lcm::robot_state_t s{};
+  s.seq = seq;
+  s.utime = 1000 * seq;
+  const GaitParameters& g = gains::kGaits[0];
+  const int joints[] = {kStanceHip, kStanceKnee, kSwingHip, kSwingKnee, kShoulder, kElbow};
+  for (int j = 0; j < 6; ++j) s.joint_position[j] = g.fixed_point[joints[j]];
+  s.has_joint_velocity = true;
+  s.imu_pitch = g.fixed_point[kTorsoPitch];
+  s.foot_contact[0] = true;
+  std::vector<std::uint8_t> b(s.getEncodedSize());
+  s.encode(b.data(), 0, static_cast<int>(b.size()));
+  return b;
+}
+
+TEST(LockstepReceiver, HandlesStatesOnTheWaitingThreadAndTimesOutWithoutOne) {
+  StateMailbox<ReceivedState> mailbox;
+  InputValidator validator;
+  LcmStateReceiver receiver{mailbox, validator};
+  std::string error;
+  ASSERT_TRUE(receiver.start(kUrl, "TEST_LOCKSTEP_STATE", "TEST_LOCKSTEP_ARM", LcmStateReceiver::ReceiveOn::kCaller, error))
+      << error;
+  EXPECT_FALSE(receiver.hasOwnThread());
+
+  // Nothing on the bus: false, after the timeout and not long after it.
+  const std::int64_t t0 = monotonicNs();
+  EXPECT_FALSE(receiver.waitForArrival(30000000));
+  const double waited_ms = static_cast<double>(monotonicNs() - t0) * 1e-6;
+  std::printf("no state: waitForArrival(30 ms) returned after %.1f ms\n", waited_ms);
+  EXPECT_GE(waited_ms, 29.0);
+  EXPECT_LT(waited_ms, 1000.0);  // generous: a stalled machine, never a hang
+
+  // A state published from elsewhere is handled inside the wait and reaches the mailbox.
+  lcm_t* tx = lcm_create(kUrl);
+  ASSERT_NE(tx, nullptr);
+  const std::vector<std::uint8_t> state = validState(1);
+  lcm_publish(tx, "TEST_LOCKSTEP_STATE", state.data(), static_cast<unsigned>(state.size()));
+  EXPECT_TRUE(receiver.waitForArrival(2000000000));
+  ReceivedState got;
+  ASSERT_GT(mailbox.readIfNewer(0, got), 0u);
+  EXPECT_EQ(got.seq, 1);
+  EXPECT_EQ(validator.accepted(), 1);
+  EXPECT_EQ(receiver.receiveErrors(), 0);
+
+  // A message that is not a state wakes the wait but does not end it.
+  const std::vector<std::uint8_t> garbage(40, 0xAB);
+  lcm_publish(tx, "TEST_LOCKSTEP_STATE", garbage.data(), static_cast<unsigned>(garbage.size()));
+  EXPECT_FALSE(receiver.waitForArrival(200000000));
+  EXPECT_EQ(receiver.received(), 2);
+  EXPECT_EQ(validator.accepted(), 1);
+  lcm_destroy(tx);
+  receiver.stop();
 }
 
 }  // namespace

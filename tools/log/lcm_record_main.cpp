@@ -1,0 +1,125 @@
+// lcm-record: records an LCM bus into an event log in lcm-logger's format (see --help).
+//
+// Why not lcm-logger: in the lockstep SIL every tick puts three messages on the bus, and
+// lcm-logger (LCM 1.3) hands each one over three threads (LCM's receive thread, a glib main
+// loop, a writer thread) with a malloc each: about 12 context switches a tick, more than the
+// plant and the firmware together (docs/speed.md). Here each message goes from LCM's receive
+// thread to the main thread, which writes it into a 1 MiB stdio buffer: one hand-over, no
+// allocation. The file is LCM's own format, written by LCM's own lcm_eventlog_write_event, so
+// lcm-logplayer, lcm-spy and lcm-log-csv read it as they read lcm-logger's.
+#include <lcm/eventlog.h>
+#include <lcm/lcm.h>
+#include <sched.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void onSignal(int) { g_stop = 1; }
+
+struct Recorder {
+  lcm_eventlog_t* log = nullptr;
+  std::int64_t messages = 0, bytes = 0, write_errors = 0;
+  std::map<std::string, std::int64_t> per_channel;
+};
+
+void record(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
+  auto* r = static_cast<Recorder*>(user);
+  lcm_eventlog_event_t e{};
+  e.timestamp = rbuf->recv_utime;
+  e.channellen = static_cast<std::int32_t>(std::strlen(channel));
+  e.datalen = static_cast<std::int32_t>(rbuf->data_size);
+  e.channel = const_cast<char*>(channel);  // LCM's API takes non-const; it only reads them
+  e.data = rbuf->data;
+  if (lcm_eventlog_write_event(r->log, &e) != 0) {
+    ++r->write_errors;
+    return;
+  }
+  ++r->messages;
+  r->bytes += e.datalen;
+  ++r->per_channel[channel];
+}
+
+int usage(std::FILE* to, int rc) {
+  std::fprintf(to,
+               "Usage: lcm-record [--lcm-url URL] [--channel REGEX] [--quiet] LOGFILE\n"
+               "Records every message on the bus (or those whose channel matches REGEX) into LOGFILE,\n"
+               "an LCM event log in lcm-logger's format, until SIGINT or SIGTERM; then drains what LCM\n"
+               "has queued, closes the file and prints the count per channel (unless --quiet).\n"
+               "LOGFILE is overwritten. Exit codes: 0 recorded, 1 a write failed or the bus or the file\n"
+               "could not be opened, 2 usage.\n");
+  return rc;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string url, regex = ".*", path;
+  bool quiet = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") return usage(stdout, 0);
+    if ((a == "--lcm-url" || a == "--channel") && i + 1 < argc) {
+      (a == "--lcm-url" ? url : regex) = argv[++i];
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (!a.empty() && a[0] != '-' && path.empty()) {
+      path = a;
+    } else {
+      std::fprintf(stderr, "lcm-record: unexpected argument '%s'\n", a.c_str());
+      return usage(stderr, 2);
+    }
+  }
+  if (path.empty()) return usage(stderr, 2);
+
+  Recorder r;
+  r.log = lcm_eventlog_create(path.c_str(), "w");
+  if (r.log == nullptr) {
+    std::fprintf(stderr, "lcm-record: cannot write %s: %s\n", path.c_str(), std::strerror(errno));
+    return 1;
+  }
+  // Before any write: a large buffer makes one write(2) per ~3000 SIL messages instead of ~10.
+  static char buffer[1 << 20];
+  std::setvbuf(r.log->f, buffer, _IOFBF, sizeof buffer);
+  // Recording is throughput work: SCHED_BATCH (inherited by LCM's reading thread, made below)
+  // lets a woken recorder wait for the tick instead of preempting the plant or the firmware.
+  const sched_param batch{};
+  sched_setscheduler(0, SCHED_BATCH, &batch);
+  lcm_t* lcm = lcm_create(url.empty() ? nullptr : url.c_str());
+  if (lcm == nullptr) {
+    std::fprintf(stderr, "lcm-record: cannot open the LCM bus %s\n", url.empty() ? "(default)" : url.c_str());
+    lcm_eventlog_destroy(r.log);
+    return 1;
+  }
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  lcm_subscription_t* sub = lcm_subscribe(lcm, regex.c_str(), record, &r);
+  // The default queue of 30 a subscription would drop messages while the file is written.
+  lcm_subscription_set_queue_capacity(sub, 10000);
+  while (g_stop == 0) lcm_handle_timeout(lcm, 100);
+  while (lcm_handle_timeout(lcm, 0) > 0) {
+  }  // what arrived before the signal
+  lcm_unsubscribe(lcm, sub);
+  lcm_destroy(lcm);
+  const bool flushed = std::fflush(r.log->f) == 0;
+  lcm_eventlog_destroy(r.log);
+  if (!flushed) ++r.write_errors;
+  if (!quiet) {
+    std::printf("lcm-record: %lld messages, %lld bytes into %s\n", static_cast<long long>(r.messages),
+                static_cast<long long>(r.bytes), path.c_str());
+    for (const auto& [channel, n] : r.per_channel) std::printf("  %s: %lld\n", channel.c_str(), static_cast<long long>(n));
+  }
+  if (r.write_errors > 0) {
+    std::fprintf(stderr, "lcm-record: %lld messages could not be written to %s\n", static_cast<long long>(r.write_errors),
+                 path.c_str());
+    return 1;
+  }
+  return 0;
+}
