@@ -3,10 +3,11 @@
 // Why not lcm-logger: in the lockstep SIL every tick puts three messages on the bus, and
 // lcm-logger (LCM 1.3) hands each one over three threads (LCM's receive thread, a glib main
 // loop, a writer thread) with a malloc each: about 12 context switches a tick, more than the
-// plant and the firmware together (docs/speed.md). Here each message goes from LCM's receive
-// thread to the main thread, which writes it into a 1 MiB stdio buffer: one hand-over, no
-// allocation. The file is LCM's own format, written by LCM's own lcm_eventlog_write_event, so
-// lcm-logplayer, lcm-spy and lcm-log-csv read it as they read lcm-logger's.
+// plant and the firmware together, and each message wakes an idle CPU (docs/speed.md). Here LCM's
+// receive thread queues each message and the main thread writes what is queued in batches into a
+// 1 MiB stdio buffer: no allocation, no wake-up a message. The file is LCM's own format, written
+// by LCM's own lcm_eventlog_write_event, so lcm-logplayer, lcm-spy and lcm-log-csv read it as they
+// read lcm-logger's.
 #include <lcm/eventlog.h>
 #include <lcm/lcm.h>
 #include <sched.h>
@@ -16,11 +17,14 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
+#include <ctime>
 #include <map>
 #include <string>
 
 namespace {
 
+constexpr int kQueueCapacity = 100000;
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
@@ -49,10 +53,12 @@ void record(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
 
 int usage(std::FILE* to, int rc) {
   std::fprintf(to,
-               "Usage: lcm-record [--lcm-url URL] [--channel REGEX] [--quiet] LOGFILE\n"
+               "Usage: lcm-record [--lcm-url URL] [--channel REGEX] [--batch-ms MS] [--quiet] LOGFILE\n"
                "Records every message on the bus (or those whose channel matches REGEX) into LOGFILE,\n"
                "an LCM event log in lcm-logger's format, until SIGINT or SIGTERM; then drains what LCM\n"
                "has queued, closes the file and prints the count per channel (unless --quiet).\n"
+               "--batch-ms: write what arrived every MS ms instead of waking for each message (default\n"
+               "5; 0: at once). The receive times in the log are LCM's, taken on arrival, either way.\n"
                "LOGFILE is overwritten. Exit codes: 0 recorded, 1 a write failed or the bus or the file\n"
                "could not be opened, 2 usage.\n");
   return rc;
@@ -63,11 +69,19 @@ int usage(std::FILE* to, int rc) {
 int main(int argc, char** argv) {
   std::string url, regex = ".*", path;
   bool quiet = false;
+  long batch_ms = 5;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") return usage(stdout, 0);
     if ((a == "--lcm-url" || a == "--channel") && i + 1 < argc) {
       (a == "--lcm-url" ? url : regex) = argv[++i];
+    } else if (a == "--batch-ms" && i + 1 < argc) {
+      char* end = nullptr;
+      batch_ms = std::strtol(argv[++i], &end, 10);
+      if (end == argv[i] || *end != '\0' || batch_ms < 0 || batch_ms > 1000) {
+        std::fprintf(stderr, "lcm-record: --batch-ms must be an integer in [0, 1000], not '%s'\n", argv[i]);
+        return 2;
+      }
     } else if (a == "--quiet") {
       quiet = true;
     } else if (!a.empty() && a[0] != '-' && path.empty()) {
@@ -101,9 +115,22 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   lcm_subscription_t* sub = lcm_subscribe(lcm, regex.c_str(), record, &r);
-  // The default queue of 30 a subscription would drop messages while the file is written.
-  lcm_subscription_set_queue_capacity(sub, 10000);
-  while (g_stop == 0) lcm_handle_timeout(lcm, 100);
+  // LCM 1.3 drops, uncounted, what exceeds a subscription's queue (30 by default): room for a
+  // batch, and for a 1 s stall of this process at the lockstep SIL's ~40,000 messages/s.
+  lcm_subscription_set_queue_capacity(sub, kQueueCapacity);
+  // Batches: LCM's reading thread queues what arrives; this thread is not waiting on the queue's
+  // pipe meanwhile, so no message wakes it (a wake-up of an idle CPU is what the recorder cost
+  // the lockstep SIL, docs/speed.md), and every batch_ms it writes all that is queued.
+  const timespec pause{batch_ms / 1000, (batch_ms % 1000) * 1000000L};
+  while (g_stop == 0) {
+    if (batch_ms == 0) {
+      lcm_handle_timeout(lcm, 100);
+      continue;
+    }
+    nanosleep(&pause, nullptr);
+    while (lcm_handle_timeout(lcm, 0) > 0) {
+    }
+  }
   while (lcm_handle_timeout(lcm, 0) > 0) {
   }  // what arrived before the signal
   lcm_unsubscribe(lcm, sub);
