@@ -37,7 +37,8 @@ SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
   }
   last_time_s_ = raw.time_s;
   have_last_ = true;
-  pitch_.reset(std::isfinite(raw.torso_pitch) ? raw.torso_pitch : 0.0);
+  pitch_.reset(std::isfinite(raw.torso_pitch) ? raw.torso_pitch : 0.0,
+               std::isfinite(raw.torso_pitch_rate) ? raw.torso_pitch_rate : 0.0);
   have_contact_error_ = false;
   rate_filter_.settle(raw.torso_pitch_rate);
   rate_low_passed_ = raw.torso_pitch_rate;

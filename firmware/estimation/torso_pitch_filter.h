@@ -33,9 +33,12 @@ class TorsoPitchFilter {
 
   explicit TorsoPitchFilter(const PitchFilterSettings& s = PitchFilterSettings{}) : s_(s) { reset(0.0); }
 
-  // Starts from the IMU's pitch output (offset unknown: zero with its full uncertainty).
-  void reset(double imu_pitch) {
+  // Starts from the IMU's pitch output and the gyro's rate (bias and offset unknown: zero with
+  // their full uncertainty), so that pitchRate() before the first tick is this reset's, not the
+  // previous run's.
+  void reset(double imu_pitch, double gyro = 0.0) {
     x_ << imu_pitch, 0.0, 0.0;
+    rate_ = gyro;
     P_.setZero();
     P_(kPitch, kPitch) = s_.initial_pitch_sigma * s_.initial_pitch_sigma;
     P_(kBias, kBias) = s_.initial_bias_sigma * s_.initial_bias_sigma;

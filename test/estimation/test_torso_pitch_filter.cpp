@@ -83,6 +83,17 @@ TEST(TorsoPitchFilter, SkipsBadInput) {
   EXPECT_DOUBLE_EQ(f.pitch(), 0.1);
 }
 
+TEST(TorsoPitchFilter, ResetForgetsThePreviousRunsRate) {
+  TorsoPitchFilter f;
+  f.reset(0.1, 0.0);
+  for (int i = 0; i < 100; ++i) EXPECT_TRUE(f.tick(1e-3, 2.0, 0.1 + 2e-3 * i));
+  EXPECT_GT(f.pitchRate(), 1.5);
+  f.reset(0.05, -0.3);  // a re-arm: the rate before the first tick is the new gyro reading
+  EXPECT_DOUBLE_EQ(f.pitchRate(), -0.3);
+  EXPECT_DOUBLE_EQ(f.pitch(), 0.05);
+  EXPECT_DOUBLE_EQ(f.gyroBias(), 0.0);
+}
+
 TEST(ToeLinePitch, RecoversTheTorsoPitchWhenBothToesAreDown) {
   // Every gait's post-impact fixed point has both toes on the ground.
   for (int r = 0; r < gains::kGaitCount; ++r) {
