@@ -10,14 +10,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <deque>
 
-#include "gait_library.h"
-#include "ode/ode_plant.h"
-#include "ode/sensor_truth_source.h"
-#include "robot_profile.h"
-#include "sensors/robot_sensors.h"
-#include "walking/walking_controller.h"
+#include "support/realistic_walk_rig.h"
 
 namespace biped::sim {
 namespace {
@@ -29,38 +23,22 @@ struct FirstSteps {
 };
 
 FirstSteps walkTwoSteps(std::uint64_t seed, int controller) {
-  RobotProfileOptions options;
-  options.profile = "realistic";
-  options.groups = kAllGroups;
-  const RobotProfile robot = drawRobotProfile(options, seed);
-  OdePlantOptions plant_options;
-  plant_options.truth_errors = robot.truth;
-  const GaitParameters& gait = gains::kGaits[controller];
-  const double payload = gait.nominal_payload_kg;
-  OdePlant plant(plant_options, [payload](int, double) { return payload; });
-  plant.reset(Eigen::Map<const Vec7<double>>(gait.fixed_point), Eigen::Map<const Vec7<double>>(gait.fixed_point + 7), kLeftLeg);
-  RobotSensors sensors(robot.sensors, 1000.0, robot.sensor_seed);
-  SupervisorConfig supervisor;
-  supervisor.mode = SupervisorMode::kOff;
-  supervisor.fixed_controller = controller;
-  EstimationSettings estimation;
-  estimation.mode = EstimationMode::kEstimated;
-  estimation.sensor_latency_ticks = robot.sensors.latency_ticks;
-  WalkingController walking(gains::kGaits, gains::kGaitCount, supervisor, controller, kLeftLeg, TouchdownSettings{}, estimation);
-  std::deque<SensorTruth> truths;  // the truth of each sample until it is published
+  RealisticWalkOptions o;
+  o.robot_seed = seed;
+  o.controller = controller;
+  o.payload_kg = gains::kGaits[controller].nominal_payload_kg;
+  o.supervisor.mode = SupervisorMode::kOff;
+  o.supervisor.fixed_controller = controller;
+  RealisticWalkRig rig(o);
   FirstSteps r;
-  while (plant.stepsCompleted() < 2 && !plant.failure().failed) {
-    truths.push_back(sensorTruth(plant));
-    SensedState s = sensors.sample(truths.back());
-    s.time_s = static_cast<double>(std::llround(plant.time() * 1e6) + 1) * 1e-6;
-    const SensorTruth& truth = truths.size() > static_cast<std::size_t>(robot.sensors.latency_ticks) ? truths.front() : truths.back();
-    const WalkingController::Tick t = walking.tick(s);
-    if (t.step == 0) r.max_pitch_error = std::max(r.max_pitch_error, std::abs(t.estimated.torso_pitch - truth.torso_pitch));
-    if (truths.size() > static_cast<std::size_t>(robot.sensors.latency_ticks)) truths.pop_front();
-    plant.advanceHeld(t.command, 1e-3);
+  while (rig.walking(2)) {
+    const SensedState s = rig.sample();
+    const WalkingController::Tick t = rig.controller().tick(s);
+    if (t.step == 0) r.max_pitch_error = std::max(r.max_pitch_error, std::abs(t.estimated.torso_pitch - rig.truthOfSample().torso_pitch));
+    rig.advance(t.command);
   }
-  r.steps = plant.stepsCompleted();
-  r.fell = plant.failure().failed;
+  r.steps = rig.plant().stepsCompleted();
+  r.fell = rig.plant().failure().failed;
   return r;
 }
 
