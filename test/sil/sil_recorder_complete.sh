@@ -25,6 +25,7 @@ set +e
 "$bin/lcm-record" --bogus x.log > /dev/null 2>&1; bogus=$?
 "$bin/lcm-record" "$out/no/such/dir/x.log" 2> /dev/null; unwritable=$?
 "$bin/lcm-record" --lcm-url "nosuchprovider://" "$out/x.log" 2> /dev/null; badurl=$?
+"$bin/lcm-record" --channel "(" "$out/x.log" 2> /dev/null; badregex=$?
 set -e
-echo "exit codes: no file $usage, unknown option $bogus, unwritable $unwritable, bad URL $badurl"
-[[ $usage == 2 && $bogus == 2 && $unwritable == 1 && $badurl == 1 ]]
+echo "exit codes: no file $usage, unknown option $bogus, unwritable $unwritable, bad URL $badurl, bad regex $badregex"
+[[ $usage == 2 && $bogus == 2 && $unwritable == 1 && $badurl == 1 && $badregex == 1 ]]

@@ -115,6 +115,12 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   lcm_subscription_t* sub = lcm_subscribe(lcm, regex.c_str(), record, &r);
+  if (sub == nullptr) {
+    std::fprintf(stderr, "lcm-record: cannot subscribe to '%s' (not a valid channel regex?)\n", regex.c_str());
+    lcm_destroy(lcm);
+    lcm_eventlog_destroy(r.log);
+    return 1;
+  }
   // LCM 1.3 drops, uncounted, what exceeds a subscription's queue (30 by default): room for a
   // batch, and for a 1 s stall of this process at the lockstep SIL's ~40,000 messages/s.
   lcm_subscription_set_queue_capacity(sub, kQueueCapacity);
@@ -131,8 +137,8 @@ int main(int argc, char** argv) {
     while (lcm_handle_timeout(lcm, 0) > 0) {
     }
   }
-  while (lcm_handle_timeout(lcm, 0) > 0) {
-  }  // what arrived before the signal
+  while (lcm_handle_timeout(lcm, 50) > 0) {
+  }  // what arrived before the signal, and what LCM's thread was still reading (50 ms of quiet)
   lcm_unsubscribe(lcm, sub);
   lcm_destroy(lcm);
   const bool flushed = std::fflush(r.log->f) == 0;
