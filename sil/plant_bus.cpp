@@ -6,6 +6,7 @@
 
 #include "biped_lcm/supervisor_status_t.hpp"
 #include "channels.h"
+#include "lcm_bus.h"
 
 namespace biped::sim {
 
@@ -57,7 +58,7 @@ PlantBus::~PlantBus() {
 }
 
 bool PlantBus::open(const std::string& url, const std::string& prefix, int keep_steps, std::string& error) {
-  lcm_ = lcm_create(url.c_str());
+  lcm_ = openLcmBus(url.c_str());
   if (lcm_ == nullptr) {
     error = "cannot open LCM at '" + url + "'";
     return false;

@@ -12,6 +12,7 @@
 
 #include "biped_lcm/arm_command_t.hpp"
 #include "channels.h"
+#include "lcm_bus.h"
 #include "common/cli_args.h"
 
 int main(int argc, char** argv) {
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
   const std::string url = args.string("lcm-url", channels::kDefaultUrl);
-  lcm_t* lcm = lcm_create(url.c_str());
+  lcm_t* lcm = biped::openLcmBus(url.c_str());
   if (lcm == nullptr) {
     std::cerr << "firmware-arm: cannot open LCM at '" << url << "'\n";
     return 1;

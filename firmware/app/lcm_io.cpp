@@ -9,6 +9,7 @@
 
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "lcm_bus.h"
 
 namespace biped {
 
@@ -29,7 +30,7 @@ lcm_subscription_t* subscribeQueued(lcm_t* lcm, const char* channel, lcm_msg_han
 
 bool LcmStateReceiver::start(const std::string& url, const std::string& state_channel, const std::string& arm_channel,
                              ReceiveOn on, std::string& error) {
-  lcm_ = lcm_create(url.c_str());
+  lcm_ = openLcmBus(url.c_str());
   if (lcm_ == nullptr) {
     error = "cannot open LCM at '" + url + "' (for udpm, a multicast route is needed: see README)";
     return false;
@@ -177,7 +178,7 @@ LcmPublisher::~LcmPublisher() {
 }
 
 bool LcmPublisher::open(const std::string& url, std::string& error) {
-  lcm_ = lcm_create(url.c_str());
+  lcm_ = openLcmBus(url.c_str());
   if (lcm_ == nullptr) error = "cannot open LCM at '" + url + "' for publishing";
   return lcm_ != nullptr;
 }

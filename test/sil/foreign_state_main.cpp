@@ -17,6 +17,7 @@
 
 #include "biped_lcm/robot_state_t.hpp"
 #include "channels.h"
+#include "lcm_bus.h"
 
 namespace {
 
@@ -40,7 +41,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "foreign-state: --jump takes seq or utime\n");
     return 2;
   }
-  lcm_t* lcm = lcm_create(url);
+  lcm_t* lcm = biped::openLcmBus(url);
   if (lcm == nullptr) return 1;
   biped_lcm::robot_state_t s{};
   if (follow) {

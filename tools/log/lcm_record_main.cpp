@@ -16,11 +16,13 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <map>
 #include <string>
+
+#include "lcm_bus.h"
 
 namespace {
 
@@ -106,7 +108,7 @@ int main(int argc, char** argv) {
   // lets a woken recorder wait for the tick instead of preempting the plant or the firmware.
   const sched_param batch{};
   sched_setscheduler(0, SCHED_BATCH, &batch);
-  lcm_t* lcm = lcm_create(url.empty() ? nullptr : url.c_str());
+  lcm_t* lcm = biped::openLcmBus(url.empty() ? nullptr : url.c_str());
   if (lcm == nullptr) {
     std::fprintf(stderr, "lcm-record: cannot open the LCM bus %s\n", url.empty() ? "(default)" : url.c_str());
     lcm_eventlog_destroy(r.log);
