@@ -32,7 +32,7 @@ fw, plant, name, want = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]
 trips = {k: v for k, v in fw["trips"].items() if v}
 print(f"{name}: plant {plant['steps_completed']} steps, '{plant['fall_reason']}' at {plant['fall_time_s']:.3f} s; "
       f"firmware trips {trips}, first {fw['first_trip']}, safe-mode entries {fw['safe_mode_entries']}, "
-      f"margins {fw['trip_margins']}")
+      f"margins {fw['trip_margins']}, first trip at sensor time {fw['first_trip_sensor_time_s']}")
 assert plant["fell"], plant
 assert fw["first_trip"] != "none" and fw["final_mode_name"] == "safe", fw
 assert fw["first_trip"] not in ("stale", "receive_error", "overrun", "clock_error"), fw["first_trip"]
