@@ -6,6 +6,7 @@
 #include <netinet/tcp.h>
 #include <sys/socket.h>
 
+#include <cstdio>
 #include <cstring>
 
 namespace biped {
@@ -20,7 +21,8 @@ inline lcm_t* openLcmBus(const char* url) {
   if (lcm != nullptr && url != nullptr && std::strncmp(url, "tcpq://", 7) == 0) {
     const int fd = lcm_get_fileno(lcm);  // tcpq: the TCP socket itself (udpm would make its receive side)
     const int one = 1;
-    if (fd >= 0) setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    if (fd < 0 || setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one) != 0)
+      std::fprintf(stderr, "LCM %s: not connected to the hub yet, or TCP_NODELAY refused: messages may wait 40 ms each\n", url);
   }
   return lcm;
 }

@@ -49,8 +49,8 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
   }
   running_ = true;
   if (on == ReceiveOn::kCaller) {
-    // LCM makes its socket and reading thread at the first handle; make them now, at start-up,
-    // where the thread placement (setupLibraryThreads) finds the thread.
+    // udpm makes its socket and reading thread at the first handle (tcpq connects at create);
+    // make them now, at start-up, where the thread placement (setupLibraryThreads) finds the thread.
     if (lcm_get_fileno(lcm_) < 0) {
       error = "cannot receive on LCM at '" + url + "'";
       stop();

@@ -1,6 +1,6 @@
 // LCM transport of the firmware. Reception has its own LCM instance and, for the timed loop, its
 // own thread: decode, validate, hand the state to the loop through the mailbox and wake it;
-// a lockstep loop, which has nothing to do until a state arrives, receives on its own thread
+// a lockstep loop, which has nothing to do until a state arrives, receives on the loop's thread
 // instead (one hand-over fewer a tick: LCM's reading thread wakes the loop directly);
 // arm/disarm requests are counted into atomics the loop reads. A failing lcm_handle_timeout is
 // counted and backed off (10 ms), never retried hot.
@@ -34,7 +34,7 @@ class LcmStateReceiver {
   // is 30: its own socket-reading thread drops any state beyond 30 waiting for lcm_handle, without
   // counting it anywhere. A stall of the loop's CPU longer than ~31 ms at 1 kHz (the shared VM
   // stalls for up to 100 ms) then lost states silently: a soak lost 67 after a 97.9 ms stall. 1000
-  // states (1 s at 1 kHz, 10x the SIL's stale limit) fit LCM's 1000 kB ring (~0.4 kB each).
+  // states (1 s at 1 kHz, 10x the SIL's stale limit; ~0.4 kB each) fit LCM's ring (200 kB, grown by half when full).
   static constexpr int kStateQueueCapacity = 1000;
 
   LcmStateReceiver(StateMailbox<ReceivedState>& mailbox, InputValidator& validator) : mailbox_(mailbox), validator_(validator) {
@@ -49,6 +49,7 @@ class LcmStateReceiver {
   // messages are handled inside waitForArrival, on the thread that calls it.
   bool start(const std::string& url, const std::string& state_channel, const std::string& arm_channel, ReceiveOn on,
              std::string& error);
+  // With kCaller, from the thread that calls waitForArrival (it destroys the LCM instance).
   void stop();
   // Lockstep: waits up to timeout_ns (CLOCK_MONOTONIC) for a state to arrive (true if one did).
   bool waitForArrival(std::int64_t timeout_ns);

@@ -1,5 +1,5 @@
 // The command's hand-over to the sender thread (--command-send thread, app/command_sender.h), the
-// state subscription's queue and the lockstep loop's reception on its own thread (app/lcm_io.h),
+// state subscription's queue and the lockstep loop's reception on the loop's thread (app/lcm_io.h),
 // on the real LCM udpm transport inside a private network namespace (tools/netns-run).
 #include <gtest/gtest.h>
 #include <lcm/lcm.h>

@@ -14,11 +14,15 @@ rows = lambda name: list(csv.DictReader(open(f"{sys.argv[1]}/{name}.csv")))
 plant, fw = json.load(open(sys.argv[2])), json.load(open(sys.argv[3]))
 state, truth, command = rows("STATE"), rows("PLANT_TRUTH"), rows("COMMAND")
 seqs = [int(r["seq"]) for r in state]
-assert seqs == list(range(1, len(seqs) + 1)), "states missing or out of order in the log"
-assert len(state) == plant["states_sent"] - plant["states_republished"], (len(state), plant["states_sent"])
-assert len(truth) == len(state) + 1, (len(truth), len(state))  # one a tick, and the final state's
+# A state the firmware did not answer within 100 ms is sent again (same seq): every copy is logged.
+unique = [q for i, q in enumerate(seqs) if i == 0 or q != seqs[i - 1]]
+assert unique == list(range(1, len(unique) + 1)), "states missing or out of order in the log"
+assert len(state) == plant["states_sent"], (len(state), plant["states_sent"])
+assert len(seqs) - len(unique) == plant["states_republished"], (len(seqs) - len(unique), plant["states_republished"])
+assert len(truth) == len(unique) + 1, (len(truth), len(unique))  # one a tick, and the final state's
 assert len(command) == fw["commands_sent"], (len(command), fw["commands_sent"])
-print(f"lcm-record: all {len(state)} states, {len(truth)} truth messages and {len(command)} commands of the run logged")
+print(f"lcm-record: all {len(state)} states ({plant['states_republished']} sent again), {len(truth)} truth messages "
+      f"and {len(command)} commands of the run logged")
 PY
 set +e
 "$bin/lcm-record" > /dev/null 2>&1; usage=$?

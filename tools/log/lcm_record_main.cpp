@@ -4,10 +4,11 @@
 // lcm-logger (LCM 1.3) hands each one over three threads (LCM's receive thread, a glib main
 // loop, a writer thread) with a malloc each: about 12 context switches a tick, more than the
 // plant and the firmware together, and each message wakes an idle CPU (docs/speed.md). Here LCM's
-// receive thread queues each message and the main thread writes what is queued in batches into a
-// 1 MiB stdio buffer: no allocation, no wake-up a message. The file is LCM's own format, written
-// by LCM's own lcm_eventlog_write_event, so lcm-logplayer, lcm-spy and lcm-log-csv read it as they
-// read lcm-logger's.
+// receive thread queues each message (it still wakes for each) and the main thread writes what is
+// queued in batches into a 1 MiB stdio buffer: one thread woken a message instead of three, no
+// allocation a message. The file is LCM's own format, written by LCM's own
+// lcm_eventlog_write_event, so lcm-logplayer, lcm-spy and lcm-log-csv read it as they read
+// lcm-logger's.
 #include <lcm/eventlog.h>
 #include <lcm/lcm.h>
 #include <sched.h>
@@ -21,19 +22,22 @@
 #include <ctime>
 #include <map>
 #include <string>
+#include <string_view>
 
 #include "lcm_bus.h"
 
 namespace {
 
 constexpr int kQueueCapacity = 100000;
+// Signals received: the first ends the recording (what is queued is still written), a second
+// stops even that drain.
 volatile std::sig_atomic_t g_stop = 0;
-void onSignal(int) { g_stop = 1; }
+void onSignal(int) { g_stop = g_stop + 1; }
 
 struct Recorder {
   lcm_eventlog_t* log = nullptr;
   std::int64_t messages = 0, bytes = 0, write_errors = 0;
-  std::map<std::string, std::int64_t> per_channel;
+  std::map<std::string, std::int64_t, std::less<>> per_channel;  // found by string_view: no allocation a message
 };
 
 void record(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
@@ -50,7 +54,12 @@ void record(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   }
   ++r->messages;
   r->bytes += e.datalen;
-  ++r->per_channel[channel];
+  const std::string_view name(channel);
+  if (auto it = r->per_channel.find(name); it != r->per_channel.end()) {
+    ++it->second;
+  } else {
+    r->per_channel.emplace(name, 1);
+  }
 }
 
 int usage(std::FILE* to, int rc) {
@@ -60,9 +69,10 @@ int usage(std::FILE* to, int rc) {
                "an LCM event log in lcm-logger's format, until SIGINT or SIGTERM; then drains what LCM\n"
                "has queued, closes the file and prints the count per channel (unless --quiet).\n"
                "--batch-ms: write what arrived every MS ms instead of waking for each message (default\n"
-               "5; 0: at once). The receive times in the log are LCM's, taken on arrival, either way.\n"
-               "LOGFILE is overwritten. Exit codes: 0 recorded, 1 a write failed or the bus or the file\n"
-               "could not be opened, 2 usage.\n");
+               "5; 0: at once). On udpm the receive times in the log are taken on arrival either way;\n"
+               "on tcpq LCM takes them when a message is handled: use --batch-ms 0 there.\n"
+               "LOGFILE is overwritten. Exit codes: 0 recorded, 1 a write or a receive failed or the bus\n"
+               "or the file could not be opened, 2 usage. A second signal stops the final drain.\n");
   return rc;
 }
 
@@ -123,29 +133,51 @@ int main(int argc, char** argv) {
     lcm_eventlog_destroy(r.log);
     return 1;
   }
-  // LCM 1.3 drops, uncounted, what exceeds a subscription's queue (30 by default): room for a
-  // batch, and for a 1 s stall of this process at the lockstep SIL's ~40,000 messages/s.
+  // LCM 1.3 drops, uncounted, what exceeds a subscription's queue (30 by default): room for far
+  // more than a batch. (A stall of this whole process stalls LCM's reading thread too; then the
+  // kernel's socket buffer is the limit.)
   lcm_subscription_set_queue_capacity(sub, kQueueCapacity);
+  // udpm joins the group and starts its reading thread at the first handle: do it now, not after
+  // the first batch's sleep.
+  if (lcm_get_fileno(lcm) < 0) {
+    std::fprintf(stderr, "lcm-record: cannot receive on the LCM bus %s\n", url.empty() ? "(default)" : url.c_str());
+    lcm_destroy(lcm);
+    lcm_eventlog_destroy(r.log);
+    return 1;
+  }
   // Batches: LCM's reading thread queues what arrives; this thread is not waiting on the queue's
   // pipe meanwhile, so no message wakes it (a wake-up of an idle CPU is what the recorder cost
   // the lockstep SIL, docs/speed.md), and every batch_ms it writes all that is queued.
   const timespec pause{batch_ms / 1000, (batch_ms % 1000) * 1000000L};
+  const timespec back_off{0, 10000000};
+  std::int64_t handle_errors = 0;
   while (g_stop == 0) {
     if (batch_ms == 0) {
-      lcm_handle_timeout(lcm, 100);
+      if (lcm_handle_timeout(lcm, 100) < 0 && errno != EINTR) {
+        ++handle_errors;
+        nanosleep(&back_off, nullptr);  // a broken socket: never spin
+      }
       continue;
     }
     nanosleep(&pause, nullptr);
-    while (lcm_handle_timeout(lcm, 0) > 0) {
+    while (g_stop == 0 && lcm_handle_timeout(lcm, 0) > 0) {
     }
   }
-  while (lcm_handle_timeout(lcm, 50) > 0) {
-  }  // what arrived before the signal, and what LCM's thread was still reading (50 ms of quiet)
+  // What arrived before the signal, and what LCM's thread was still reading: until 50 ms of
+  // quiet, at most 1 s (a bus that never goes quiet), or a second signal.
+  timespec t0{}, t{};
+  clock_gettime(CLOCK_MONOTONIC, &t0);
+  for (;;) {
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    const double elapsed = static_cast<double>(t.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec - t0.tv_nsec);
+    if (g_stop > 1 || elapsed > 1.0 || lcm_handle_timeout(lcm, 50) <= 0) break;
+  }
   lcm_unsubscribe(lcm, sub);
   lcm_destroy(lcm);
   const bool flushed = std::fflush(r.log->f) == 0;
   lcm_eventlog_destroy(r.log);
   if (!flushed) ++r.write_errors;
+  if (handle_errors > 0) std::fprintf(stderr, "lcm-record: %lld failed receives from the bus\n", static_cast<long long>(handle_errors));
   if (!quiet) {
     std::printf("lcm-record: %lld messages, %lld bytes into %s\n", static_cast<long long>(r.messages),
                 static_cast<long long>(r.bytes), path.c_str());
@@ -156,5 +188,5 @@ int main(int argc, char** argv) {
                  path.c_str());
     return 1;
   }
-  return 0;
+  return handle_errors > 0 ? 1 : 0;
 }
