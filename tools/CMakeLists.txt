@@ -42,3 +42,4 @@ target_link_libraries(lcm-log-csv PRIVATE lcmtypes_cpp project_warnings)
 
 add_executable(lcm-record log/lcm_record_main.cpp)
 target_link_libraries(lcm-record PRIVATE lcmtypes_cpp project_warnings)
+target_include_directories(lcm-record PRIVATE ${CMAKE_SOURCE_DIR}/firmware)

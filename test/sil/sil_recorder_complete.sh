@@ -26,10 +26,10 @@ print(f"lcm-record: all {len(state)} states ({plant['states_republished']} sent 
 PY
 set +e
 "$bin/lcm-record" > /dev/null 2>&1; usage=$?
-"$bin/lcm-record" --bogus x.log > /dev/null 2>&1; bogus=$?
-"$bin/lcm-record" "$out/no/such/dir/x.log" 2> /dev/null; unwritable=$?
-"$bin/lcm-record" --lcm-url "nosuchprovider://" "$out/x.log" 2> /dev/null; badurl=$?
-"$bin/lcm-record" --channel "(" "$out/x.log" 2> /dev/null; badregex=$?
+"$bin/lcm-record" --bogus --log x.log > /dev/null 2>&1; bogus=$?
+"$bin/lcm-record" --log "$out/no/such/dir/x.log" 2> /dev/null; unwritable=$?
+"$bin/lcm-record" --lcm-url "nosuchprovider://" --log "$out/x.log" 2> /dev/null; badurl=$?
+"$bin/lcm-record" --channel "(" --log "$out/x.log" 2> /dev/null; badregex=$?
 set -e
 echo "exit codes: no file $usage, unknown option $bogus, unwritable $unwritable, bad URL $badurl, bad regex $badregex"
 [[ $usage == 2 && $bogus == 2 && $unwritable == 1 && $badurl == 1 && $badregex == 1 ]]

@@ -14,6 +14,7 @@
 #include <sched.h>
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
@@ -24,6 +25,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/cli_args.h"
 #include "lcm_bus.h"
 
 namespace {
@@ -62,48 +64,42 @@ void record(const lcm_recv_buf_t* rbuf, const char* channel, void* user) {
   }
 }
 
-int usage(std::FILE* to, int rc) {
-  std::fprintf(to,
-               "Usage: lcm-record [--lcm-url URL] [--channel REGEX] [--batch-ms MS] [--quiet] LOGFILE\n"
-               "Records every message on the bus (or those whose channel matches REGEX) into LOGFILE,\n"
-               "an LCM event log in lcm-logger's format, until SIGINT or SIGTERM; then drains what LCM\n"
-               "has queued, closes the file and prints the count per channel (unless --quiet).\n"
-               "--batch-ms: write what arrived every MS ms instead of waking for each message (default\n"
-               "5; 0: at once). On udpm the receive times in the log are taken on arrival either way;\n"
-               "on tcpq LCM takes them when a message is handled: use --batch-ms 0 there.\n"
-               "LOGFILE is overwritten. Exit codes: 0 recorded, 1 a write or a receive failed or the bus\n"
-               "or the file could not be opened, 2 usage. A second signal stops the final drain.\n");
-  return rc;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string url, regex = ".*", path;
-  bool quiet = false;
-  long batch_ms = 5;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") return usage(stdout, 0);
-    if ((a == "--lcm-url" || a == "--channel") && i + 1 < argc) {
-      (a == "--lcm-url" ? url : regex) = argv[++i];
-    } else if (a == "--batch-ms" && i + 1 < argc) {
-      char* end = nullptr;
-      batch_ms = std::strtol(argv[++i], &end, 10);
-      if (end == argv[i] || *end != '\0' || batch_ms < 0 || batch_ms > 1000) {
-        std::fprintf(stderr, "lcm-record: --batch-ms must be an integer in [0, 1000], not '%s'\n", argv[i]);
-        return 2;
-      }
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (!a.empty() && a[0] != '-' && path.empty()) {
-      path = a;
-    } else {
-      std::fprintf(stderr, "lcm-record: unexpected argument '%s'\n", a.c_str());
-      return usage(stderr, 2);
-    }
+  using namespace biped;
+  cli::Args args({{"log", true, "the event log to write (overwritten)", "FILE"},
+                  {"lcm-url", true, "the bus (default: LCM's default, or $LCM_DEFAULT_URL)", "URL"},
+                  {"channel", true, "record only channels matching this regex (default .*)", "REGEX"},
+                  {"batch-ms", true, "write what arrived every MS ms instead of waking for each message (default 5; 0: at once)", "MS"},
+                  {"quiet", false, "no counts at the end", ""},
+                  {"help", false, "show this help", ""}});
+  if (!args.parse(argc, argv)) {
+    std::fprintf(stderr, "lcm-record: %s\n", args.error().c_str());
+    return cli::kExitUsage;
   }
-  if (path.empty()) return usage(stderr, 2);
+  if (args.has("help")) {
+    std::fputs(args.usage("lcm-record",
+                          "Records every message on the bus (or those whose channel matches --channel) into an LCM\n"
+                          "event log in lcm-logger's format, until SIGINT or SIGTERM; then drains what LCM has\n"
+                          "queued (a second signal stops that), closes the file and prints the count per channel.\n"
+                          "On udpm the receive times in the log are taken on arrival whatever --batch-ms; on tcpq\n"
+                          "LCM takes them when a message is handled: use --batch-ms 0 there.\n"
+                          "Exit codes: 0 recorded, 1 a write or a receive failed or the bus or the file could not\n"
+                          "be opened, 2 usage.")
+                   .c_str(),
+               stdout);
+    return 0;
+  }
+  double batch = 5;
+  if (!args.number("batch-ms", 5, batch) || batch < 0 || batch > 1000 || batch != std::floor(batch) || !args.has("log")) {
+    std::fprintf(stderr, "lcm-record: %s\n",
+                 !args.has("log") ? "--log FILE is required (see --help)" : "--batch-ms must be an integer in [0, 1000]");
+    return cli::kExitUsage;
+  }
+  const long batch_ms = static_cast<long>(batch);
+  const std::string url = args.string("lcm-url"), regex = args.string("channel", ".*"), path = args.string("log");
+  const bool quiet = args.has("quiet");
 
   Recorder r;
   r.log = lcm_eventlog_create(path.c_str(), "w");
@@ -116,8 +112,8 @@ int main(int argc, char** argv) {
   std::setvbuf(r.log->f, buffer, _IOFBF, sizeof buffer);
   // Recording is throughput work: SCHED_BATCH (inherited by LCM's reading thread, made below)
   // lets a woken recorder wait for the tick instead of preempting the plant or the firmware.
-  const sched_param batch{};
-  sched_setscheduler(0, SCHED_BATCH, &batch);
+  const sched_param batch_policy{};
+  sched_setscheduler(0, SCHED_BATCH, &batch_policy);
   lcm_t* lcm = biped::openLcmBus(url.empty() ? nullptr : url.c_str());
   if (lcm == nullptr) {
     std::fprintf(stderr, "lcm-record: cannot open the LCM bus %s\n", url.empty() ? "(default)" : url.c_str());
