@@ -21,6 +21,11 @@ add_library(gain_library INTERFACE)
 target_include_directories(gain_library INTERFACE ${CMAKE_SOURCE_DIR}/gains)
 target_link_libraries(gain_library INTERFACE biped_model)
 
+# The robot file (what commissioning identified): read once at start-up, before the loop.
+add_library(robot_file STATIC app/robot_file.cpp)
+target_include_directories(robot_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(robot_file PUBLIC biped_control PRIVATE project_warnings)
+
 # The firmware process: LCM I/O, validation, safe mode, the timed loop.
 add_library(firmware_app STATIC
   app/input_validator.cpp
@@ -34,7 +39,7 @@ add_library(firmware_app STATIC
   app/realtime_setup.cpp
   app/stack_watermark.cpp)
 target_include_directories(firmware_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(firmware_app PUBLIC biped_control lcmtypes_cpp Threads::Threads PRIVATE project_warnings)
+target_link_libraries(firmware_app PUBLIC biped_control robot_file lcmtypes_cpp Threads::Threads PRIVATE project_warnings)
 
 add_executable(firmware app/firmware_main.cpp)
 target_link_libraries(firmware PRIVATE firmware_app gain_library project_warnings)

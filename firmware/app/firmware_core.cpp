@@ -24,7 +24,9 @@ FirmwareCore::FirmwareCore(const GaitParameters* library, int count, const Firmw
       walking_(library, count, config.supervisor, config.initial_controller, kLeftLeg, TouchdownSettings{}, config.estimation),
       monitor_(config.trips),
       arm_pending_(config.arm_at_start),
-      arm_standing_(config.arm_at_start) {}
+      arm_standing_(config.arm_at_start) {
+  walking_.setRobot(config.robot);
+}
 
 void FirmwareCore::requestArm(std::int64_t now_ns) {
   if (mode_ == FirmwareMode::kWalking || mode_ == FirmwareMode::kRampIn) {

@@ -48,6 +48,9 @@ struct FirmwareConfig {
   double arm_valid_ms = 500.0;  // an arm request not accepted by then expires
   bool arm_at_start = false;    // a standing arm request from start-up until the first arming
   TripLimits trips;
+  // The commissioned robot (--robot-file, app/robot_file.h); nullptr: the nominal model. Must
+  // outlive the core.
+  const RobotIdentity* robot = nullptr;
 };
 
 class FirmwareCore {

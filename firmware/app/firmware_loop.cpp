@@ -164,6 +164,8 @@ void FirmwareLoop::postStatus(std::int64_t now_ns) {
     if (best >= 0) taken[best] = true;
   }
   s.library_hash = static_cast<std::int64_t>(library_hash_);
+  s.robot_file_hash = core_.config().robot ? static_cast<std::int64_t>(core_.config().robot->file_hash) : 0;
+  s.robot_file_mismatch = core_.walking().robotMismatch();
   s.firmware_mode = static_cast<std::int8_t>(core_.mode());
   s.last_trip = static_cast<std::int8_t>(core_.lastTrip());
   for (int t = 0; t < kNumTrips; ++t) s.trips[t] = core_.trips(static_cast<Trip>(t));

@@ -1,6 +1,6 @@
 // firmware: the walking robot's controller and supervisor as a process (see --help).
 // Exit codes: 0 clean stop (signal or --duration), 1 set-up failure, 2 usage, 4 gain library
-// integrity check failed.
+// integrity check failed, 5 robot file refused.
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -8,6 +8,7 @@
 
 #include "app/firmware_loop.h"
 #include "app/realtime_setup.h"
+#include "app/robot_file.h"
 #include "app/stack_watermark.h"
 #include "channels.h"
 #include "common/cli_args.h"
@@ -134,6 +135,7 @@ int main(int argc, char** argv) {
                   {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
                   {"sensor-latency-ticks", true, "ticks from a sensor sample to the tick that uses it, when estimating (default 1)", "N"},
                   {"estimation", true, "state estimate: auto (default: estimated when the state carries no joint velocities), measured (trust the IMU's pitch) or estimated (docs/estimation.md)", "MODE"},
+                  {"robot-file", true, "the robot file from tools/commission: this robot's identified model and IMU offset (default: the nominal model)", "FILE"},
                   {"controller", true, "initial library controller (default 0)", "R"},
                   {"dwell-steps", true, "supervisor dwell time in steps (default 1)", "N"},
                   {"duration", true, "stop after this many seconds (default: run until SIGINT/SIGTERM)", "S"},
@@ -148,7 +150,7 @@ int main(int argc, char** argv) {
                             "LOOP_TIMING and STEP_DECISION (telemetry thread) over LCM. Walking starts only when\n"
                             "armed (--arm-at-start, or build/bin/firmware-arm); after any trip (docs/safety.md) it\n"
                             "waits in safe mode to be armed again.\n"
-                            "Exit codes: 0 clean stop, 1 set-up failure, 2 usage, 4 gain library integrity failure.");
+                            "Exit codes: 0 clean stop, 1 set-up failure, 2 usage, 4 gain library integrity failure, 5 robot file refused (another model, out of bounds, unreadable).");
     return 0;
   }
   LoopConfig cfg;
@@ -205,6 +207,18 @@ int main(int argc, char** argv) {
   if (!args.number("sensor-latency-ticks", latency, latency) || latency < 0 || latency > 3 || latency != static_cast<int>(latency))
     return usageError("--sensor-latency-ticks must be an integer in [0, 3]");
   cfg.firmware.estimation.sensor_latency_ticks = static_cast<int>(latency);
+  // Static: the loop keeps a pointer to the robot for its whole run.
+  static RobotFileContents robot_file;
+  bool have_robot_file = false;
+  std::string robot_error;
+  if (!readRobotFileOption(args, robot_file, have_robot_file, robot_error)) {
+    std::cerr << "firmware: " << robot_error << "\n";
+    return 5;
+  }
+  if (have_robot_file) {
+    cfg.firmware.robot = &robot_file.identity;
+    applyRobotIdentity(robot_file.identity, cfg.firmware.estimation);
+  }
   cfg.firmware.initial_controller = static_cast<int>(controller);
   cfg.firmware.supervisor.fixed_controller = cfg.firmware.initial_controller;
   cfg.firmware.supervisor.dwell_steps = static_cast<int>(dwell);
@@ -217,6 +231,10 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(hash), static_cast<unsigned long long>(gains::kLibraryHash));
     return 4;
   }
+  if (!quiet && have_robot_file)
+    std::fprintf(stderr, "firmware: robot file %s ('%s', hash %s): identified model, IMU offset %+.4f rad\n",
+                 args.string("robot-file").c_str(), robot_file.name.c_str(), hexHash(robot_file.identity.file_hash).c_str(),
+                 robot_file.identity.imu_offset_rad);
   if (!quiet)
     std::fprintf(stderr, "firmware: gain library %d controllers, hash %016llx (revision %s) OK\n", gains::kGaitCount,
                  static_cast<unsigned long long>(hash), gains::kLibrarySourceRevision);

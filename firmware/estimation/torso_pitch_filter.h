@@ -23,6 +23,11 @@ struct PitchFilterSettings {
   double initial_pitch_sigma = 0.05;    // rad
   double initial_bias_sigma = 0.005;    // rad/s (the turn-on bias range)
   double initial_offset_sigma = 0.05;   // rad (the mounting offset's stress range)
+  // A commissioned robot (its robot file) knows its mounting offset: each reset starts from it,
+  // with its own uncertainty, instead of zero with the full range.
+  bool offset_known = false;
+  double known_offset_rad = 0.0;
+  double known_offset_sigma = 0.0;
 };
 
 class TorsoPitchFilter {
@@ -37,12 +42,14 @@ class TorsoPitchFilter {
   // their full uncertainty), so that pitchRate() before the first tick is this reset's, not the
   // previous run's.
   void reset(double imu_pitch, double gyro = 0.0) {
-    x_ << imu_pitch, 0.0, 0.0;
+    const double offset = s_.offset_known ? s_.known_offset_rad : 0.0;
+    const double offset_sigma = s_.offset_known ? s_.known_offset_sigma : s_.initial_offset_sigma;
+    x_ << imu_pitch - offset, 0.0, offset;
     rate_ = gyro;
     P_.setZero();
     P_(kPitch, kPitch) = s_.initial_pitch_sigma * s_.initial_pitch_sigma;
     P_(kBias, kBias) = s_.initial_bias_sigma * s_.initial_bias_sigma;
-    P_(kOffset, kOffset) = s_.initial_offset_sigma * s_.initial_offset_sigma;
+    P_(kOffset, kOffset) = offset_sigma * offset_sigma;
   }
 
   // One tick: dt (s) since the last, the gyro's pitch rate (rad/s), the IMU's pitch output (rad).

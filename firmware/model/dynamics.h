@@ -33,8 +33,10 @@ template <typename Matrix> void addRotorInertia(Matrix& M, double rotor_scale) {
   for (int c = 0; c < kNumActuated; ++c) M(c, c) += S(rotor_scale * j[c]);
 }
 
-template <typename S> DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t, double rotor_scale = 1.0) {
-  const MassDistribution& d = pinnedMassDistribution();
+// d: the robot's mass distribution about the stance toe (the nominal table's by default; a
+// commissioned robot's from its robot file, model/robot_identity.h).
+template <typename S>
+DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t, const MassDistribution& d, double rotor_scale = 1.0) {
   DynamicsTerms<S> out;
   out.M0 = distributionMassMatrix<S>(d.K, d.link_inertia, t);
   addRotorInertia(out.M0, rotor_scale);
@@ -45,6 +47,10 @@ template <typename S> DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t
   out.G1 = params::kGravity * out.hand_jacobian.row(1).transpose();
   out.h1 = out.hand_jacobian.transpose() * pointBiasAcceleration<S>(pinned::kHand, t) + out.G1;
   return out;
+}
+
+template <typename S> DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t, double rotor_scale = 1.0) {
+  return computeDynamicsTerms<S>(t, pinnedMassDistribution(), rotor_scale);
 }
 
 template <typename S>

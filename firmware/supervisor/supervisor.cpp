@@ -192,6 +192,7 @@ void Supervisor::closeWindow() {
   p_hat_ = bank_.candidate(best);
   SearchStrategy& search = strategy();
   if (search.refinesEstimate()) p_hat_ = refineEstimate(best);
+  if (estimate_bias_kg_ != 0.0) p_hat_ = std::clamp(p_hat_ - estimate_bias_kg_, params::kPayloadMin_kg, params::kPayloadMax_kg);
   at_edge_ = sameMass(p_hat_, params::kPayloadMin_kg) || sameMass(p_hat_, params::kPayloadMax_kg);
   next_ = nearestController(p_hat_);
   // Hysteresis: a new controller must be closer to p_hat than the active one by a margin, so an

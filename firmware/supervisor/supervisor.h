@@ -49,6 +49,11 @@ class Supervisor {
     bank_.setMeasurementFilter(c);
     filtered_ = c != nullptr;
   }
+  // The robot's own bias of the estimate (its robot file, from commissioning: what the estimate
+  // read above a known calibration load): subtracted from every window's estimate before the
+  // controller is chosen. The search itself runs unchanged on the model's candidates. 0: none.
+  void setEstimateBias(double kg) { estimate_bias_kg_ = kg; }
+  double estimateBias() const { return estimate_bias_kg_; }
   // Fit unknown friction per candidate (EstimatorBank::setActuatorFit), from the next step on.
   void setActuatorFit(bool on) { bank_.setActuatorFit(on); }
   const SupervisorConfig& config() const { return config_; }
@@ -93,6 +98,7 @@ class Supervisor {
   bool window_closed_ = false;
   bool window_open_step_ = false;  // a window was opened for the current step
   bool filtered_ = false;          // velocities through the estimate's filter: settle after impact
+  double estimate_bias_kg_ = 0.0;
 
   // Search state: one strategy a mode (static memory), and the settle/restart bookkeeping.
   FixedControllerSearch fixed_search_;

@@ -41,6 +41,11 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
   t.touchdown = started_ && tracker_.detectTouchdown(t.estimated, t.q, phase, estimated);
   if (t.touchdown) {
     ++steps_;
+    if (robot_ && robot_->imu_offset_known && estimated && !robot_mismatch_ && steps_ >= kRobotMismatchAfterSteps &&
+        std::abs(estimator_.pitchFilter().mountingOffset() - robot_->imu_offset_rad) > kRobotMismatchOffset_rad) {
+      robot_mismatch_ = true;
+      supervisor_.setEstimateBias(0.0);
+    }
     if (estimator_.touchdownFix(t.q) && estimated) {
       t.estimated.torso_pitch = estimator_.pitchFilter().pitch();
       t.estimated.torso_pitch_rate = estimator_.pitchFilter().pitchRate();
@@ -62,7 +67,9 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
   }
   started_ = true;
   last_time_ = sensed.time_s;
-  const DynamicsTerms<double> terms = computeDynamicsTerms<double>(t.q, t.qd);
+  const LinkTrig<double> trig(t.q, t.qd);
+  const DynamicsTerms<double> terms = robot_ ? computeDynamicsTerms<double>(trig, robot_->forStance(tracker_.stance()))
+                                             : computeDynamicsTerms<double>(trig);
   t.control = hzdControl(library_[active_], t.q, t.qd, terms);
   // The estimators predict with the joint torque: the motor command less the friction it compensates.
   // With filtered joint velocities, the pitch rate the estimators compare is delayed alike.

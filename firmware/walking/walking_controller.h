@@ -10,6 +10,7 @@
 #include "control/hzd_control_law.h"
 #include "control/stance_tracker.h"
 #include "estimation/state_estimator.h"
+#include "model/robot_identity.h"
 #include "supervisor/supervisor.h"
 
 namespace biped {
@@ -36,6 +37,21 @@ class WalkingController {
   // Restarts stepping, the state estimate and the supervisor's search (start-up, re-entry from
   // safe mode); the estimator restarts on the next tick's state.
   void restart(int initial_index, Leg stance);
+  // The commissioned robot (its robot file): the control law and the supervisor's estimators use
+  // its mass distribution for the stance leg in use. nullptr (default): the nominal table's.
+  // The identity must outlive the controller; set it before the first tick.
+  void setRobot(const RobotIdentity* robot) {
+    robot_ = robot;
+    robot_mismatch_ = false;
+    supervisor_.setEstimateBias(robot ? robot->payload_bias_kg : 0.0);
+  }
+  const RobotIdentity* robot() const { return robot_; }
+  // The robot file is another robot's: the IMU mounting offset the pitch filter keeps finding
+  // (from the toe line at every touchdown) is not the file's. The supervisor then drops the file's
+  // estimate bias (latched until the next setRobot).
+  bool robotMismatch() const { return robot_mismatch_; }
+  static constexpr double kRobotMismatchOffset_rad = 5e-3;  // 25 times the toe line's noise
+  static constexpr int kRobotMismatchAfterSteps = 5;
   int active() const { return active_; }
   const Supervisor& supervisor() const { return supervisor_; }
   const StateEstimator& estimator() const { return estimator_; }
@@ -58,6 +74,8 @@ class WalkingController {
   // was sampled L ticks ago, when the torque of L ticks ago started to act.
   static constexpr int kTorqueHistory = 4;
   Vec6<double> applied_[kTorqueHistory] = {};
+  const RobotIdentity* robot_ = nullptr;
+  bool robot_mismatch_ = false;
   StanceTracker tracker_;
   StateEstimator estimator_;
   Supervisor supervisor_;
