@@ -26,7 +26,14 @@ add_executable(gain-library-header hzd/gain_library_header_main.cpp)
 target_link_libraries(gain-library-header PRIVATE hzd_design project_warnings)
 
 add_library(walk_session STATIC walk/walk_session.cpp)
-target_link_libraries(walk_session PUBLIC reference_plant ode_plant step_report biped_control PRIVATE project_warnings)
+target_link_libraries(walk_session PUBLIC reference_plant ode_plant step_report biped_control robot_file PRIVATE project_warnings)
+
+# commission: identifies a robot from walks with known loads and writes its robot file.
+add_library(commissioning STATIC commissioning/inertial_fit.cpp commissioning/commissioning.cpp)
+target_include_directories(commissioning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(commissioning PUBLIC walk_session gain_library robot_file PRIVATE project_warnings)
+add_executable(commission commissioning/commission_main.cpp)
+target_link_libraries(commission PRIVATE commissioning walk_session gain_library project_warnings)
 
 add_executable(walk walk/walk_main.cpp)
 target_link_libraries(walk PRIVATE walk_session gain_library project_warnings)

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "app/robot_file.h"
 #include "common/cli_args.h"
 #include "common/json_writer.h"
 #include "common/parallel_for.h"
@@ -32,6 +33,7 @@ struct CampaignOptions {
   sim::RobotProfileOptions robot;  // every walk's robot profile
   int robot_seeds = 1;             // convergence: each walk with seeds robot.seed ... robot.seed + N - 1
   EstimationMode estimation = EstimationMode::kAuto;
+  const RobotIdentity* robot_identity = nullptr;  // --robot-file: one commissioned robot (one robot seed)
 };
 
 // The step the plant really integrates with (ODE's is fixed; --plant-dt is for the reference plant).
@@ -42,6 +44,7 @@ walk::WalkOptions baseWalk(const CampaignOptions& c, double payload, int steps, 
   o.robot = sim::drawRobotProfile(c.robot, c.robot.seed + static_cast<std::uint64_t>(seed_index));
   o.plant = c.plant;
   o.estimation.mode = c.estimation;
+  o.robot_identity = c.robot_identity;
   o.plant_dt_s = plantStep(c);
   o.payload = plant::PayloadSchedule(payload);
   o.steps = steps;
@@ -378,6 +381,7 @@ int main(int argc, char** argv) {
                   {"estimation", true, "the firmware's state estimate: auto (default), measured or estimated", "MODE"},
                   {"help", false, "show this help", ""}};
   for (const cli::OptionSpec& o : sim::robotProfileOptionSpecs()) specs.push_back(o);
+  specs.push_back(robotFileOptionSpec());
   cli::Args args(specs);
   if (!args.parse(argc - 1, argv + 1)) {
     std::cerr << "campaign: " << args.error() << "\n";
@@ -407,6 +411,17 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
   c.robot_seeds = static_cast<int>(seeds);
+  static RobotFileContents robot_file;  // outlives every walk
+  bool have_robot_file = false;
+  if (!readRobotFileOption(args, robot_file, have_robot_file, profile_error)) {
+    std::cerr << "campaign: " << profile_error << "\n";
+    return cli::kExitUsage;
+  }
+  if (have_robot_file && (c.robot_seeds > 1 || kind == "library")) {
+    std::cerr << "campaign: --robot-file is one robot: not with --robot-seeds > 1 or the library campaign\n";
+    return cli::kExitUsage;
+  }
+  if (have_robot_file) c.robot_identity = &robot_file.identity;
   if (!parseEstimationMode(args.string("estimation", "auto").c_str(), c.estimation)) {
     std::cerr << "campaign: --estimation must be auto, measured or estimated\n";
     return cli::kExitUsage;

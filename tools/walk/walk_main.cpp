@@ -2,6 +2,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/robot_file.h"
 #include "common/cli_args.h"
 #include "gait_library.h"
 #include "supervisor/supervisor_config.h"
@@ -38,10 +39,11 @@ int main(int argc, char** argv) {
                   {"quiet", false, "no per-step output", ""},
                   {"help", false, "show this help", ""}};
   for (const cli::OptionSpec& spec : sim::robotProfileOptionSpecs()) specs.push_back(spec);
+  specs.push_back(robotFileOptionSpec());
   cli::Args args(specs);
   const char* summary =
       "Walks the firmware's controller against a plant in one process and reports every step.\n"
-      "Exit codes: 0 all steps walked, 3 fall, 2 bad arguments.";
+      "Exit codes: 0 all steps walked, 3 fall, 2 bad arguments (a refused robot file too).";
   if (!args.parse(argc, argv)) return usageError(args.error());
   if (args.has("help")) {
     std::cout << args.usage("walk", summary);
@@ -103,6 +105,11 @@ int main(int argc, char** argv) {
   if (!sim::parseRobotProfileOptions(args, robot, profile_error)) return usageError(profile_error);
   if (robot.groups != 0 && o.plant != "ode") return usageError("robot profiles other than ideal need --plant ode");
   o.robot = sim::drawRobotProfile(robot);
+  RobotFileContents robot_file;
+  bool have_robot_file = false;
+  if (!readRobotFileOption(args, robot_file, have_robot_file, profile_error)) return usageError(profile_error);
+  if (have_robot_file && o.mode == walk::ControlMode::kIdeal) return usageError("--robot-file needs --control-mode firmware");
+  if (have_robot_file) o.robot_identity = &robot_file.identity;
 
   std::ofstream trace_file;
   if (args.has("trace")) {

@@ -12,6 +12,7 @@
 #include "walking/walking_controller.h"
 #include "ode/ode_plant.h"
 #include "ode/sensor_truth_source.h"
+#include "app/robot_file.h"
 #include "plant/reference_plant.h"
 #include "sensors/robot_sensors.h"
 #include "step_report_json.h"
@@ -76,7 +77,9 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
     // The firmware is configured for its robot's sensor latency (docs/estimation.md).
     EstimationSettings estimation = o.estimation;
     estimation.sensor_latency_ticks = o.robot.sensors.latency_ticks;
+    if (o.robot_identity) applyRobotIdentity(*o.robot_identity, estimation);
     WalkingController controller(library, count, sup, o.controller, kLeftLeg, TouchdownSettings{}, estimation);
+    controller.setRobot(o.robot_identity);
     auto record_window = [&](const WalkingController::Tick& t) {
       const WindowReport& w = controller.supervisor().lastWindow();
       const int k = t.step - 1;
@@ -91,6 +94,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
       const WalkingController::Tick t = controller.tick(sensed());
       if (t.touchdown) record_window(t);
       if (trace) writeTraceRow(*trace, plant.time(), t, controller.supervisor());
+      if (o.on_tick) o.on_tick(t, controller);
       step_controller = t.active_index;
       plant.advanceHeld(t.command, tick);
     }
@@ -127,7 +131,9 @@ void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r)
       << "  \"payload_kg\": " << json::number(o.payload.massAtStep(0)) << ",\n"
       << "  \"payload_schedule\": " << json::quoted(o.payload.describe()) << ",\n"
       << "  \"supervisor\": " << json::quoted(supervisorModeName(o.supervisor.mode)) << ",\n"
-      << "  \"robot\": " << sim::robotProfileJson(o.robot) << ",\n"
+      << "  \"robot\": " << sim::robotProfileJson(o.robot) << ",\n";
+  if (o.robot_identity) out << "  \"robot_file_hash\": " << json::quoted(hexHash(o.robot_identity->file_hash)) << ",\n";
+  out
       << "  \"control_mode\": " << json::quoted(o.mode == ControlMode::kIdeal ? "ideal" : "firmware") << ",\n"
       << "  \"rate_hz\": " << json::number(o.rate_hz) << ",\n"
       << "  \"steps_requested\": " << o.steps << ",\n"

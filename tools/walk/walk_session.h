@@ -2,6 +2,7 @@
 // `walk`, `cross-mass` and the campaigns.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "robot_profile.h"
 #include "step_report.h"
 #include "supervisor/supervisor_config.h"
+#include "walking/walking_controller.h"
 
 namespace biped::walk {
 
@@ -37,6 +39,10 @@ struct WalkOptions {
     c.mode = SupervisorMode::kOff;
     return c;
   }();
+  // The commissioned robot (--robot-file): the firmware's model and IMU offset; nullptr: nominal.
+  const RobotIdentity* robot_identity = nullptr;
+  // Called after every firmware tick (firmware mode): what commissioning records.
+  std::function<void(const WalkingController::Tick&, const WalkingController&)> on_tick;
 };
 
 // One step of the walk: the report every per-step JSON shares (sil/step_report.h).

@@ -1,0 +1,149 @@
+// commission: identifies the robot the firmware walks (see --help and docs/commissioning.md).
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "commissioning/commissioning.h"
+#include "common/cli_args.h"
+
+namespace {
+
+using namespace biped;
+
+int usageError(const std::string& m) {
+  std::cerr << "commission: " << m << "\n";
+  return cli::kExitUsage;
+}
+
+bool parseMasses(const std::string& text, std::vector<double>& out) {
+  out.clear();
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(v >= 0.0 && v <= params::kPayloadMax_kg)) return false;
+    out.push_back(v);
+  }
+  return !out.empty();
+}
+
+bool writeAtomically(const std::string& path, const std::string& text, std::string& error) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return (error = "cannot write " + tmp), false;
+    out << text;
+    out.flush();
+    if (!out) return (error = "write to " + tmp + " failed"), false;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) return (error = "cannot rename " + tmp + " to " + path), false;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<cli::OptionSpec> specs = {
+      {"out", true, "the robot file to write (TOML)", "FILE"},
+      {"name", true, "the robot's name in the file (default: the profile and seed)", "TEXT"},
+      {"loads-kg", true, "known loads of the identification walks, one walk each, fixed controller (default 0)", "LIST"},
+      {"calibration-kg", true, "known load of the calibration walk, supervisor in the loop (default 0.2)", "KG"},
+      {"supervisor", true, "the supervisor of the calibration walk: bracket (default), binary, bank9 or bank401", "MODE"},
+      {"model", true, "nominal (default: the file keeps the nominal bodies; IMU and payload offsets) or identified (the fitted bodies and actuators, experimental)", "WHICH"},
+      {"steps", true, "steps per commissioning walk (default 70)", "N"},
+      {"plant-dt", true, "plant integration step (default: the ODE plant's own)", "S"},
+      {"help", false, "show this help", ""}};
+  for (const cli::OptionSpec& spec : sim::robotProfileOptionSpecs()) specs.push_back(spec);
+  cli::Args args(specs);
+  const char* summary =
+      "Commissions a robot: walks it with known loads (none, then a known calibration mass) through the\n"
+      "firmware's own controller and state estimate, and identifies from what the firmware sees and commands\n"
+      "(never the plant's truth) the robot's mass distribution (the base parameters of each stance), its\n"
+      "torque constants and friction, and the IMU's mounting offset. Writes them with their 1-sigma\n"
+      "uncertainties to a robot file that firmware, walk, campaign and tools/sil load with --robot-file.\n"
+      "Here the robot is the ODE plant with a robot profile (--robot, --robot-seed choose it).\n"
+      "Exit codes: 0 written, 1 the walks or the fit failed (nothing written), 2 bad arguments.";
+  if (!args.parse(argc, argv)) return usageError(args.error());
+  if (args.has("help")) {
+    std::cout << args.usage("commission", summary);
+    return 0;
+  }
+  if (!args.has("out")) return usageError("--out FILE is required");
+  double steps = 70;
+  commission::CommissionSettings settings;
+  settings.walk.plant = "ode";
+  settings.progress = true;
+  if (!args.number("steps", 70, steps) || !args.number("plant-dt", 0.0, settings.walk.plant_dt_s)) return usageError(args.error());
+  if (steps < 20 || steps > 1000 || steps != static_cast<int>(steps)) return usageError("--steps must be an integer in [20, 1000]");
+  settings.steps = static_cast<int>(steps);
+  if (!parseMasses(args.string("loads-kg", "0"), settings.loads_kg))
+    return usageError("--loads-kg must be a comma-separated list of masses in [0, 0.4]");
+  if (!args.number("calibration-kg", 0.2, settings.calibration_kg)) return usageError(args.error());
+  if (!(settings.calibration_kg >= 0.05 && settings.calibration_kg <= 0.35))
+    return usageError("--calibration-kg must be within [0.05, 0.35] (the estimate clamps at the range's ends)");
+  settings.walk.supervisor.mode = SupervisorMode::kBracket;
+  if (!parseSupervisorMode(args.string("supervisor", "bracket").c_str(), settings.walk.supervisor.mode) ||
+      settings.walk.supervisor.mode == SupervisorMode::kOff || settings.walk.supervisor.mode == SupervisorMode::kRandom)
+    return usageError("--supervisor must be bracket, binary, bank9 or bank401");
+  const std::string model = args.string("model", "nominal");
+  if (model != "identified" && model != "nominal") return usageError("--model must be identified or nominal");
+  settings.identified_model = model == "identified";
+  sim::RobotProfileOptions robot;
+  std::string error;
+  if (!sim::parseRobotProfileOptions(args, robot, error)) return usageError(error);
+  settings.walk.robot = sim::drawRobotProfile(robot);
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  commission::CommissionResult result;
+  if (!commission::commissionRobot(settings, result, error)) {
+    std::cerr << "commission: " << error << "; nothing written\n";
+    return 1;
+  }
+  commission::FitReport& fit = result.fit;
+  fit.contents.name = args.has("name") ? args.string("name")
+                                       : "sil " + robot.profile + " (" + sim::groupNames(robot.groups) + ") seed " +
+                                             std::to_string(robot.seed);
+  const char* parts[] = {"torso", "left femur", "left tibia", "right femur", "right tibia", "upper arm", "forearm"};
+  for (int b = 0; b < 7; ++b)
+    std::printf("  %-11s m %.3f (nominal %.3f, sigma %.3f) kg, m d %+.4f (%+.4f, %.4f) kg m, J %.4f (%.4f, %.4f) kg m^2\n", parts[b],
+                fit.bodies[3 * b], fit.bodies_nominal[3 * b], fit.bodies_sigma[3 * b], fit.bodies[3 * b + 1],
+                fit.bodies_nominal[3 * b + 1], fit.bodies_sigma[3 * b + 1], fit.bodies[3 * b + 2], fit.bodies_nominal[3 * b + 2],
+                fit.bodies_sigma[3 * b + 2]);
+  if (!checkPhysicalBounds(fit.contents, error)) {
+    std::cerr << "commission: torque residual per coordinate, nominal -> identified (N m rms):";
+    for (std::size_t i = 0; i < fit.residual_rms_per_coord.size(); ++i)
+      std::cerr << " " << fit.nominal_rms_per_coord[i] << "->" << fit.residual_rms_per_coord[i];
+    std::cerr << "\n";
+    std::cerr << "commission: the identified robot is outside physical bounds (" << error << "); nothing written\n";
+    return 1;
+  }
+  const std::string text = formatRobotFile(fit.contents);
+  if (!writeAtomically(args.string("out"), text, error)) {
+    std::cerr << "commission: " << error << "\n";
+    return 1;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  const RobotFileContents& c = fit.contents;
+  std::printf("commission: wrote %s (hash %s): %d samples, torque residual %.3f N m rms\n", args.string("out").c_str(),
+              hexHash(fnv1a(text)).c_str(), c.samples, c.residual_rms_Nm);
+  std::printf("  torque residual per coordinate, nominal model -> identified (N m rms):");
+  for (std::size_t i = 0; i < fit.residual_rms_per_coord.size(); ++i)
+    std::printf(" %.3f->%.3f", fit.nominal_rms_per_coord[i], fit.residual_rms_per_coord[i]);
+  std::printf("\n");
+  std::printf("  payload estimate bias %+.2f g (sigma %.2f g) from %zu calibration estimates\n", c.identity.payload_bias_kg * 1e3,
+              c.identity.payload_bias_sigma_kg * 1e3, result.calibration_errors_kg.size());
+  std::printf("  IMU mounting offset %+.5f rad (sigma %.5f)%s\n", c.identity.imu_offset_rad, c.identity.imu_offset_sigma_rad,
+              c.identity.imu_offset_known ? "" : " (not estimated: the IMU gives the pitch exactly)");
+  std::printf("  torque constant scale");
+  for (double v : c.torque_constant_scale) std::printf(" %.3f", v);
+  std::printf("\n  friction scale       ");
+  for (double v : c.friction_scale) std::printf(" %.3f", v);
+  std::printf("\n  %.1f s walked, %.1f s CPU, %.1f s wall\n", result.walked_s, cpu, wall);
+  return 0;
+}
