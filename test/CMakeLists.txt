@@ -137,3 +137,8 @@ add_test(NAME engine_faults
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_fault_campaign.py ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(engine_faults PROPERTIES LABELS campaign TIMEOUT 600)
+
+# Commissioning: the robot file, and the identification held against the plant's truth.
+project_gtest(test_robot_file unit tools/test_robot_file.cpp LIBS robot_file gain_library)
+project_gtest(test_commission integration tools/test_commission.cpp LIBS commissioning ode_plant)
+target_include_directories(test_commission PRIVATE ${CMAKE_SOURCE_DIR}/sil)
