@@ -25,6 +25,10 @@ project_require(ODE_FOUND "ODE (Open Dynamics Engine)" "libode-dev")
 pkg_check_modules(LCM QUIET IMPORTED_TARGET lcm)
 project_require(LCM_FOUND "LCM (with glib)" "liblcm-dev libglib2.0-dev")
 
+# Signed operator commands: crypto_auth (HMAC-SHA-512-256), never hand-written cryptography.
+pkg_check_modules(SODIUM QUIET IMPORTED_TARGET libsodium)
+project_require(SODIUM_FOUND "libsodium" "libsodium-dev")
+
 find_program(LCM_GEN lcm-gen)
 project_require(LCM_GEN "lcm-gen" "liblcm-bin")
 

@@ -28,7 +28,9 @@ FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64
       core_(library, count, withStaleCap(config)),
       state_channel_(config.channel_prefix + channels::kState),
       command_channel_(config.channel_prefix + channels::kCommand),
-      arm_channel_(config.channel_prefix + channels::kArm) {}
+      arm_channel_(config.channel_prefix + channels::kArm) {
+  receiver_.configureCommands(config.operator_keys, config.command_window, arm_channel_);
+}
 
 FirmwareLoop::~FirmwareLoop() { stop(); }
 
@@ -201,6 +203,7 @@ void FirmwareLoop::postTiming(std::int64_t now_ns) {
   t.clock_errors = clock_errors_;
   t.receive_errors = receiver_.receiveErrors();
   t.telemetry_dropped = decisions_dropped_;
+  for (int a = 0; a < kNumCommandAuth; ++a) t.operator_commands[a] = receiver_.commands().count(static_cast<CommandAuth>(a));
   telemetry_.postTiming(t);
 }
 

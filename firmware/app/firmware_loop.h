@@ -32,6 +32,8 @@ struct LoopConfig {
   ClockMode clock = ClockMode::kTimed;
   double duration_s = 0.0;  // 0: until stopped
   CommandSend command_send = CommandSend::kLoop;
+  OperatorKeyRing operator_keys;  // ARM/DISARM must be signed with one of these (none: all rejected)
+  CommandWindow command_window;   // how far a command's timestamp may be from the firmware's clock
   FirmwareConfig firmware;
 };
 
@@ -70,6 +72,7 @@ class FirmwareLoop {
   std::int64_t decisionsDropped() const { return decisions_dropped_; }
   std::int64_t decisionsPosted() const { return decisions_posted_; }
   std::int64_t armRequests() const { return receiver_.armRequests(); }
+  const CommandVerifier& operatorCommands() const { return receiver_.commands(); }
   // Counters that add up: received = valid + drops; ticks = with + without a new state;
   // valid = ticks with a new state + superseded (+ at most one still unread at the end).
   std::int64_t statesReceived() const { return receiver_.received(); }

@@ -24,6 +24,38 @@ int usageError(const std::string& m) {
   return biped::cli::kExitUsage;
 }
 
+// The operator's keys (--key-file or the default path) and the commands' clock window. A missing
+// default file is no error (the firmware then rejects every operator command); an unsafe or
+// malformed file, or a missing --key-file, is (exit 1).
+int loadOperatorKeys(biped::cli::Args& args, biped::LoopConfig& cfg, bool quiet) {
+  using namespace biped;
+  double window_ms = 1000;
+  if (!args.number("command-window-ms", 1000, window_ms)) return usageError(args.error());
+  if (window_ms <= 0 || window_ms > 600000) return usageError("--command-window-ms must be in (0, 600000]");
+  cfg.command_window.behind_us = cfg.command_window.ahead_us = static_cast<std::int64_t>(window_ms * 1000);
+  cfg.command_window.not_before_us = realtimeUs();
+  if (!initCrypto()) {
+    std::cerr << "firmware: libsodium cannot initialise\n";
+    return 1;
+  }
+  const std::string path = args.string("key-file", defaultOperatorKeyPath());
+  std::string error;
+  const KeyFileStatus st = readOperatorKeys(path, cfg.operator_keys, error);
+  if (st == KeyFileStatus::kError || (st == KeyFileStatus::kMissing && args.has("key-file"))) {
+    std::cerr << "firmware: " << error << "\n";
+    return 1;
+  }
+  if (st == KeyFileStatus::kMissing && !quiet) {
+    std::cerr << "firmware: no operator key file (" << path
+              << "): every ARM/DISARM request will be rejected (make one with firmware-keygen)\n";
+  } else if (!quiet) {
+    std::cerr << "firmware: operator key file " << path << ": key id";
+    for (int i = 0; i < cfg.operator_keys.count; ++i) std::cerr << (i ? ", " : " ") << cfg.operator_keys.keys[i].id;
+    std::cerr << "\n";
+  }
+  return 0;
+}
+
 void writeDecisions(std::ostream& o, const biped::FirmwareLoop& loop) {
   const auto& ds = loop.telemetry().decisions();
   o << "[";
@@ -92,7 +124,11 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
     << "\",\n  \"first_trip_sensor_time_s\": " << core.firstTripSensorTime()
     << ",\n  \"last_trip_sensor_time_s\": " << core.lastTripSensorTime() << ",\n  \"armings\": " << core.armings()
     << ",\n  \"arm_requests\": " << loop.armRequests() << ",\n  \"arms_expired\": " << core.armsExpired()
-    << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"trip_margins\": {\"max_torso_pitch_rad\": "
+    << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"operator_commands\": {";
+  for (int a = 0; a < kNumCommandAuth; ++a)
+    o << (a ? ", " : "") << "\"" << commandAuthName(static_cast<CommandAuth>(a)) << "\": "
+      << loop.operatorCommands().count(static_cast<CommandAuth>(a));
+  o << "},\n  \"trip_margins\": {\"max_torso_pitch_rad\": "
     << m.max_torso_pitch_rad << ", \"min_hip_height_m\": " << m.min_hip_height_m << ", \"max_phase\": " << m.max_phase
     << ", \"max_step_time_factor\": " << m.max_step_time_factor << ", \"max_joint_excess_rad\": " << m.max_joint_excess_rad
     << ", \"max_joint_rate_rad_s\": " << m.max_joint_rate_rad_s << ", \"max_saturated_ms\": " << m.max_saturated_ms
@@ -122,6 +158,8 @@ int main(int argc, char** argv) {
                   {"safe-mode", true, "damping (default: u = -2 qd while states are fresh, zero torque once stale) or zero", "ACTION"},
                   {"arm-at-start", false, "arm on the first valid state (the SIL harness; otherwise wait for an ARM request)", ""},
                   {"ramp-ms", true, "torque ramp-in after arming, sensor time (default 50; 0: none)", "MS"},
+                  {"key-file", true, "the operator's key file (firmware-keygen; mode 0600): ARM/DISARM must be signed with a key in it (default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key; none there: every request is rejected)", "FILE"},
+                  {"command-window-ms", true, "an operator command's timestamp may be this far behind or ahead of the firmware's clock (default 1000)", "MS"},
                   {"arm-valid-ms", true, "an arm request not accepted within this expires (default 500)", "MS"},
                   {"trip-torso-pitch", true, "fall trip: |torso pitch| above this (default 0.7 rad)", "RAD"},
                   {"trip-hip-height", true, "fall trip: hip height above the stance toe below this (default 0.55 m)", "M"},
@@ -151,6 +189,7 @@ int main(int argc, char** argv) {
                             "Exit codes: 0 clean stop, 1 set-up failure, 2 usage, 4 gain library integrity failure.");
     return 0;
   }
+  const bool quiet = args.has("quiet");
   LoopConfig cfg;
   cfg.lcm_url = args.string("lcm-url", channels::kDefaultUrl);
   cfg.channel_prefix = args.string("channel-prefix");
@@ -187,6 +226,7 @@ int main(int argc, char** argv) {
   if (overruns < 1 || overruns != static_cast<int>(overruns)) return usageError("--trip-overruns must be a positive integer");
   tl.overrun_ticks = static_cast<int>(overruns);
   cfg.firmware.arm_at_start = args.has("arm-at-start");
+  if (const int rc = loadOperatorKeys(args, cfg, quiet); rc != 0) return rc;
   const std::string clock = args.string("clock", "timed");
   if (clock == "lockstep") cfg.clock = ClockMode::kLockstep;
   else if (clock != "timed") return usageError("--clock must be timed or lockstep");
@@ -208,7 +248,6 @@ int main(int argc, char** argv) {
   cfg.firmware.initial_controller = static_cast<int>(controller);
   cfg.firmware.supervisor.fixed_controller = cfg.firmware.initial_controller;
   cfg.firmware.supervisor.dwell_steps = static_cast<int>(dwell);
-  const bool quiet = args.has("quiet");
 
   // Start-up: the compiled gain library must be the one the generator wrote.
   const std::uint64_t hash = gaitLibraryHash(gains::kGaits, gains::kGaitCount);

@@ -41,6 +41,7 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
     lcm_ = nullptr;
     return false;
   }
+  arm_channel_ = arm_channel;
   if (lcm_subscribe(lcm_, arm_channel.c_str(), &LcmStateReceiver::onArm, this) == nullptr) {
     error = "cannot subscribe to " + arm_channel;
     lcm_destroy(lcm_);
@@ -93,17 +94,15 @@ void LcmStateReceiver::onArm(const lcm_recv_buf_t* rbuf, const char*, void* self
   static_cast<LcmStateReceiver*>(self)->handleArm(rbuf->data, rbuf->data_size);
 }
 
-void LcmStateReceiver::handleArm(const void* data, std::uint32_t size) {
+void LcmStateReceiver::handleArm(const void* data, std::uint32_t size, std::int64_t now_us) {
   biped_lcm::arm_command_t msg{};
-  const int used = msg.decode(data, 0, static_cast<int>(size));
-  if (used < 0 || static_cast<std::uint32_t>(used) != size) {
-    bad_arms_.fetch_add(1, std::memory_order_relaxed);
-  } else if (msg.action == biped_lcm::arm_command_t::ACTION_ARM) {
+  if (commands_.verify(data, size, arm_channel_.c_str(), now_us, msg) != CommandAuth::kAccepted) return;
+  if (msg.action == biped_lcm::arm_command_t::ACTION_ARM) {
     arm_requests_.fetch_add(1, std::memory_order_release);
   } else if (msg.action == biped_lcm::arm_command_t::ACTION_DISARM) {
     disarm_requests_.fetch_add(1, std::memory_order_release);
   } else {
-    bad_arms_.fetch_add(1, std::memory_order_relaxed);
+    commands_.reclassify(CommandAuth::kAccepted, CommandAuth::kBadAction);
   }
 }
 

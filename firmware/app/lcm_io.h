@@ -2,7 +2,9 @@
 // own thread: decode, validate, hand the state to the loop through the mailbox and wake it;
 // a lockstep loop, which has nothing to do until a state arrives, receives on the loop's thread
 // instead (one hand-over fewer a tick: LCM's reading thread wakes the loop directly);
-// arm/disarm requests are counted into atomics the loop reads. A failing lcm_handle_timeout is
+// arm/disarm requests are verified (app/command_auth.h: signed with the operator's key, newer than
+// the sender's last, within the clock window) and only then counted into atomics the loop reads;
+// every rejection is counted by reason. A failing lcm_handle_timeout is
 // counted and backed off (10 ms), never retried hot.
 // Publishing uses a second instance owned by the loop, encoding into a fixed buffer (no heap).
 #pragma once
@@ -16,6 +18,7 @@
 #include <string>
 #include <thread>
 
+#include "app/command_auth.h"
 #include "app/input_validator.h"
 #include "app/state_mailbox.h"
 #include "estimation/finite_difference_velocity.h"
@@ -56,11 +59,21 @@ class LcmStateReceiver {
   bool hasOwnThread() const { return thread_.joinable(); }
   // Handles one raw message (also the fuzzing entry point).
   void handle(const void* data, std::uint32_t size, std::int64_t received_ns);
-  // Handles one raw arm_command_t (undecodable ones are counted in badArms()).
-  void handleArm(const void* data, std::uint32_t size);
+  // The operator's keys, the timestamp window and the ARM channel's name (the MAC covers it);
+  // before start(), or before the first handleArm when there is no bus. Without keys every
+  // operator command is rejected (kUnknownKey).
+  void configureCommands(const OperatorKeyRing& keys, const CommandWindow& window, const std::string& arm_channel) {
+    commands_.configure(keys, window);
+    arm_channel_ = arm_channel;
+  }
+  // Handles one raw arm_command_t received at now_us (CLOCK_REALTIME): acted on (counted in
+  // armRequests() or disarmRequests()) only if commands().verify accepts it.
+  void handleArm(const void* data, std::uint32_t size, std::int64_t now_us);
+  void handleArm(const void* data, std::uint32_t size) { handleArm(data, size, realtimeUs()); }
   std::int64_t armRequests() const { return arm_requests_.load(std::memory_order_acquire); }
   std::int64_t disarmRequests() const { return disarm_requests_.load(std::memory_order_acquire); }
-  std::int64_t badArms() const { return bad_arms_.load(std::memory_order_relaxed); }
+  // Every operator command by outcome (accepted, or why it was rejected).
+  const CommandVerifier& commands() const { return commands_; }
   std::int64_t receiveErrors() const { return receive_errors_.load(std::memory_order_relaxed); }
   int consecutiveReceiveErrors() const { return consecutive_errors_.load(std::memory_order_relaxed); }
   // Messages handled so far, valid or not: received = validator accepted + drops.
@@ -82,7 +95,9 @@ class LcmStateReceiver {
   lcm_t* lcm_ = nullptr;
   std::thread thread_;
   std::atomic<bool> running_{false};
-  std::atomic<std::int64_t> arm_requests_{0}, disarm_requests_{0}, bad_arms_{0}, receive_errors_{0};
+  CommandVerifier commands_;  // the thread that receives (its counts are atomic)
+  std::string arm_channel_;
+  std::atomic<std::int64_t> arm_requests_{0}, disarm_requests_{0}, receive_errors_{0};
   std::atomic<int> consecutive_errors_{0};
   sem_t arrivals_;
 };

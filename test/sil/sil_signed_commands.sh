@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Only the operator may arm or disarm (issue 25), inside a private network namespace, real time and
+# lockstep: the firmware (armed at start, with a fresh key) walks 20 steps on the ODE plant. 1.5 s
+# in, foreign-command (no key) listens on ARM while the genuine firmware-arm sends 5 signed ARMs,
+# then publishes forged ARMs and DISARMs (unsigned, old format, zero MAC, its own key under the
+# genuine id and under its own id, far-future) and replays every captured genuine ARM as is and
+# with one bit flipped. The walk must go on to its last step: no disarm trip, never re-armed, the
+# 5 genuine ARMs accepted, and every forged or replayed message counted as rejected, by reason.
+set -euo pipefail
+bin=$1; out=$(mktemp -d)
+trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
+"$bin/firmware-keygen" --out "$out/operator.key" > /dev/null
+
+run() {  # run MODE
+  local mode=$1 fw_clock=()
+  # Real time: the allowances of sil_input_restarts (a shared CI machine stalls best-effort processes).
+  [[ $mode == lockstep ]] && fw_clock=(--clock lockstep) || fw_clock=(--stale-ms 300 --trip-overruns 50)
+  # A 10 s window: the replays must be rejected as replays, not by the clock window (a unit test's).
+  "$bin/firmware" "${fw_clock[@]}" --arm-at-start --key-file "$out/operator.key" --command-window-ms 10000 --quiet \
+    --stats-json "$out/$mode-fw.json" > /dev/null &
+  local fw=$!
+  sleep 0.3
+  "$bin/sil-plant" --mode "$mode" --steps 20 --quiet --json "$out/$mode-plant.json" > /dev/null &
+  local plant=$!
+  sleep 1.5
+  "$bin/foreign-command" --capture-s 1 --count 5 > "$out/$mode-foreign.json" &
+  local foreign=$!
+  sleep 0.2
+  "$bin/firmware-arm" --key-file "$out/operator.key" --repeat 5 --interval-ms 20
+  wait $foreign
+  local midwalk=1
+  kill -0 $plant 2>/dev/null || midwalk=0
+  local plant_rc=0
+  wait $plant || plant_rc=$?
+  kill -INT $fw
+  wait $fw
+  python3 - "$out/$mode-fw.json" "$out/$mode-plant.json" "$out/$mode-foreign.json" "$mode" "$plant_rc" "$midwalk" <<'PY'
+import json, sys
+s, p, f = (json.load(open(x)) for x in sys.argv[1:4])
+mode, plant_rc, midwalk = sys.argv[4], int(sys.argv[5]), sys.argv[6] == "1"
+cmds = s["operator_commands"]
+view = {k: s.get(k) for k in ("trips", "armings", "arms_ignored", "operator_commands", "steps")}
+assert plant_rc == 0 and p["steps_completed"] == 20 and not p["fell"], (plant_rc, p.get("steps_completed"), view)
+assert midwalk, "the forgeries ended after the walk: not a test of walking through them"
+assert f["captured"] == 5, f
+assert s["trips"]["disarm"] == 0 and s["armings"] == 1, view
+others = {k: v for k, v in s["trips"].items() if v and k != "stale"}
+assert not others and s["trips"]["stale"] <= 1, view  # one stale trip may follow the plant's last step
+assert cmds["accepted"] == 5 and s["arms_ignored"] == 5, view  # the genuine ARMs, while walking: ignored
+rejected = sum(v for k, v in cmds.items() if k != "accepted")
+assert rejected == f["sent"], (rejected, f)
+for reason, n in f["expected"].items():
+    assert cmds[reason] == n, (reason, cmds, f)
+print(f"{mode}: 20/20 steps, no fall, no disarm, armed once; {f['sent']} forged or replayed commands mid-walk, "
+      f"all rejected: " + ", ".join(f"{k} {v}" for k, v in cmds.items() if v and k != "accepted") +
+      f"; the 5 genuine ARMs accepted (ignored: already walking)")
+PY
+}
+
+run realtime
+run lockstep
