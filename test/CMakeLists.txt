@@ -70,6 +70,9 @@ project_gtest(test_plant_disturbances sil sil/test_plant_disturbances.cpp LIBS o
 project_gtest(test_lcm_messages unit firmware/test_lcm_messages.cpp LIBS lcmtypes_cpp)
 project_gtest(test_firmware_input unit firmware/test_firmware_input.cpp LIBS firmware_app gain_library)
 project_gtest(test_firmware_safety unit firmware/test_firmware_safety.cpp LIBS firmware_app gain_library)
+project_gtest(test_command_auth unit firmware/test_command_auth.cpp LIBS firmware_app allocation_counter)
+target_compile_definitions(test_command_auth PRIVATE FIRMWARE_BIN="$<TARGET_FILE:firmware>")
+add_dependencies(test_command_auth firmware)
 project_gtest(test_stack_watermark unit firmware/test_stack_watermark.cpp LIBS firmware_app)
 
 # Tests that use LCM multicast run inside a private network namespace.

@@ -53,8 +53,9 @@ assert not others and s["trips"]["stale"] <= 1 and s["armings"] == 1, (s["trips"
 print(f"foreign state mid-walk: dropped as seq_jump ({s['drops']['seq_jump']}), 8/8 steps, no fall, no trip")
 PY
 
-# 2. Plant killed and a new one started under the running firmware.
-"$bin/firmware" --arm-at-start --stale-ms 300 --trip-overruns 50 --quiet --stats-json "$out/fw2.json" > /dev/null &
+# 2. Plant killed and a new one started under the running firmware (re-armed with a signed ARM).
+"$bin/firmware-keygen" --out "$out/operator.key" > /dev/null
+"$bin/firmware" --arm-at-start --stale-ms 300 --trip-overruns 50 --key-file "$out/operator.key" --quiet --stats-json "$out/fw2.json" > /dev/null &
 fw=$!
 sleep 0.3
 "$bin/sil-plant" --mode realtime --steps 1000 --quiet > /dev/null &
@@ -63,7 +64,7 @@ sleep 2
 kill -9 $plant
 wait $plant 2>/dev/null || true
 sleep 0.5
-"$bin/firmware-arm" --repeat 40 --interval-ms 20 &
+"$bin/firmware-arm" --key-file "$out/operator.key" --repeat 40 --interval-ms 20 &
 arm=$!
 plant_rc=0; "$bin/sil-plant" --mode realtime --steps 8 --quiet --json "$out/plant2.json" > /dev/null || plant_rc=$?
 wait $arm
