@@ -84,14 +84,14 @@ class CommandVerifier {
         std::memcmp(static_cast<const std::uint8_t*>(data) + size - kMacBytes, msg.auth.mac, kMacBytes) == 0)
       a = check(static_cast<const std::uint8_t*>(data), size, channel, msg.auth.key_id, msg.auth.sender_id,
                 msg.auth.timestamp_us, now_us);
-    count(a);
+    record(a);
     return a;
   }
-  void count(CommandAuth a) { counts_[static_cast<int>(a)].fetch_add(1, std::memory_order_relaxed); }
+  void record(CommandAuth a) { counts_[static_cast<int>(a)].fetch_add(1, std::memory_order_relaxed); }
   // An accepted command whose content the receiver then refuses (kBadAction): moved, not added.
   void reclassify(CommandAuth from, CommandAuth to) {
     counts_[static_cast<int>(from)].fetch_sub(1, std::memory_order_relaxed);
-    count(to);
+    record(to);
   }
   std::int64_t count(CommandAuth a) const { return counts_[static_cast<int>(a)].load(std::memory_order_relaxed); }
   std::int64_t rejected() const;  // every outcome but kAccepted

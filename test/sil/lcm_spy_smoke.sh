@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # lcm-spy on Java 17 under Xvfb against a running SIL pair (inside a private network namespace):
-# it must find every project type on the classpath and see the run's channels.
+# it must find every project type on the classpath and see the run's channels; and a signed ARM
+# (firmware-arm with a fresh key) decodes with the project's Java types, envelope and all.
 # Usage: lcm_spy_smoke.sh ROOT BIN [SCREENSHOT.png]
 set -euo pipefail
 root=$1; bin=$2; shot=${3:-}
@@ -22,4 +23,14 @@ kill -0 %3 2>/dev/null || { echo "lcm-spy exited early"; cat "$out/spy.log"; exi
 if [[ "$found" != "$expected" ]]; then
   echo "lcm-spy found '${found}' types, expected $expected"; cat "$out/spy.log"; exit 1
 fi
+"$bin/firmware-keygen" --out "$out/operator.key" > /dev/null
+java -cp "/usr/share/java/lcm.jar:${BUILD_DIR:-$(dirname "$bin")}/lcmtypes/biped_lcm_types.jar" \
+  "$root/test/sil/DecodeSignedArm.java" > "$out/decode.log" 2>&1 &
+decoder=$!
+# Until it has decoded one (the single-file source launch compiles first, seconds on a busy machine).
+"$bin/firmware-arm" --key-file "$out/operator.key" --repeat 100 --interval-ms 100 &
+arm=$!
+wait $decoder || { echo "a signed ARM did not decode in Java"; cat "$out/decode.log"; exit 1; }
+kill $arm 2>/dev/null || true
+cat "$out/decode.log"
 echo "lcm-spy (Java $(java -version 2>&1 | head -1 | cut -d'"' -f2)) found all $found project types and stayed up"
