@@ -8,6 +8,11 @@
 //     bytes, selected by a mask, then encoded properly and handled, so NaN, infinities, huge and
 //     subnormal values reach the validator and, when accepted, the controller.
 // After each handle() the mailbox is read and a fresh state runs one FirmwareCore tick.
+// Signed operator commands (issue 25) take the same bytes twice more:
+//  3. as a raw message for LcmStateReceiver::handleArm() (the receiver holds a fixed key);
+//  4. as the fields of an arm_command_t (action, seq, utime, key id, sender, timestamp offset)
+//     signed with that key, then with one bit flipped where the bytes say (or none): a flipped
+//     message must never be accepted, and every message must be counted exactly once.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -18,6 +23,8 @@
 #include "app/input_validator.h"
 #include "app/lcm_io.h"
 #include "app/state_mailbox.h"
+#include "app/command_auth.h"
+#include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"
 
@@ -42,9 +49,44 @@ struct Pieces {
   std::int64_t seq = 0;
 };
 
+constexpr const char* kArmChannel = "ARM";
+constexpr std::int64_t kNowUs = 1'800'000'000'000'000;  // the receiver's CLOCK_REALTIME, fixed
+
+biped::OperatorKey fuzzKey() {
+  biped::OperatorKey k;
+  k.id = 1;
+  for (int i = 0; i < biped::kOperatorKeyBytes; ++i) k.bytes[i] = static_cast<std::uint8_t>(i * 7 + 1);
+  return k;
+}
+
 Pieces& pieces() {
-  static Pieces* p = new Pieces();  // never destroyed: no exit-time ordering issues
+  static Pieces* p = [] {
+    if (!biped::initCrypto()) std::abort();
+    auto* q = new Pieces();  // never destroyed: no exit-time ordering issues
+    biped::OperatorKeyRing ring;
+    ring.keys[0] = fuzzKey();
+    ring.count = 1;
+    q->receiver.configureCommands(ring, biped::CommandWindow{}, kArmChannel);
+    return q;
+  }();
   return *p;
+}
+
+std::int64_t commandsCounted(const biped::LcmStateReceiver& r) {
+  std::int64_t n = 0;
+  for (int a = 0; a < biped::kNumCommandAuth; ++a) n += r.commands().count(static_cast<biped::CommandAuth>(a));
+  return n;
+}
+
+// One operator command through the receiver: counted exactly once; acted on only if accepted.
+void handleCommand(Pieces& p, const std::uint8_t* data, std::uint32_t size, bool must_reject) {
+  const std::int64_t counted = commandsCounted(p.receiver), accepted = p.receiver.commands().count(biped::CommandAuth::kAccepted);
+  const std::int64_t acted = p.receiver.armRequests() + p.receiver.disarmRequests();
+  p.receiver.handleArm(data, size, kNowUs);
+  if (commandsCounted(p.receiver) != counted + 1) std::abort();
+  const bool was_accepted = p.receiver.commands().count(biped::CommandAuth::kAccepted) != accepted;
+  if (must_reject && was_accepted) std::abort();  // a changed bit got through
+  if (p.receiver.armRequests() + p.receiver.disarmRequests() != acted + (was_accepted ? 1 : 0)) std::abort();
 }
 
 // Reads the mailbox; a new state runs one tick. Also checks what must hold for any input.
@@ -106,6 +148,27 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto raw_size = static_cast<std::uint32_t>(size > 0xffffffffu ? 0xffffffffu : size);
   p.receiver.handle(data, raw_size, p.now_ns);
   tickIfFresh(p);
+
+  // 3. Raw bytes as an operator command.
+  handleCommand(p, data, raw_size, false);
+  // 4. The bytes as a signed command's fields, maybe with one bit flipped.
+  if (size >= 32) {
+    biped_lcm::arm_command_t m{};
+    m.action = static_cast<std::int8_t>(data[0] % 4);
+    m.seq = readInt64(data + 1);
+    m.utime = readInt64(data + 9);
+    const std::int32_t sender = static_cast<std::int32_t>(data[17] % 20);
+    // Within about +-2.1 s of the receiver's clock: both sides of the 1 s window.
+    const std::int64_t offset = static_cast<std::int64_t>(static_cast<std::int32_t>(readInt64(data + 18))) / 1000;
+    const biped::OperatorKey key = fuzzKey();
+    std::uint8_t buf[256];
+    const int n = biped::signCommand(m, key, sender, kNowUs + offset, kArmChannel, buf, static_cast<int>(sizeof buf));
+    if (n <= 0) std::abort();
+    const unsigned flip = static_cast<unsigned>(data[26]) | (static_cast<unsigned>(data[27]) << 8u);
+    const bool flipped = flip < static_cast<unsigned>(n) * 8u;
+    if (flipped) buf[flip / 8] ^= static_cast<std::uint8_t>(1u << (flip % 8));
+    handleCommand(p, buf, static_cast<std::uint32_t>(n), flipped);
+  }
 
   // 2. The same bytes as field values, encoded properly.
   static const biped_lcm::robot_state_t kPlausible = plausibleState();
