@@ -2,5 +2,5 @@ add_executable(bench-model model_benchmark.cpp)
 target_link_libraries(bench-model PRIVATE biped_model benchmark::benchmark project_warnings)
 
 add_executable(bench-control control_benchmark.cpp auth_benchmark.cpp)
-target_link_libraries(bench-control PRIVATE biped_control gain_library operator_auth lcmtypes_cpp benchmark::benchmark
+target_link_libraries(bench-control PRIVATE biped_control gain_library message_auth lcmtypes_cpp benchmark::benchmark
                                             benchmark::benchmark_main project_warnings)

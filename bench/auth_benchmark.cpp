@@ -1,12 +1,12 @@
-// Cost of signed messages (docs/safety.md, "Signed operator commands"): signing and checking an
-// operator command (arm_command_t: encode + HMAC-SHA-512-256, decode + HMAC + constant-time
-// compare + window), and what the same would cost per robot_state_t if the 1 kHz state stream
-// were signed, next to its bare encode and decode. Run: build/bin/bench-control --benchmark_filter=Sign\|Verify\|State
+// Cost of signed messages (docs/safety.md, "Signed messages"): signing and checking an operator
+// command (arm_command_t: encode + HMAC-SHA-512-256; decode + HMAC + constant-time compare +
+// window + sender table) and a robot_state_t of the 1 kHz state stream (the same, without the
+// sender table), next to the state's bare encode and decode. Keys prepared as the firmware does. Run: build/bin/bench-control --benchmark_filter=Sign\|Verify\|State
 #include <benchmark/benchmark.h>
 
 #include <array>
 
-#include "app/command_auth.h"
+#include "common/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 
@@ -22,14 +22,14 @@ OperatorKey benchKey() {
 }
 
 void BM_SignArmCommand(benchmark::State& state) {
-  const OperatorKey key = benchKey();
+  const PreparedKey key = prepareKey(benchKey());
   biped_lcm::arm_command_t m{};
   m.action = biped_lcm::arm_command_t::ACTION_ARM;
   std::array<std::uint8_t, 256> buf{};
   std::int64_t ts = realtimeUs();
   for (auto _ : state) {
     ++m.seq;
-    benchmark::DoNotOptimize(signCommand(m, key, 1, ++ts, kArmChannel, buf.data(), static_cast<int>(buf.size())));
+    benchmark::DoNotOptimize(signMessage(m, key, 1, ++ts, kArmChannel, buf.data(), static_cast<int>(buf.size())));
   }
 }
 BENCHMARK(BM_SignArmCommand);
@@ -41,17 +41,17 @@ void BM_VerifyArmCommand(benchmark::State& state) {
   OperatorKeyRing ring;
   ring.keys[0] = benchKey();
   ring.count = 1;
-  CommandVerifier v;
-  v.configure(ring, CommandWindow{});
+  MessageVerifier v;
+  v.configure(ring, AuthWindow{});
   biped_lcm::arm_command_t m{};
   std::array<std::uint8_t, 256> buf{};
   const std::int64_t now = realtimeUs();
-  const int n = signCommand(m, ring.keys[0], 1, now, kArmChannel, buf.data(), static_cast<int>(buf.size()));
+  const int n = signMessage(m, ring.keys[0], 1, now, kArmChannel, buf.data(), static_cast<int>(buf.size()));
   for (auto _ : state) {
     biped_lcm::arm_command_t out;
     benchmark::DoNotOptimize(v.verify(buf.data(), static_cast<std::uint32_t>(n), kArmChannel, now, out));
   }
-  if (v.count(CommandAuth::kAccepted) != 1) state.SkipWithError("the first check must accept");
+  if (v.count(AuthOutcome::kAccepted) != 1) state.SkipWithError("the first check must accept");
 }
 BENCHMARK(BM_VerifyArmCommand);
 
@@ -84,35 +84,35 @@ void BM_DecodeState(benchmark::State& state) {
 }
 BENCHMARK(BM_DecodeState);
 
-// Signing a state as the plant would: its encoding (163 bytes) plus a MAC over it.
+// Signing a state as the plant does (sil-plant --key-file): envelope, encode, MAC.
 void BM_SignState(benchmark::State& state) {
-  const OperatorKey key = benchKey();
+  const PreparedKey key = prepareKey(benchKey());
   biped_lcm::robot_state_t s = aState();
   std::array<std::uint8_t, 512> buf{};
+  std::int64_t ts = realtimeUs();
   for (auto _ : state) {
     ++s.seq;
-    const int n = s.encode(buf.data(), 0, static_cast<int>(buf.size()));
-    commandMac(key, kStateChannel, buf.data(), static_cast<std::size_t>(n), buf.data() + n);
-    benchmark::DoNotOptimize(buf[static_cast<std::size_t>(n)]);
+    benchmark::DoNotOptimize(signMessage(s, key, 1000, ++ts, kStateChannel, buf.data(), static_cast<int>(buf.size())));
   }
 }
 BENCHMARK(BM_SignState);
 
-// Checking one as the firmware's receive thread would: the MAC and a constant-time compare, then
-// the decode it does today.
+// Checking one as the firmware's receiver does with a key: decode, MAC, compare, window.
 void BM_VerifyState(benchmark::State& state) {
-  const OperatorKey key = benchKey();
-  const biped_lcm::robot_state_t s = aState();
+  OperatorKeyRing ring;
+  ring.keys[0] = benchKey();
+  ring.count = 1;
+  MessageVerifier v;
+  v.configure(ring, AuthWindow{}, MessageVerifier::Replay::kNone);
+  biped_lcm::robot_state_t s = aState();
   std::array<std::uint8_t, 512> buf{};
-  const int n = s.encode(buf.data(), 0, static_cast<int>(buf.size()));
-  commandMac(key, kStateChannel, buf.data(), static_cast<std::size_t>(n), buf.data() + n);
+  const std::int64_t now = realtimeUs();
+  const int n = signMessage(s, ring.keys[0], 1000, now, kStateChannel, buf.data(), static_cast<int>(buf.size()));
   for (auto _ : state) {
-    std::uint8_t mac[kMacBytes];
-    commandMac(key, kStateChannel, buf.data(), static_cast<std::size_t>(n), mac);
-    const bool ok = std::memcmp(mac, buf.data() + n, kMacBytes) == 0;
     biped_lcm::robot_state_t out;
-    benchmark::DoNotOptimize(ok ? out.decode(buf.data(), 0, n) : -1);
+    benchmark::DoNotOptimize(v.verify(buf.data(), static_cast<std::uint32_t>(n), kStateChannel, now, out));
   }
+  if (v.rejected() != 0) state.SkipWithError("every check must accept");
 }
 BENCHMARK(BM_VerifyState);
 

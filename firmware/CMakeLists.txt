@@ -23,9 +23,9 @@ target_link_libraries(gain_library INTERFACE biped_model)
 
 # Operator keys and signed commands (libsodium's crypto_auth): the firmware checks, the operator
 # tools sign (docs/safety.md, "Signed operator commands").
-add_library(operator_auth STATIC app/operator_key.cpp app/command_auth.cpp)
-target_include_directories(operator_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(operator_auth PUBLIC PkgConfig::SODIUM PRIVATE project_warnings)
+add_library(message_auth STATIC common/operator_key.cpp common/message_auth.cpp)
+target_include_directories(message_auth PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(message_auth PUBLIC PkgConfig::SODIUM PRIVATE project_warnings)
 
 # The firmware process: LCM I/O, validation, safe mode, the timed loop.
 add_library(firmware_app STATIC
@@ -40,7 +40,7 @@ add_library(firmware_app STATIC
   app/realtime_setup.cpp
   app/stack_watermark.cpp)
 target_include_directories(firmware_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(firmware_app PUBLIC biped_control lcmtypes_cpp operator_auth Threads::Threads PRIVATE project_warnings)
+target_link_libraries(firmware_app PUBLIC biped_control lcmtypes_cpp message_auth Threads::Threads PRIVATE project_warnings)
 
 add_executable(firmware app/firmware_main.cpp)
 target_link_libraries(firmware PRIVATE firmware_app gain_library project_warnings)
@@ -48,8 +48,8 @@ target_link_libraries(firmware PRIVATE firmware_app gain_library project_warning
 # firmware-arm: sends arm/disarm requests to a running firmware (docs/safety.md).
 add_executable(firmware-arm app/arm_main.cpp)
 target_include_directories(firmware-arm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(firmware-arm PRIVATE lcmtypes_cpp operator_auth project_warnings)
+target_link_libraries(firmware-arm PRIVATE lcmtypes_cpp message_auth project_warnings)
 
 # firmware-keygen: makes the operator's key file (mode 0600), or adds a key to it for a rotation.
 add_executable(firmware-keygen app/keygen_main.cpp)
-target_link_libraries(firmware-keygen PRIVATE operator_auth project_warnings)
+target_link_libraries(firmware-keygen PRIVATE message_auth project_warnings)

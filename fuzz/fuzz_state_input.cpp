@@ -23,7 +23,7 @@
 #include "app/input_validator.h"
 #include "app/lcm_io.h"
 #include "app/state_mailbox.h"
-#include "app/command_auth.h"
+#include "common/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"
@@ -66,7 +66,7 @@ Pieces& pieces() {
     biped::OperatorKeyRing ring;
     ring.keys[0] = fuzzKey();
     ring.count = 1;
-    q->receiver.configureCommands(ring, biped::CommandWindow{}, kArmChannel);
+    q->receiver.configureAuth(ring, biped::AuthWindow{}, kArmChannel, "STATE");
     return q;
   }();
   return *p;
@@ -74,17 +74,17 @@ Pieces& pieces() {
 
 std::int64_t commandsCounted(const biped::LcmStateReceiver& r) {
   std::int64_t n = 0;
-  for (int a = 0; a < biped::kNumCommandAuth; ++a) n += r.commands().count(static_cast<biped::CommandAuth>(a));
+  for (int a = 0; a < biped::kNumAuthOutcomes; ++a) n += r.commands().count(static_cast<biped::AuthOutcome>(a));
   return n;
 }
 
 // One operator command through the receiver: counted exactly once; acted on only if accepted.
 void handleCommand(Pieces& p, const std::uint8_t* data, std::uint32_t size, bool must_reject) {
-  const std::int64_t counted = commandsCounted(p.receiver), accepted = p.receiver.commands().count(biped::CommandAuth::kAccepted);
+  const std::int64_t counted = commandsCounted(p.receiver), accepted = p.receiver.commands().count(biped::AuthOutcome::kAccepted);
   const std::int64_t acted = p.receiver.armRequests() + p.receiver.disarmRequests();
   p.receiver.handleArm(data, size, kNowUs);
   if (commandsCounted(p.receiver) != counted + 1) std::abort();
-  const bool was_accepted = p.receiver.commands().count(biped::CommandAuth::kAccepted) != accepted;
+  const bool was_accepted = p.receiver.commands().count(biped::AuthOutcome::kAccepted) != accepted;
   if (must_reject && was_accepted) std::abort();  // a changed bit got through
   if (p.receiver.armRequests() + p.receiver.disarmRequests() != acted + (was_accepted ? 1 : 0)) std::abort();
 }
@@ -162,7 +162,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::int64_t offset = static_cast<std::int64_t>(static_cast<std::int32_t>(readInt64(data + 18))) / 1000;
     const biped::OperatorKey key = fuzzKey();
     std::uint8_t buf[256];
-    const int n = biped::signCommand(m, key, sender, kNowUs + offset, kArmChannel, buf, static_cast<int>(sizeof buf));
+    const int n = biped::signMessage(m, key, sender, kNowUs + offset, kArmChannel, buf, static_cast<int>(sizeof buf));
     if (n <= 0) std::abort();
     const unsigned flip = static_cast<unsigned>(data[26]) | (static_cast<unsigned>(data[27]) << 8u);
     const bool flipped = flip < static_cast<unsigned>(n) * 8u;

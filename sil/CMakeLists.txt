@@ -14,4 +14,4 @@ target_link_libraries(step_report PUBLIC biped_control PRIVATE project_warnings)
 
 add_executable(sil-plant sil_plant_main.cpp plant_cli.cpp plant_bus.cpp plant_publisher.cpp plant_tick_loop.cpp
                          plant_report.cpp)
-target_link_libraries(sil-plant PRIVATE ode_plant sil_common step_report lcmtypes_cpp gain_library project_warnings)
+target_link_libraries(sil-plant PRIVATE ode_plant sil_common step_report lcmtypes_cpp gain_library message_auth project_warnings)

@@ -58,6 +58,7 @@ std::vector<cli::OptionSpec> optionSpecs() {
       {"republish-ms", true, "lockstep: send the waiting state again this often (default 100)", "MS"},
       {"json", true, "write the walk report here (walk's format)", "FILE"},
       {"quiet", false, "no per-step output", ""},
+      {"key-file", true, "sign every state with this key file's newest key (firmware-keygen; the firmware, given the same file, then takes signed states only)", "FILE"},
       {"no-truth", false, "do not publish PLANT_TRUTH (when nothing on the bus records or reads it: speed runs)", ""},
       {"help", false, "show this help", ""}};
   for (const cli::OptionSpec& o : robotProfileOptionSpecs()) specs.push_back(o);
@@ -191,6 +192,13 @@ int parseSilPlantOptions(int argc, char** argv, SilPlantOptions& o) {
   o.json_path = args.string("json");
   o.quiet = args.has("quiet");
   o.publish_truth = !args.has("no-truth");
+  if (args.has("key-file")) {
+    std::string error;
+    if (!initCrypto() || readOperatorKeys(args.string("key-file"), o.state_keys, error) != KeyFileStatus::kOk) {
+      std::cerr << "sil-plant: " << error << "\n";
+      return 1;
+    }
+  }
   return -1;
 }
 

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "common/operator_key.h"
 #include "ode/ode_plant_options.h"
 #include "payload_schedule.h"
 #include "robot_profile.h"
@@ -33,6 +34,8 @@ struct SilPlantOptions {
   // PLANT_TRUTH each tick. Only a log or a harness reads it (the firmware never does), so a run
   // without one skips it: one send and a delivery to every socket on the bus fewer a tick.
   bool publish_truth = true;
+  // --key-file: the robot's key; every state is then signed with its newest key (count 0: unsigned).
+  OperatorKeyRing state_keys;
 
   // Any fault or disturbance that can leave a state unanswered (lockstep then advances on the last
   // command after unanswered_ms instead of giving up).

@@ -1,9 +1,11 @@
 #include "plant_publisher.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "biped_lcm/plant_truth_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "channels.h"
 #include "ode/sensor_truth_source.h"
 
 namespace biped::sim {
@@ -30,7 +32,11 @@ PlantPublisher::PlantPublisher(const SilPlantOptions& o, const OdePlant& plant, 
       publish_truth_(o.publish_truth),
       robot_sensors_(o.robot.sensors, 1.0 / o.control_dt_s, o.robot.sensor_seed),
       sensor_faults_(o.sensor_faults),
-      transport_faults_(o.transport_faults) {}
+      transport_faults_(o.transport_faults),
+      sign_(o.state_keys.count > 0),
+      state_channel_(o.channel_prefix + channels::kState) {
+  if (sign_) key_ = prepareKey(*o.state_keys.newest());
+}
 
 void PlantPublisher::send(const std::uint8_t* data, int len) {
   ++counts_.states_sent;
@@ -60,7 +66,13 @@ void PlantPublisher::publishState(std::int64_t seq) {
   m.accel[1] = s.accel[1];
   m.foot_contact[0] = s.foot_contact[0];
   m.foot_contact[1] = s.foot_contact[1];
-  const int n = m.encode(buf_.data(), 0, static_cast<int>(buf_.size()));
+  int n;
+  if (sign_) {
+    last_auth_us_ = std::max(realtimeUs(), last_auth_us_ + 1);  // strictly increasing
+    n = signMessage(m, key_, kStateSenderId, last_auth_us_, state_channel_.c_str(), buf_.data(), static_cast<int>(buf_.size()));
+  } else {
+    n = m.encode(buf_.data(), 0, static_cast<int>(buf_.size()));
+  }
   state_len_ = n;
   const TransportFaults::Decision d = transport_faults_.next();
   faulted = faulted || d.drop || d.duplicate || d.reorder || d.delay_ms > 0;

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "common/message_auth.h"
 #include "ode/ode_plant.h"
 #include "plant_bus.h"
 #include "plant_cli.h"
@@ -49,6 +51,13 @@ class PlantPublisher {
   int state_len_ = 0;  // the last state as published (in buf_), for a re-send
   std::vector<std::uint8_t> held_message_;  // a state held back to be sent after the next one
   PublishCounts counts_;
+  bool sign_ = false;      // --key-file: every state signed (common/message_auth.h)
+  PreparedKey key_;
+  std::string state_channel_;
+  std::int64_t last_auth_us_ = 0;
 };
+
+// The sender id of the robot's state publisher in its states' signatures.
+inline constexpr std::int32_t kStateSenderId = 1000;
 
 }  // namespace biped::sim

@@ -1,6 +1,6 @@
 // firmware-arm: sends signed arm (or disarm) requests to a running firmware on the ARM channel.
 // Each request carries the operator's key id, a sender id and a CLOCK_REALTIME timestamp
-// (strictly increasing), signed with the key (app/command_auth.h); the firmware acts only on
+// (strictly increasing), signed with the key (common/message_auth.h); the firmware acts only on
 // requests signed with a key it holds. A request is accepted on the firmware's next fresh,
 // non-tripping state and expires after its --arm-valid-ms, so --repeat/--interval-ms keep asking
 // while a plant comes up.
@@ -13,8 +13,8 @@
 #include <iostream>
 #include <thread>
 
-#include "app/command_auth.h"
-#include "app/operator_key.h"
+#include "common/message_auth.h"
+#include "common/operator_key.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "channels.h"
 #include "common/cli_args.h"
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
                   .count();
     const std::int64_t ts = std::max(realtimeUs(), last_us + 1);  // strictly increasing, even if the clock steps back
     last_us = ts;
-    const int n = signCommand(m, *key, static_cast<std::int32_t>(sender), ts, channel.c_str(), buf.data(),
+    const int n = signMessage(m, *key, static_cast<std::int32_t>(sender), ts, channel.c_str(), buf.data(),
                               static_cast<int>(buf.size()));
     if (n < 0 || lcm_publish(lcm, channel.c_str(), buf.data(), static_cast<unsigned>(n)) != 0) ++failures;
     if (i + 1 < static_cast<int>(repeat))

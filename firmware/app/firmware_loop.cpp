@@ -29,7 +29,7 @@ FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64
       state_channel_(config.channel_prefix + channels::kState),
       command_channel_(config.channel_prefix + channels::kCommand),
       arm_channel_(config.channel_prefix + channels::kArm) {
-  receiver_.configureCommands(config.operator_keys, config.command_window, arm_channel_);
+  receiver_.configureAuth(config.operator_keys, config.auth_window, arm_channel_, state_channel_);
 }
 
 FirmwareLoop::~FirmwareLoop() { stop(); }
@@ -203,7 +203,10 @@ void FirmwareLoop::postTiming(std::int64_t now_ns) {
   t.clock_errors = clock_errors_;
   t.receive_errors = receiver_.receiveErrors();
   t.telemetry_dropped = decisions_dropped_;
-  for (int a = 0; a < kNumCommandAuth; ++a) t.operator_commands[a] = receiver_.commands().count(static_cast<CommandAuth>(a));
+  for (int a = 0; a < kNumAuthOutcomes; ++a) {
+    t.operator_commands[a] = receiver_.commands().count(static_cast<AuthOutcome>(a));
+    t.state_auth[a] = receiver_.stateAuth().count(static_cast<AuthOutcome>(a));
+  }
   telemetry_.postTiming(t);
 }
 

@@ -32,8 +32,9 @@ struct LoopConfig {
   ClockMode clock = ClockMode::kTimed;
   double duration_s = 0.0;  // 0: until stopped
   CommandSend command_send = CommandSend::kLoop;
-  OperatorKeyRing operator_keys;  // ARM/DISARM must be signed with one of these (none: all rejected)
-  CommandWindow command_window;   // how far a command's timestamp may be from the firmware's clock
+  OperatorKeyRing operator_keys;  // ARM/DISARM, and states, must be signed with one of these (none:
+                                  // every command rejected, states taken unsigned)
+  AuthWindow auth_window;         // how far a signed message's timestamp may be from the firmware's clock
   FirmwareConfig firmware;
 };
 
@@ -72,7 +73,8 @@ class FirmwareLoop {
   std::int64_t decisionsDropped() const { return decisions_dropped_; }
   std::int64_t decisionsPosted() const { return decisions_posted_; }
   std::int64_t armRequests() const { return receiver_.armRequests(); }
-  const CommandVerifier& operatorCommands() const { return receiver_.commands(); }
+  const MessageVerifier& operatorCommands() const { return receiver_.commands(); }
+  const MessageVerifier& stateAuth() const { return receiver_.stateAuth(); }
   // Counters that add up: received = valid + drops; ticks = with + without a new state;
   // valid = ticks with a new state + superseded (+ at most one still unread at the end).
   std::int64_t statesReceived() const { return receiver_.received(); }

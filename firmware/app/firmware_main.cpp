@@ -32,8 +32,8 @@ int loadOperatorKeys(biped::cli::Args& args, biped::LoopConfig& cfg, bool quiet)
   double window_ms = 1000;
   if (!args.number("command-window-ms", 1000, window_ms)) return usageError(args.error());
   if (window_ms <= 0 || window_ms > 600000) return usageError("--command-window-ms must be in (0, 600000]");
-  cfg.command_window.behind_us = cfg.command_window.ahead_us = static_cast<std::int64_t>(window_ms * 1000);
-  cfg.command_window.not_before_us = realtimeUs();
+  cfg.auth_window.behind_us = cfg.auth_window.ahead_us = static_cast<std::int64_t>(window_ms * 1000);
+  cfg.auth_window.not_before_us = realtimeUs();
   if (!initCrypto()) {
     std::cerr << "firmware: libsodium cannot initialise\n";
     return 1;
@@ -125,9 +125,13 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
     << ",\n  \"last_trip_sensor_time_s\": " << core.lastTripSensorTime() << ",\n  \"armings\": " << core.armings()
     << ",\n  \"arm_requests\": " << loop.armRequests() << ",\n  \"arms_expired\": " << core.armsExpired()
     << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"operator_commands\": {";
-  for (int a = 0; a < kNumCommandAuth; ++a)
-    o << (a ? ", " : "") << "\"" << commandAuthName(static_cast<CommandAuth>(a)) << "\": "
-      << loop.operatorCommands().count(static_cast<CommandAuth>(a));
+  for (int a = 0; a < kNumAuthOutcomes; ++a)
+    o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a)) << "\": "
+      << loop.operatorCommands().count(static_cast<AuthOutcome>(a));
+  o << "},\n  \"states_signed\": " << (loop.stateAuth().keyCount() > 0 ? "true" : "false") << ",\n  \"state_auth\": {";
+  for (int a = 0; a < kNumAuthOutcomes; ++a)
+    o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a)) << "\": "
+      << loop.stateAuth().count(static_cast<AuthOutcome>(a));
   o << "},\n  \"trip_margins\": {\"max_torso_pitch_rad\": "
     << m.max_torso_pitch_rad << ", \"min_hip_height_m\": " << m.min_hip_height_m << ", \"max_phase\": " << m.max_phase
     << ", \"max_step_time_factor\": " << m.max_step_time_factor << ", \"max_joint_excess_rad\": " << m.max_joint_excess_rad

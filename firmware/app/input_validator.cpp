@@ -9,7 +9,7 @@ namespace biped {
 const char* dropReasonName(DropReason r) {
   static const char* names[kNumDropReasons] = {"decode",     "not_finite", "out_of_range", "stale_time",
                                                "repeated_seq", "old_seq",  "wrong_size",   "other",
-                                               "seq_jump",   "utime_jump", "resyncing"};
+                                               "seq_jump",   "utime_jump", "resyncing", "unauthenticated"};
   return names[static_cast<int>(r)];
 }
 

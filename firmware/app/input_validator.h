@@ -35,8 +35,9 @@ enum class DropReason : int {
   kSeqJump = 8,
   kUtimeJump = 9,
   kResyncing = 10,
+  kUnauthenticated = 11,  // the firmware has a key and the state's signature fails (LcmStateReceiver)
 };
-inline constexpr int kNumDropReasons = 11;
+inline constexpr int kNumDropReasons = 12;
 const char* dropReasonName(DropReason r);
 
 struct ReceivedState {

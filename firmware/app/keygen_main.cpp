@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "app/operator_key.h"
+#include "common/operator_key.h"
 #include "common/cli_args.h"
 
 namespace {

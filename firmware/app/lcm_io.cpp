@@ -42,6 +42,7 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
     return false;
   }
   arm_channel_ = arm_channel;
+  state_channel_ = state_channel;
   if (lcm_subscribe(lcm_, arm_channel.c_str(), &LcmStateReceiver::onArm, this) == nullptr) {
     error = "cannot subscribe to " + arm_channel;
     lcm_destroy(lcm_);
@@ -96,13 +97,13 @@ void LcmStateReceiver::onArm(const lcm_recv_buf_t* rbuf, const char*, void* self
 
 void LcmStateReceiver::handleArm(const void* data, std::uint32_t size, std::int64_t now_us) {
   biped_lcm::arm_command_t msg{};
-  if (commands_.verify(data, size, arm_channel_.c_str(), now_us, msg) != CommandAuth::kAccepted) return;
+  if (commands_.verify(data, size, arm_channel_.c_str(), now_us, msg) != AuthOutcome::kAccepted) return;
   if (msg.action == biped_lcm::arm_command_t::ACTION_ARM) {
     arm_requests_.fetch_add(1, std::memory_order_release);
   } else if (msg.action == biped_lcm::arm_command_t::ACTION_DISARM) {
     disarm_requests_.fetch_add(1, std::memory_order_release);
   } else {
-    commands_.reclassify(CommandAuth::kAccepted, CommandAuth::kBadAction);
+    commands_.reclassify(AuthOutcome::kAccepted, AuthOutcome::kBadAction);
   }
 }
 
@@ -117,6 +118,14 @@ void LcmStateReceiver::handle(const void* data, std::uint32_t size, std::int64_t
   if (static_cast<std::uint32_t>(used) != size) {
     validator_.countDrop(DropReason::kWrongSize);
     return;
+  }
+  if (statesSigned()) {
+    const AuthOutcome a = states_.checkDecoded(data, size, state_channel_.c_str(), realtimeUs(), msg);
+    states_.record(a);
+    if (a != AuthOutcome::kAccepted) {
+      validator_.countDrop(DropReason::kUnauthenticated);
+      return;
+    }
   }
   ReceivedState r;
   r.seq = msg.seq;

@@ -2,7 +2,7 @@
 // own thread: decode, validate, hand the state to the loop through the mailbox and wake it;
 // a lockstep loop, which has nothing to do until a state arrives, receives on the loop's thread
 // instead (one hand-over fewer a tick: LCM's reading thread wakes the loop directly);
-// arm/disarm requests are verified (app/command_auth.h: signed with the operator's key, newer than
+// arm/disarm requests are verified (common/message_auth.h: signed with the operator's key, newer than
 // the sender's last, within the clock window) and only then counted into atomics the loop reads;
 // every rejection is counted by reason. A failing lcm_handle_timeout is
 // counted and backed off (10 ms), never retried hot.
@@ -18,7 +18,7 @@
 #include <string>
 #include <thread>
 
-#include "app/command_auth.h"
+#include "common/message_auth.h"
 #include "app/input_validator.h"
 #include "app/state_mailbox.h"
 #include "estimation/finite_difference_velocity.h"
@@ -59,12 +59,16 @@ class LcmStateReceiver {
   bool hasOwnThread() const { return thread_.joinable(); }
   // Handles one raw message (also the fuzzing entry point).
   void handle(const void* data, std::uint32_t size, std::int64_t received_ns);
-  // The operator's keys, the timestamp window and the ARM channel's name (the MAC covers it);
-  // before start(), or before the first handleArm when there is no bus. Without keys every
-  // operator command is rejected (kUnknownKey).
-  void configureCommands(const OperatorKeyRing& keys, const CommandWindow& window, const std::string& arm_channel) {
-    commands_.configure(keys, window);
+  // The keys, the timestamp window and the channels' names (the MAC covers them); before
+  // start(), or before the first message when there is no bus. Without keys every operator
+  // command is rejected (kUnknownKey) and states are taken unsigned, as before signing; with
+  // keys, states must be signed with one of them.
+  void configureAuth(const OperatorKeyRing& keys, const AuthWindow& window, const std::string& arm_channel,
+                     const std::string& state_channel) {
+    commands_.configure(keys, window, MessageVerifier::Replay::kPerSender);
+    states_.configure(keys, window, MessageVerifier::Replay::kNone);
     arm_channel_ = arm_channel;
+    state_channel_ = state_channel;
   }
   // Handles one raw arm_command_t received at now_us (CLOCK_REALTIME): acted on (counted in
   // armRequests() or disarmRequests()) only if commands().verify accepts it.
@@ -73,7 +77,10 @@ class LcmStateReceiver {
   std::int64_t armRequests() const { return arm_requests_.load(std::memory_order_acquire); }
   std::int64_t disarmRequests() const { return disarm_requests_.load(std::memory_order_acquire); }
   // Every operator command by outcome (accepted, or why it was rejected).
-  const CommandVerifier& commands() const { return commands_; }
+  const MessageVerifier& commands() const { return commands_; }
+  // Every state by its signature's outcome (all zero without keys: states are then not checked).
+  const MessageVerifier& stateAuth() const { return states_; }
+  bool statesSigned() const { return states_.keyCount() > 0; }
   std::int64_t receiveErrors() const { return receive_errors_.load(std::memory_order_relaxed); }
   int consecutiveReceiveErrors() const { return consecutive_errors_.load(std::memory_order_relaxed); }
   // Messages handled so far, valid or not: received = validator accepted + drops.
@@ -95,8 +102,8 @@ class LcmStateReceiver {
   lcm_t* lcm_ = nullptr;
   std::thread thread_;
   std::atomic<bool> running_{false};
-  CommandVerifier commands_;  // the thread that receives (its counts are atomic)
-  std::string arm_channel_;
+  MessageVerifier commands_, states_;  // the thread that receives (their counts are atomic)
+  std::string arm_channel_, state_channel_;
   std::atomic<std::int64_t> arm_requests_{0}, disarm_requests_{0}, receive_errors_{0};
   std::atomic<int> consecutive_errors_{0};
   sem_t arrivals_;

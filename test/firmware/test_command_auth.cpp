@@ -11,10 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "app/command_auth.h"
+#include "common/message_auth.h"
 #include "app/lcm_io.h"
-#include "app/operator_key.h"
+#include "common/operator_key.h"
 #include "biped_lcm/arm_command_t.hpp"
+#include "biped_lcm/robot_state_t.hpp"
+#include "gait_library.h"
 #include "support/allocation_counter.h"
 
 namespace biped {
@@ -37,7 +39,7 @@ Bytes signedArm(const OperatorKey& key, std::int64_t ts, std::int8_t action = bi
   m.seq = 1;
   m.action = action;
   Bytes b(256);
-  b.resize(static_cast<std::size_t>(signCommand(m, key, sender, ts, channel, b.data(), static_cast<int>(b.size()))));
+  b.resize(static_cast<std::size_t>(signMessage(m, key, sender, ts, channel, b.data(), static_cast<int>(b.size()))));
   return b;
 }
 
@@ -45,16 +47,16 @@ struct Receiver {
   StateMailbox<ReceivedState> mailbox;
   InputValidator validator;
   LcmStateReceiver rx{mailbox, validator};
-  explicit Receiver(const OperatorKeyRing& keys, CommandWindow w = {}) { rx.configureCommands(keys, w, kChannel); }
-  CommandAuth feed(const Bytes& b, std::int64_t now = kNow) {
-    const CommandVerifier& v = rx.commands();
-    std::int64_t before[kNumCommandAuth];
-    for (int a = 0; a < kNumCommandAuth; ++a) before[a] = v.count(static_cast<CommandAuth>(a));
+  explicit Receiver(const OperatorKeyRing& keys, AuthWindow w = {}) { rx.configureAuth(keys, w, kChannel, "STATE"); }
+  AuthOutcome feed(const Bytes& b, std::int64_t now = kNow) {
+    const MessageVerifier& v = rx.commands();
+    std::int64_t before[kNumAuthOutcomes];
+    for (int a = 0; a < kNumAuthOutcomes; ++a) before[a] = v.count(static_cast<AuthOutcome>(a));
     rx.handleArm(b.data(), static_cast<std::uint32_t>(b.size()), now);
-    for (int a = 0; a < kNumCommandAuth; ++a)
-      if (v.count(static_cast<CommandAuth>(a)) != before[a]) return static_cast<CommandAuth>(a);
+    for (int a = 0; a < kNumAuthOutcomes; ++a)
+      if (v.count(static_cast<AuthOutcome>(a)) != before[a]) return static_cast<AuthOutcome>(a);
     ADD_FAILURE() << "no outcome counted";
-    return CommandAuth::kAccepted;
+    return AuthOutcome::kAccepted;
   }
 };
 
@@ -66,27 +68,27 @@ class CommandAuthTest : public ::testing::Test {
 
 TEST_F(CommandAuthTest, SignedArmAndDisarmAreActedOn) {
   Receiver r(ringOf({key1_}));
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow)), CommandAuth::kAccepted);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow)), AuthOutcome::kAccepted);
   EXPECT_EQ(r.rx.armRequests(), 1);
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 1, biped_lcm::arm_command_t::ACTION_DISARM)), CommandAuth::kAccepted);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 1, biped_lcm::arm_command_t::ACTION_DISARM)), AuthOutcome::kAccepted);
   EXPECT_EQ(r.rx.disarmRequests(), 1);
   // Authentic but not a command: counted as such, never acted on.
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 2, 7)), CommandAuth::kBadAction);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 2, 7)), AuthOutcome::kBadAction);
   EXPECT_EQ(r.rx.armRequests() + r.rx.disarmRequests(), 2);
-  EXPECT_EQ(r.rx.commands().count(CommandAuth::kAccepted), 2);
+  EXPECT_EQ(r.rx.commands().count(AuthOutcome::kAccepted), 2);
 }
 
 TEST_F(CommandAuthTest, ARecordedArmReplayedLaterIsRejectedAsAReplay) {
   Receiver r(ringOf({key1_}));
   const Bytes recorded = signedArm(key1_, kNow);
-  ASSERT_EQ(r.feed(recorded), CommandAuth::kAccepted);
-  EXPECT_EQ(r.feed(recorded, kNow + 200000), CommandAuth::kReplay);  // 0.2 s later, byte for byte
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow - 1), kNow + 200000), CommandAuth::kReplay);  // older than the last
+  ASSERT_EQ(r.feed(recorded), AuthOutcome::kAccepted);
+  EXPECT_EQ(r.feed(recorded, kNow + 200000), AuthOutcome::kReplay);  // 0.2 s later, byte for byte
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow - 1), kNow + 200000), AuthOutcome::kReplay);  // older than the last
   EXPECT_EQ(r.rx.armRequests(), 1);
   // Much later it is outside the window; and a firmware started after it was signed refuses it.
-  EXPECT_EQ(r.feed(recorded, kNow + 5'000'000), CommandAuth::kTooOld);
-  Receiver restarted(ringOf({key1_}), CommandWindow{1000000, 1000000, kNow + 100});
-  EXPECT_EQ(restarted.feed(recorded, kNow + 200), CommandAuth::kTooOld);
+  EXPECT_EQ(r.feed(recorded, kNow + 5'000'000), AuthOutcome::kTooOld);
+  Receiver restarted(ringOf({key1_}), AuthWindow{1000000, 1000000, kNow + 100});
+  EXPECT_EQ(restarted.feed(recorded, kNow + 200), AuthOutcome::kTooOld);
   EXPECT_EQ(restarted.rx.armRequests(), 0);
 }
 
@@ -100,14 +102,14 @@ TEST_F(CommandAuthTest, EveryOneBitChangeIsRejectedAndAChangedBodyIsABadSignatur
       Receiver r(ringOf({key1_}));
       Bytes b = good;
       b[byte] ^= static_cast<std::uint8_t>(1u << bit);
-      const CommandAuth a = r.feed(b);
-      ASSERT_NE(a, CommandAuth::kAccepted) << "byte " << byte << " bit " << bit;
+      const AuthOutcome a = r.feed(b);
+      ASSERT_NE(a, AuthOutcome::kAccepted) << "byte " << byte << " bit " << bit;
       EXPECT_EQ(r.rx.armRequests() + r.rx.disarmRequests(), 0);
       const bool key_id = byte >= 25 && byte < 29;
-      if (byte < 8) EXPECT_EQ(a, CommandAuth::kMalformed);  // another type's fingerprint
-      else if (key_id) EXPECT_EQ(a, CommandAuth::kUnknownKey);
-      else EXPECT_EQ(a, CommandAuth::kBadSignature) << "byte " << byte << " bit " << bit;
-      bad_signature += a == CommandAuth::kBadSignature;
+      if (byte < 8) EXPECT_EQ(a, AuthOutcome::kMalformed);  // another type's fingerprint
+      else if (key_id) EXPECT_EQ(a, AuthOutcome::kUnknownKey);
+      else EXPECT_EQ(a, AuthOutcome::kBadSignature) << "byte " << byte << " bit " << bit;
+      bad_signature += a == AuthOutcome::kBadSignature;
     }
   }
   EXPECT_EQ(bad_signature, 8 * (static_cast<int>(good.size()) - 8 - 4));
@@ -119,54 +121,54 @@ TEST_F(CommandAuthTest, UnsignedForeignAndUnknownKeysAreRejected) {
   m.action = biped_lcm::arm_command_t::ACTION_DISARM;
   Bytes b(static_cast<std::size_t>(m.getEncodedSize()));
   m.encode(b.data(), 0, static_cast<int>(b.size()));
-  EXPECT_EQ(r.feed(b), CommandAuth::kUnknownKey);  // unsigned: key id 0, no MAC
+  EXPECT_EQ(r.feed(b), AuthOutcome::kUnknownKey);  // unsigned: key id 0, no MAC
   m.auth.key_id = 1;
   m.encode(b.data(), 0, static_cast<int>(b.size()));
-  EXPECT_EQ(r.feed(b), CommandAuth::kBadSignature);  // the right key id, no MAC
-  EXPECT_EQ(r.feed(Bytes(b.begin(), b.begin() + 25)), CommandAuth::kMalformed);  // the old, unsigned size
+  EXPECT_EQ(r.feed(b), AuthOutcome::kBadSignature);  // the right key id, no MAC
+  EXPECT_EQ(r.feed(Bytes(b.begin(), b.begin() + 25)), AuthOutcome::kMalformed);  // the old, unsigned size
   Bytes longer = b;
   longer.push_back(0);
-  EXPECT_EQ(r.feed(longer), CommandAuth::kMalformed);
-  EXPECT_EQ(r.feed(signedArm(generateOperatorKey(1), kNow)), CommandAuth::kBadSignature);  // a foreign key, same id
-  EXPECT_EQ(r.feed(signedArm(generateOperatorKey(99), kNow)), CommandAuth::kUnknownKey);
+  EXPECT_EQ(r.feed(longer), AuthOutcome::kMalformed);
+  EXPECT_EQ(r.feed(signedArm(generateOperatorKey(1), kNow)), AuthOutcome::kBadSignature);  // a foreign key, same id
+  EXPECT_EQ(r.feed(signedArm(generateOperatorKey(99), kNow)), AuthOutcome::kUnknownKey);
   EXPECT_EQ(r.feed(signedArm(key1_, kNow, biped_lcm::arm_command_t::ACTION_ARM, 1, "OTHER_ROBOT_ARM")),
-            CommandAuth::kBadSignature);  // signed for another channel
+            AuthOutcome::kBadSignature);  // signed for another channel
   Receiver keyless(OperatorKeyRing{});
-  EXPECT_EQ(keyless.feed(signedArm(key1_, kNow)), CommandAuth::kUnknownKey);  // no key file: nothing is accepted
+  EXPECT_EQ(keyless.feed(signedArm(key1_, kNow)), AuthOutcome::kUnknownKey);  // no key file: nothing is accepted
   EXPECT_EQ(r.rx.armRequests() + r.rx.disarmRequests() + keyless.rx.armRequests(), 0);
   EXPECT_EQ(r.rx.commands().rejected(), 7);
 }
 
 TEST_F(CommandAuthTest, TimestampsOutsideTheWindowAreRejected) {
-  Receiver r(ringOf({key1_}), CommandWindow{1000000, 500000, 0});
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 500001)), CommandAuth::kTooFarAhead);
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow - 1000001)), CommandAuth::kTooOld);
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 500000)), CommandAuth::kAccepted);
+  Receiver r(ringOf({key1_}), AuthWindow{1000000, 500000, 0});
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 500001)), AuthOutcome::kTooFarAhead);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow - 1000001)), AuthOutcome::kTooOld);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 500000)), AuthOutcome::kAccepted);
   // A far-future command never poisons the sender's window: the next genuine one still passes.
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 3'600'000'000)), CommandAuth::kTooFarAhead);
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 500001), kNow + 100), CommandAuth::kAccepted);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 3'600'000'000)), AuthOutcome::kTooFarAhead);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 500001), kNow + 100), AuthOutcome::kAccepted);
 }
 
 TEST_F(CommandAuthTest, ReplayWindowsArePerSenderAndTheTableIsBounded) {
   Receiver r(ringOf({key1_}));
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, 1)), CommandAuth::kAccepted);
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow - 10, 1, 2)), CommandAuth::kAccepted);  // another sender, its own clock
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow - 5, 1, 1)), CommandAuth::kReplay);
-  for (int s = 3; s <= CommandVerifier::kMaxSenders; ++s) EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, s)), CommandAuth::kAccepted);
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, 1000)), CommandAuth::kSenderTableFull);
-  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 1, 1, 1)), CommandAuth::kAccepted);  // known senders go on
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, 1)), AuthOutcome::kAccepted);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow - 10, 1, 2)), AuthOutcome::kAccepted);  // another sender, its own clock
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow - 5, 1, 1)), AuthOutcome::kReplay);
+  for (int s = 3; s <= MessageVerifier::kMaxSenders; ++s) EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, s)), AuthOutcome::kAccepted);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, 1000)), AuthOutcome::kSenderTableFull);
+  EXPECT_EQ(r.feed(signedArm(key1_, kNow + 1, 1, 1)), AuthOutcome::kAccepted);  // known senders go on
 }
 
 TEST_F(CommandAuthTest, RotationAcceptsBothKeysThenOnlyTheNewOne) {
   const OperatorKey key2 = generateOperatorKey(2);
   Receiver during(ringOf({key1_, key2}));
-  EXPECT_EQ(during.feed(signedArm(key1_, kNow)), CommandAuth::kAccepted);
-  EXPECT_EQ(during.feed(signedArm(key2, kNow + 1)), CommandAuth::kAccepted);
-  EXPECT_EQ(during.feed(signedArm(key1_, kNow + 2)), CommandAuth::kAccepted);  // one window per sender, any key
+  EXPECT_EQ(during.feed(signedArm(key1_, kNow)), AuthOutcome::kAccepted);
+  EXPECT_EQ(during.feed(signedArm(key2, kNow + 1)), AuthOutcome::kAccepted);
+  EXPECT_EQ(during.feed(signedArm(key1_, kNow + 2)), AuthOutcome::kAccepted);  // one window per sender, any key
   EXPECT_EQ(during.rx.armRequests(), 3);
   Receiver after(ringOf({key2}));
-  EXPECT_EQ(after.feed(signedArm(key1_, kNow + 3)), CommandAuth::kUnknownKey);
-  EXPECT_EQ(after.feed(signedArm(key2, kNow + 4)), CommandAuth::kAccepted);
+  EXPECT_EQ(after.feed(signedArm(key1_, kNow + 3)), AuthOutcome::kUnknownKey);
+  EXPECT_EQ(after.feed(signedArm(key2, kNow + 4)), AuthOutcome::kAccepted);
 }
 
 TEST_F(CommandAuthTest, CheckingAllocatesNothing) {
@@ -182,9 +184,67 @@ TEST_F(CommandAuthTest, CheckingAllocatesNothing) {
     r.rx.handleArm(flipped.data(), static_cast<std::uint32_t>(flipped.size()), kNow);
   }
   EXPECT_EQ(scope.allocations(), 0u);
-  EXPECT_EQ(r.rx.commands().count(CommandAuth::kAccepted), 200);
-  EXPECT_EQ(r.rx.commands().count(CommandAuth::kReplay), 200);
-  EXPECT_EQ(r.rx.commands().count(CommandAuth::kBadSignature), 200);
+  EXPECT_EQ(r.rx.commands().count(AuthOutcome::kAccepted), 200);
+  EXPECT_EQ(r.rx.commands().count(AuthOutcome::kReplay), 200);
+  EXPECT_EQ(r.rx.commands().count(AuthOutcome::kBadSignature), 200);
+}
+
+// The state stream: with a key, only states signed with it reach the validator; a forged
+// plausible successor (seq + 1, utime + 1 ms), which the validator alone takes, is dropped.
+biped_lcm::robot_state_t plausibleState(std::int64_t seq) {
+  const GaitParameters& g = gains::kGaits[0];
+  biped_lcm::robot_state_t s{};
+  s.seq = seq;
+  s.utime = 1000 * seq;
+  const int order[kNumPhysicalJoints] = {kStanceHip, kStanceKnee, kSwingHip, kSwingKnee, kShoulder, kElbow};
+  for (int j = 0; j < kNumPhysicalJoints; ++j) s.joint_position[j] = g.fixed_point[order[j]];
+  s.has_joint_velocity = true;
+  s.imu_pitch = g.fixed_point[kTorsoPitch];
+  s.foot_contact[0] = true;
+  return s;
+}
+
+Bytes encodeState(biped_lcm::robot_state_t s, const OperatorKey* key) {
+  Bytes b(512);
+  if (key == nullptr) b.resize(static_cast<std::size_t>(s.encode(b.data(), 0, static_cast<int>(b.size()))));
+  else b.resize(static_cast<std::size_t>(signMessage(s, *key, 1000, realtimeUs(), "STATE", b.data(), static_cast<int>(b.size()))));
+  return b;
+}
+
+TEST_F(CommandAuthTest, WithAKeyOnlySignedStatesReachTheValidator) {
+  Receiver unkeyed(OperatorKeyRing{});
+  Receiver keyed(ringOf({key1_}));
+  const OperatorKey other = generateOperatorKey(1);
+  for (Receiver* r : {&unkeyed, &keyed}) {
+    const OperatorKey* key = r == &keyed ? &key1_ : nullptr;
+    for (int seq = 1; seq <= 3; ++seq) {
+      const Bytes b = encodeState(plausibleState(seq), key);
+      r->rx.handle(b.data(), static_cast<std::uint32_t>(b.size()), 0);
+    }
+    const Bytes forged = encodeState(plausibleState(4), nullptr);  // the attacker's successor, unsigned
+    r->rx.handle(forged.data(), static_cast<std::uint32_t>(forged.size()), 0);
+    const Bytes foreign = encodeState(plausibleState(4), &other);  // signed with another key
+    r->rx.handle(foreign.data(), static_cast<std::uint32_t>(foreign.size()), 0);
+  }
+  // Without a key the forged successor is taken (and the foreign-key copy is a repeated seq).
+  EXPECT_EQ(unkeyed.validator.accepted(), 4);
+  EXPECT_EQ(unkeyed.validator.drops(DropReason::kRepeatedSeq), 1);
+  EXPECT_FALSE(unkeyed.rx.statesSigned());
+  // With the key: both dropped as unauthenticated, by reason; the genuine stream goes on.
+  EXPECT_EQ(keyed.validator.accepted(), 3);
+  EXPECT_EQ(keyed.validator.drops(DropReason::kUnauthenticated), 2);
+  EXPECT_EQ(keyed.rx.stateAuth().count(AuthOutcome::kUnknownKey), 1);
+  EXPECT_EQ(keyed.rx.stateAuth().count(AuthOutcome::kBadSignature), 1);
+  const Bytes next = encodeState(plausibleState(4), &key1_);
+  keyed.rx.handle(next.data(), static_cast<std::uint32_t>(next.size()), 0);
+  EXPECT_EQ(keyed.validator.accepted(), 4);
+  // Checking a state allocates nothing either.
+  std::vector<Bytes> states;
+  for (int seq = 5; seq < 105; ++seq) states.push_back(encodeState(plausibleState(seq), &key1_));
+  test::AllocationScope scope;
+  for (const Bytes& b : states) keyed.rx.handle(b.data(), static_cast<std::uint32_t>(b.size()), 0);
+  EXPECT_EQ(scope.allocations(), 0u);
+  EXPECT_EQ(keyed.validator.accepted(), 104);
 }
 
 // Key files: written 0600, read back; refused when the group or others may read or write them.

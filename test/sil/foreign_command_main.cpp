@@ -24,7 +24,7 @@
 #include <thread>
 #include <vector>
 
-#include "app/command_auth.h"
+#include "common/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "channels.h"
 #include "common/cli_args.h"
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
     biped_lcm::arm_command_t m{};
     m.action = action;
     Bytes b(256);
-    b.resize(static_cast<std::size_t>(signCommand(m, key, 7, ts, channel.c_str(), b.data(), static_cast<int>(b.size()))));
+    b.resize(static_cast<std::size_t>(signMessage(m, key, 7, ts, channel.c_str(), b.data(), static_cast<int>(b.size()))));
     return b;
   };
   const std::int8_t kArm = biped_lcm::arm_command_t::ACTION_ARM, kDisarm = biped_lcm::arm_command_t::ACTION_DISARM;

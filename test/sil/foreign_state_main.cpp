@@ -6,6 +6,11 @@
 //                                       utime + 1 ms: a seq jump only
 //   foreign-state URL --jump utime      a copy of the next genuine state with seq + 1 and
 //                                       utime + 1e14 us: a utime jump only
+//   foreign-state URL --jump next       a copy of the next genuine state with seq + 1 and
+//                                       utime + 1 ms: a plausible successor, which the validator
+//                                       takes (only a signature tells it from the genuine one)
+//   ... --key-file FILE                 (last) sign it with that key file's newest key: a faulty
+//                                       publisher that holds the key; without, it is unsigned
 // Exit code 0 when published, 1 otherwise (no genuine state within 2 s with --jump).
 #include <lcm/lcm.h>
 
@@ -16,6 +21,7 @@
 #include <vector>
 
 #include "biped_lcm/robot_state_t.hpp"
+#include "common/message_auth.h"
 #include "channels.h"
 #include "lcm_bus.h"
 
@@ -35,10 +41,19 @@ void onState(const lcm_recv_buf_t* rbuf, const char*, void* user) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  biped::OperatorKeyRing keys;
+  if (argc > 2 && std::strcmp(argv[argc - 2], "--key-file") == 0) {
+    std::string error;
+    if (!biped::initCrypto() || biped::readOperatorKeys(argv[argc - 1], keys, error) != biped::KeyFileStatus::kOk) {
+      std::fprintf(stderr, "foreign-state: %s\n", error.c_str());
+      return 1;
+    }
+    argc -= 2;
+  }
   const char* url = argc > 1 ? argv[1] : biped::channels::kDefaultUrl;
   const bool follow = argc > 3 && std::strcmp(argv[2], "--jump") == 0;
-  if (follow && std::strcmp(argv[3], "seq") != 0 && std::strcmp(argv[3], "utime") != 0) {
-    std::fprintf(stderr, "foreign-state: --jump takes seq or utime\n");
+  if (follow && std::strcmp(argv[3], "seq") != 0 && std::strcmp(argv[3], "utime") != 0 && std::strcmp(argv[3], "next") != 0) {
+    std::fprintf(stderr, "foreign-state: --jump takes seq, utime or next\n");
     return 2;
   }
   lcm_t* lcm = biped::openLcmBus(url);
@@ -55,9 +70,9 @@ int main(int argc, char** argv) {
       return 1;
     }
     s = f.state;
-    const bool seq_jump = std::strcmp(argv[3], "seq") == 0;
+    const bool seq_jump = std::strcmp(argv[3], "seq") == 0, next = std::strcmp(argv[3], "next") == 0;
     s.seq += seq_jump ? (std::int64_t{1} << 40) : 1;
-    s.utime += seq_jump ? 1000 : 100'000'000'000'000;
+    s.utime += seq_jump || next ? 1000 : 100'000'000'000'000;
   } else {
     s.seq = argc > 3 ? std::atoll(argv[2]) : (std::int64_t{1} << 62);
     s.utime = argc > 3 ? std::atoll(argv[3]) : 100'000'000'000'000;
@@ -65,7 +80,13 @@ int main(int argc, char** argv) {
     s.foot_contact[0] = s.foot_contact[1] = true;
   }
   std::vector<std::uint8_t> buf(static_cast<std::size_t>(s.getEncodedSize()));
-  s.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  if (keys.count > 0) {
+    biped::signMessage(s, *keys.newest(), 1000, biped::realtimeUs(), biped::channels::kState, buf.data(),
+                       static_cast<int>(buf.size()));
+  } else {
+    s.auth = biped_lcm::message_auth_t{};  // unsigned (a copy would otherwise carry the genuine, now wrong, MAC)
+    s.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  }
   const int rc = lcm_publish(lcm, biped::channels::kState, buf.data(), static_cast<unsigned>(buf.size()));
   lcm_destroy(lcm);
   std::printf("foreign-state: seq %lld utime %lld published (%s)\n", static_cast<long long>(s.seq),

@@ -58,7 +58,7 @@ PY
 "$bin/firmware" --arm-at-start --stale-ms 300 --trip-overruns 50 --key-file "$out/operator.key" --quiet --stats-json "$out/fw2.json" > /dev/null &
 fw=$!
 sleep 0.3
-"$bin/sil-plant" --mode realtime --steps 1000 --quiet > /dev/null &
+"$bin/sil-plant" --mode realtime --steps 1000 --key-file "$out/operator.key" --quiet > /dev/null &
 plant=$!
 sleep 2
 kill -9 $plant
@@ -66,7 +66,7 @@ wait $plant 2>/dev/null || true
 sleep 0.5
 "$bin/firmware-arm" --key-file "$out/operator.key" --repeat 40 --interval-ms 20 &
 arm=$!
-plant_rc=0; "$bin/sil-plant" --mode realtime --steps 8 --quiet --json "$out/plant2.json" > /dev/null || plant_rc=$?
+plant_rc=0; "$bin/sil-plant" --mode realtime --steps 8 --key-file "$out/operator.key" --quiet --json "$out/plant2.json" > /dev/null || plant_rc=$?
 wait $arm
 kill -INT $fw
 wait $fw

@@ -6,10 +6,16 @@
 # genuine id and under its own id, far-future) and replays every captured genuine ARM as is and
 # with one bit flipped. The walk must go on to its last step: no disarm trip, never re-armed, the
 # 5 genuine ARMs accepted, and every forged or replayed message counted as rejected, by reason.
+# The plant signs its states with the same key; three forged states go in too (foreign-state): one
+# of its own (seq 2^62) and a plausible successor of a genuine state (seq + 1, utime + 1 ms, which
+# the validator alone would take), both unsigned, and that successor signed with a foreign key:
+# all three dropped as unauthenticated, by reason.
 set -euo pipefail
 bin=$1; out=$(mktemp -d)
 trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 "$bin/firmware-keygen" --out "$out/operator.key" > /dev/null
+"$bin/firmware-keygen" --out "$out/foreign.key" > /dev/null  # the same key id 1, another secret
+url="udpm://239.255.76.67:7667?ttl=0"
 
 run() {  # run MODE
   local mode=$1 fw_clock=()
@@ -20,7 +26,7 @@ run() {  # run MODE
     --stats-json "$out/$mode-fw.json" > /dev/null &
   local fw=$!
   sleep 0.3
-  "$bin/sil-plant" --mode "$mode" --steps 20 --quiet --json "$out/$mode-plant.json" > /dev/null &
+  "$bin/sil-plant" --mode "$mode" --steps 20 --key-file "$out/operator.key" --quiet --json "$out/$mode-plant.json" > /dev/null &
   local plant=$!
   sleep 1.5
   "$bin/foreign-command" --capture-s 1 --count 5 > "$out/$mode-foreign.json" &
@@ -28,6 +34,9 @@ run() {  # run MODE
   sleep 0.2
   "$bin/firmware-arm" --key-file "$out/operator.key" --repeat 5 --interval-ms 20
   wait $foreign
+  "$bin/foreign-state" "$url" > /dev/null
+  "$bin/foreign-state" "$url" --jump next > /dev/null
+  "$bin/foreign-state" "$url" --jump next --key-file "$out/foreign.key" > /dev/null
   local midwalk=1
   kill -0 $plant 2>/dev/null || midwalk=0
   local plant_rc=0
@@ -51,9 +60,14 @@ rejected = sum(v for k, v in cmds.items() if k != "accepted")
 assert rejected == f["sent"], (rejected, f)
 for reason, n in f["expected"].items():
     assert cmds[reason] == n, (reason, cmds, f)
+st = s["state_auth"]
+assert s["states_signed"] and st["unknown_key"] == 2 and st["bad_signature"] == 1, st
+assert sum(v for k, v in st.items() if k != "accepted") == 3 and s["drops"]["unauthenticated"] == 3, (st, s["drops"])
+assert st["accepted"] >= s["valid_states"] > 0, (st, s["valid_states"])
 print(f"{mode}: 20/20 steps, no fall, no disarm, armed once; {f['sent']} forged or replayed commands mid-walk, "
       f"all rejected: " + ", ".join(f"{k} {v}" for k, v in cmds.items() if v and k != "accepted") +
-      f"; the 5 genuine ARMs accepted (ignored: already walking)")
+      f"; the 5 genuine ARMs accepted (ignored: already walking); signed states: {st['accepted']} accepted, "
+      f"3 forged dropped (unknown_key {st['unknown_key']}, bad_signature {st['bad_signature']})")
 PY
 }
 

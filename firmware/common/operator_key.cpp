@@ -1,4 +1,4 @@
-#include "app/operator_key.h"
+#include "common/operator_key.h"
 
 #include <fcntl.h>
 #include <sodium.h>
