@@ -8,8 +8,10 @@
 //     bytes, selected by a mask, then encoded properly and handled, so NaN, infinities, huge and
 //     subnormal values reach the validator and, when accepted, the controller.
 // After each handle() the mailbox is read and a fresh state runs one FirmwareCore tick.
-// Signed operator commands (issue 25) take the same bytes twice more:
-//  3. as a raw message for LcmStateReceiver::handleArm() (the receiver holds a fixed key);
+// Signed messages (issue 25): a second receiver holds a fixed key. It takes the raw bytes of 1 as
+// a state (the signature check on anything), the state of 2 signed with its key (which must pass
+// the check: never dropped as unauthenticated), and the same bytes twice more as commands:
+//  3. as a raw message for LcmStateReceiver::handleArm();
 //  4. as the fields of an arm_command_t (action, seq, utime, key id, sender, timestamp offset)
 //     signed with that key, then with one bit flipped where the bytes say (or none): a flipped
 //     message must never be accepted, and every message must be counted exactly once.
@@ -43,6 +45,10 @@ struct Pieces {
   biped::StateMailbox<ReceivedState> mailbox;
   biped::InputValidator validator;
   biped::LcmStateReceiver receiver{mailbox, validator};
+  // With a key: signed states and commands (its own mailbox and validator, not ticked).
+  biped::StateMailbox<ReceivedState> keyed_mailbox;
+  biped::InputValidator keyed_validator;
+  biped::LcmStateReceiver keyed{keyed_mailbox, keyed_validator};
   biped::FirmwareCore core{biped::gains::kGaits, biped::gains::kGaitCount, fuzzConfig()};
   std::uint64_t version = 0;
   std::int64_t now_ns = 1'000'000'000;
@@ -50,12 +56,18 @@ struct Pieces {
 };
 
 constexpr const char* kArmChannel = "ARM";
+constexpr const char* kStateChannel = "STATE";
 constexpr std::int64_t kNowUs = 1'800'000'000'000'000;  // the receiver's CLOCK_REALTIME, fixed
 
 biped::OperatorKey fuzzKey() {
   biped::OperatorKey k;
   k.id = 1;
   for (int i = 0; i < biped::kOperatorKeyBytes; ++i) k.bytes[i] = static_cast<std::uint8_t>(i * 7 + 1);
+  return k;
+}
+
+const biped::PreparedKey& preparedFuzzKey() {
+  static const biped::PreparedKey k = biped::prepareKey(fuzzKey());
   return k;
 }
 
@@ -66,7 +78,7 @@ Pieces& pieces() {
     biped::OperatorKeyRing ring;
     ring.keys[0] = fuzzKey();
     ring.count = 1;
-    q->receiver.configureAuth(ring, biped::AuthWindow{}, kArmChannel, "STATE");
+    q->keyed.configureAuth(ring, biped::AuthWindow{}, kArmChannel, kStateChannel);
     return q;
   }();
   return *p;
@@ -80,13 +92,13 @@ std::int64_t commandsCounted(const biped::LcmStateReceiver& r) {
 
 // One operator command through the receiver: counted exactly once; acted on only if accepted.
 void handleCommand(Pieces& p, const std::uint8_t* data, std::uint32_t size, bool must_reject) {
-  const std::int64_t counted = commandsCounted(p.receiver), accepted = p.receiver.commands().count(biped::AuthOutcome::kAccepted);
-  const std::int64_t acted = p.receiver.armRequests() + p.receiver.disarmRequests();
-  p.receiver.handleArm(data, size, kNowUs);
-  if (commandsCounted(p.receiver) != counted + 1) std::abort();
-  const bool was_accepted = p.receiver.commands().count(biped::AuthOutcome::kAccepted) != accepted;
+  const std::int64_t counted = commandsCounted(p.keyed), accepted = p.keyed.commands().count(biped::AuthOutcome::kAccepted);
+  const std::int64_t acted = p.keyed.armRequests() + p.keyed.disarmRequests();
+  p.keyed.handleArm(data, size, kNowUs);
+  if (commandsCounted(p.keyed) != counted + 1) std::abort();
+  const bool was_accepted = p.keyed.commands().count(biped::AuthOutcome::kAccepted) != accepted;
   if (must_reject && was_accepted) std::abort();  // a changed bit got through
-  if (p.receiver.armRequests() + p.receiver.disarmRequests() != acted + (was_accepted ? 1 : 0)) std::abort();
+  if (p.keyed.armRequests() + p.keyed.disarmRequests() != acted + (was_accepted ? 1 : 0)) std::abort();
 }
 
 // Reads the mailbox; a new state runs one tick. Also checks what must hold for any input.
@@ -148,6 +160,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto raw_size = static_cast<std::uint32_t>(size > 0xffffffffu ? 0xffffffffu : size);
   p.receiver.handle(data, raw_size, p.now_ns);
   tickIfFresh(p);
+  p.keyed_validator.resetOrdering();
+  p.keyed.handle(data, raw_size, p.now_ns);
 
   // 3. Raw bytes as an operator command.
   handleCommand(p, data, raw_size, false);
@@ -207,5 +221,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (n != kEncodedSize) std::abort();  // a fixed-size message always encodes to its size
   p.receiver.handle(buf, static_cast<std::uint32_t>(n), p.now_ns);
   tickIfFresh(p);
+  // The same state signed: it must pass the signature check.
+  const biped::PreparedKey& key = preparedFuzzKey();
+  const std::int64_t passed = p.keyed.stateAuth().count(biped::AuthOutcome::kAccepted);
+  const int m = biped::signMessage(s, key, 1000, biped::realtimeUs(), kStateChannel, buf, static_cast<int>(sizeof buf));
+  if (m != kEncodedSize) std::abort();
+  p.keyed.handle(buf, static_cast<std::uint32_t>(m), p.now_ns);
+  if (p.keyed.stateAuth().count(biped::AuthOutcome::kAccepted) != passed + 1) std::abort();
   return 0;
 }
