@@ -1,7 +1,8 @@
 // Cost of signed messages (docs/safety.md, "Signed messages"): signing and checking an operator
 // command (arm_command_t: encode + HMAC-SHA-512-256; decode + HMAC + constant-time compare +
 // window + sender table) and a robot_state_t of the 1 kHz state stream (the same, without the
-// sender table), next to the state's bare encode and decode. Keys prepared as the firmware does. Run: build/bin/bench-control --benchmark_filter=Sign\|Verify\|State
+// sender table), next to the state's bare encode and decode. Keys prepared as the firmware does.
+// Run: build/bin/bench-control --benchmark_filter='Sign|Verify|State'
 #include <benchmark/benchmark.h>
 
 #include <array>

@@ -92,7 +92,8 @@ std::int64_t commandsCounted(const biped::LcmStateReceiver& r) {
 
 // One operator command through the receiver: counted exactly once; acted on only if accepted.
 void handleCommand(Pieces& p, const std::uint8_t* data, std::uint32_t size, bool must_reject) {
-  const std::int64_t counted = commandsCounted(p.keyed), accepted = p.keyed.commands().count(biped::AuthOutcome::kAccepted);
+  const std::int64_t counted = commandsCounted(p.keyed);
+  const std::int64_t accepted = p.keyed.commands().count(biped::AuthOutcome::kAccepted);
   const std::int64_t acted = p.keyed.armRequests() + p.keyed.disarmRequests();
   p.keyed.handleArm(data, size, kNowUs);
   if (commandsCounted(p.keyed) != counted + 1) std::abort();

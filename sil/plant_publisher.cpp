@@ -69,7 +69,8 @@ void PlantPublisher::publishState(std::int64_t seq) {
   int n;
   if (sign_) {
     last_auth_us_ = std::max(realtimeUs(), last_auth_us_ + 1);  // strictly increasing
-    n = signMessage(m, key_, kStateSenderId, last_auth_us_, state_channel_.c_str(), buf_.data(), static_cast<int>(buf_.size()));
+    n = signMessage(m, key_, kStateSenderId, last_auth_us_, state_channel_.c_str(), buf_.data(),
+                    static_cast<int>(buf_.size()));
   } else {
     n = m.encode(buf_.data(), 0, static_cast<int>(buf_.size()));
   }

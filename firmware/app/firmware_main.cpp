@@ -24,9 +24,9 @@ int usageError(const std::string& m) {
   return biped::cli::kExitUsage;
 }
 
-// The operator's keys (--key-file or the default path) and the commands' clock window. A missing
-// default file is no error (the firmware then rejects every operator command); an unsafe or
-// malformed file, or a missing --key-file, is (exit 1).
+// The robot's keys (--key-file or the default path) and the signed messages' clock window. A
+// missing default file is no error (the firmware then rejects every operator command and takes
+// unsigned states); an unsafe or malformed file, or a missing --key-file, is (exit 1).
 int loadOperatorKeys(biped::cli::Args& args, biped::LoopConfig& cfg, bool quiet) {
   using namespace biped;
   double window_ms = 1000;
@@ -47,7 +47,7 @@ int loadOperatorKeys(biped::cli::Args& args, biped::LoopConfig& cfg, bool quiet)
   }
   if (st == KeyFileStatus::kMissing && !quiet) {
     std::cerr << "firmware: no operator key file (" << path
-              << "): every ARM/DISARM request will be rejected (make one with firmware-keygen)\n";
+              << "): every ARM/DISARM request will be rejected and states taken unsigned (make one with firmware-keygen)\n";
   } else if (!quiet) {
     std::cerr << "firmware: operator key file " << path << ": key id";
     for (int i = 0; i < cfg.operator_keys.count; ++i) std::cerr << (i ? ", " : " ") << cfg.operator_keys.keys[i].id;
@@ -162,8 +162,8 @@ int main(int argc, char** argv) {
                   {"safe-mode", true, "damping (default: u = -2 qd while states are fresh, zero torque once stale) or zero", "ACTION"},
                   {"arm-at-start", false, "arm on the first valid state (the SIL harness; otherwise wait for an ARM request)", ""},
                   {"ramp-ms", true, "torque ramp-in after arming, sensor time (default 50; 0: none)", "MS"},
-                  {"key-file", true, "the operator's key file (firmware-keygen; mode 0600): ARM/DISARM must be signed with a key in it (default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key; none there: every request is rejected)", "FILE"},
-                  {"command-window-ms", true, "an operator command's timestamp may be this far behind or ahead of the firmware's clock (default 1000)", "MS"},
+                  {"key-file", true, "the robot's key file (firmware-keygen; mode 0600): ARM/DISARM requests and states must be signed with a key in it (default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key; none there: every request is rejected, states are taken unsigned)", "FILE"},
+                  {"command-window-ms", true, "a signed command's or state's timestamp may be this far behind or ahead of the firmware's clock (default 1000)", "MS"},
                   {"arm-valid-ms", true, "an arm request not accepted within this expires (default 500)", "MS"},
                   {"trip-torso-pitch", true, "fall trip: |torso pitch| above this (default 0.7 rad)", "RAD"},
                   {"trip-hip-height", true, "fall trip: hip height above the stance toe below this (default 0.55 m)", "M"},

@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
   if (args.has("drop")) {
     const OperatorKey* k = ring.find(static_cast<std::int32_t>(drop));
     if (k == nullptr) return fail("no key id " + std::to_string(static_cast<int>(drop)) + " in " + path);
-    if (ring.count == 1) return fail("key id " + std::to_string(static_cast<int>(drop)) + " is the only key in " + path);
+    if (ring.count == 1)
+      return fail("key id " + std::to_string(static_cast<int>(drop)) + " is the only key in " + path);
     if (k == &ring.keys[0]) ring.keys[0] = ring.keys[1];
     ring.count = 1;
     if (!writeOperatorKeys(path, ring, true, error)) return fail(error);

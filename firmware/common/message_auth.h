@@ -54,8 +54,8 @@ std::int64_t realtimeUs();
 // Fills msg.auth (key id, sender id, timestamp, MAC) and encodes msg into buf: the encoded size,
 // or -1 if buf is too small. Msg must end with a message_auth_t named auth.
 template <typename Msg>
-int signMessage(Msg& msg, const PreparedKey& key, std::int32_t sender_id, std::int64_t timestamp_us, const char* channel,
-                std::uint8_t* buf, int capacity) {
+int signMessage(Msg& msg, const PreparedKey& key, std::int32_t sender_id, std::int64_t timestamp_us,
+                const char* channel, std::uint8_t* buf, int capacity) {
   msg.auth.key_id = key.id;
   msg.auth.sender_id = sender_id;
   msg.auth.timestamp_us = timestamp_us;
@@ -67,8 +67,8 @@ int signMessage(Msg& msg, const PreparedKey& key, std::int32_t sender_id, std::i
   return n;
 }
 template <typename Msg>
-int signMessage(Msg& msg, const OperatorKey& key, std::int32_t sender_id, std::int64_t timestamp_us, const char* channel,
-                std::uint8_t* buf, int capacity) {
+int signMessage(Msg& msg, const OperatorKey& key, std::int32_t sender_id, std::int64_t timestamp_us,
+                const char* channel, std::uint8_t* buf, int capacity) {
   return signMessage(msg, prepareKey(key), sender_id, timestamp_us, channel, buf, capacity);
 }
 

@@ -39,7 +39,8 @@ bool parseKeyLine(const std::string& line, OperatorKey& key) {
   std::istringstream in(line);
   long long id = 0;
   std::string hex, extra;
-  if (!(in >> id >> hex) || (in >> extra) || id < 0 || id > 0x7fffffff || hex.size() != 2 * kOperatorKeyBytes) return false;
+  if (!(in >> id >> hex) || (in >> extra) || id < 0 || id > 0x7fffffff || hex.size() != 2 * kOperatorKeyBytes)
+    return false;
   key.id = static_cast<std::int32_t>(id);
   for (int i = 0; i < kOperatorKeyBytes; ++i) {
     const int hi = hexDigit(hex[2 * i]), lo = hexDigit(hex[2 * i + 1]);
@@ -96,7 +97,8 @@ KeyFileStatus readOperatorKeys(const std::string& path, OperatorKeyRing& ring, s
       error = path + ":" + std::to_string(line_no) + ": key id " + std::to_string(key.id) + " appears twice";
       ok = false;
     } else if (ring.count == kMaxOperatorKeys) {
-      error = path + ": more than " + std::to_string(kMaxOperatorKeys) + " keys (the current one and the next, during a rotation)";
+      error = path + ": more than " + std::to_string(kMaxOperatorKeys) +
+              " keys (the current one and the next, during a rotation)";
       ok = false;
     } else {
       ring.keys[ring.count++] = key;

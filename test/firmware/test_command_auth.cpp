@@ -154,7 +154,8 @@ TEST_F(CommandAuthTest, ReplayWindowsArePerSenderAndTheTableIsBounded) {
   EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, 1)), AuthOutcome::kAccepted);
   EXPECT_EQ(r.feed(signedArm(key1_, kNow - 10, 1, 2)), AuthOutcome::kAccepted);  // another sender, its own clock
   EXPECT_EQ(r.feed(signedArm(key1_, kNow - 5, 1, 1)), AuthOutcome::kReplay);
-  for (int s = 3; s <= MessageVerifier::kMaxSenders; ++s) EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, s)), AuthOutcome::kAccepted);
+  for (int s = 3; s <= MessageVerifier::kMaxSenders; ++s)
+    EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, s)), AuthOutcome::kAccepted);
   EXPECT_EQ(r.feed(signedArm(key1_, kNow, 1, 1000)), AuthOutcome::kSenderTableFull);
   EXPECT_EQ(r.feed(signedArm(key1_, kNow + 1, 1, 1)), AuthOutcome::kAccepted);  // known senders go on
 }
@@ -207,7 +208,9 @@ biped_lcm::robot_state_t plausibleState(std::int64_t seq) {
 Bytes encodeState(biped_lcm::robot_state_t s, const OperatorKey* key) {
   Bytes b(512);
   if (key == nullptr) b.resize(static_cast<std::size_t>(s.encode(b.data(), 0, static_cast<int>(b.size()))));
-  else b.resize(static_cast<std::size_t>(signMessage(s, *key, 1000, realtimeUs(), "STATE", b.data(), static_cast<int>(b.size()))));
+  else
+    b.resize(static_cast<std::size_t>(
+        signMessage(s, *key, 1000, realtimeUs(), "STATE", b.data(), static_cast<int>(b.size()))));
   return b;
 }
 
@@ -318,8 +321,8 @@ TEST_F(KeyFileTest, TheFirmwareRefusesAWorldReadableKeyFile) {
   ASSERT_TRUE(writeOperatorKeys(path_, ringOf({key1_}), false, error)) << error;
   ASSERT_EQ(chmod(path_.c_str(), 0644), 0);
   const std::string log = dir_ + "/stderr";
-  const std::string cmd = std::string(FIRMWARE_BIN) + " --lcm-url memq:// --duration 0.05 --key-file " + path_ + " 2> " + log +
-                          " > /dev/null";
+  const std::string cmd = std::string(FIRMWARE_BIN) + " --lcm-url memq:// --duration 0.05 --key-file " + path_ +
+                          " 2> " + log + " > /dev/null";
   const int rc = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(rc));
   EXPECT_EQ(WEXITSTATUS(rc), 1);

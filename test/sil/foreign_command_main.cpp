@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     biped_lcm::arm_command_t m{};
     m.action = action;
     Bytes b(256);
-    b.resize(static_cast<std::size_t>(signMessage(m, key, 7, ts, channel.c_str(), b.data(), static_cast<int>(b.size()))));
+    const int len = signMessage(m, key, 7, ts, channel.c_str(), b.data(), static_cast<int>(b.size()));
+    b.resize(static_cast<std::size_t>(len));
     return b;
   };
   const std::int8_t kArm = biped_lcm::arm_command_t::ACTION_ARM, kDisarm = biped_lcm::arm_command_t::ACTION_DISARM;

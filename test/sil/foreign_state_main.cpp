@@ -52,7 +52,8 @@ int main(int argc, char** argv) {
   }
   const char* url = argc > 1 ? argv[1] : biped::channels::kDefaultUrl;
   const bool follow = argc > 3 && std::strcmp(argv[2], "--jump") == 0;
-  if (follow && std::strcmp(argv[3], "seq") != 0 && std::strcmp(argv[3], "utime") != 0 && std::strcmp(argv[3], "next") != 0) {
+  if (follow && std::strcmp(argv[3], "seq") != 0 && std::strcmp(argv[3], "utime") != 0 &&
+      std::strcmp(argv[3], "next") != 0) {
     std::fprintf(stderr, "foreign-state: --jump takes seq, utime or next\n");
     return 2;
   }
