@@ -85,7 +85,11 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
   o.precision(10);
   o << "{\n  \"rate_hz\": " << cfg.rate_hz << ",\n  \"clock\": \"" << (cfg.clock == ClockMode::kTimed ? "timed" : "lockstep")
     << "\",\n  \"library_hash\": \"" << hash << "\",\n  \"library_revision\": \""
-    << gains::kLibrarySourceRevision << "\",\n  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks()
+    << gains::kLibrarySourceRevision << "\",\n";
+  if (cfg.firmware.robot)
+    o << "  \"robot_file_hash\": \"" << hexHash(cfg.firmware.robot->file_hash) << "\",\n  \"robot_file_mismatch\": "
+      << (core.walking().robotMismatch() ? "true" : "false") << ",\n";
+  o << "  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks()
     << ",\n  \"missed_deadlines\": " << t.missed() << ",\n  \"overruns\": " << t.overruns()
     << ",\n  \"clock_errors\": " << loop.clockErrors() << ",\n  \"receive_errors\": " << loop.receiveErrors()
     << ",\n  \"wakeup_latency_us\": {\"min\": " << t.latency().min << ", \"avg\": " << t.latency().avg()

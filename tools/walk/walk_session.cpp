@@ -98,6 +98,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
       step_controller = t.active_index;
       plant.advanceHeld(t.command, tick);
     }
+    result.robot_mismatch = controller.robotMismatch();
     // The last touchdown: the firmware may see it a few ticks late (sensor latency, a switch that
     // bounces), so the plant walks on until it does.
     for (int extra = 0; extra < 20 && !plant.failure().failed; ++extra) {
@@ -132,7 +133,9 @@ void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r)
       << "  \"payload_schedule\": " << json::quoted(o.payload.describe()) << ",\n"
       << "  \"supervisor\": " << json::quoted(supervisorModeName(o.supervisor.mode)) << ",\n"
       << "  \"robot\": " << sim::robotProfileJson(o.robot) << ",\n";
-  if (o.robot_identity) out << "  \"robot_file_hash\": " << json::quoted(hexHash(o.robot_identity->file_hash)) << ",\n";
+  if (o.robot_identity)
+    out << "  \"robot_file_hash\": " << json::quoted(hexHash(o.robot_identity->file_hash)) << ",\n  \"robot_file_mismatch\": "
+        << (r.robot_mismatch ? "true" : "false") << ",\n";
   out
       << "  \"control_mode\": " << json::quoted(o.mode == ControlMode::kIdeal ? "ideal" : "firmware") << ",\n"
       << "  \"rate_hz\": " << json::number(o.rate_hz) << ",\n"

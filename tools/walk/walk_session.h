@@ -56,6 +56,7 @@ struct WalkResult {
   double fall_time_s = 0.0;
   std::vector<StepReport> steps;
   double wall_seconds = 0.0;
+  bool robot_mismatch = false;  // with a robot file: the firmware found it is another robot's
 };
 
 // trace (optional): CSV per tick of time, step, controller, theta and every active estimator's
