@@ -25,6 +25,8 @@ target_link_libraries(gain_library INTERFACE biped_model)
 add_library(firmware_app STATIC
   app/input_validator.cpp
   app/firmware_core.cpp
+  app/core_messages.cpp
+  app/firmware_options.cpp
   app/trip_monitor.cpp
   app/telemetry.cpp
   app/loop_timing.cpp

@@ -5,27 +5,24 @@
 #include <algorithm>
 #include <cerrno>
 
+#include "app/core_messages.h"
 #include "biped_lcm/motor_command_t.hpp"
 #include "channels.h"
 
 namespace biped {
 
-namespace {
-
-FirmwareConfig withStaleCap(const LoopConfig& c) {
+FirmwareConfig coreConfig(const LoopConfig& c) {
   FirmwareConfig f = c.firmware;
   if (c.clock == ClockMode::kTimed && f.stale_tick_cap_ms <= 0) f.stale_tick_cap_ms = 2e3 / c.rate_hz;
   return f;
 }
-
-}  // namespace
 
 FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64_t library_hash, const LoopConfig& config)
     : config_(config),
       library_hash_(library_hash),
       validator_(static_cast<std::int64_t>(config.firmware.stale_ms * 1e6)),
       receiver_(mailbox_, validator_),
-      core_(library, count, withStaleCap(config)),
+      core_(library, count, coreConfig(config)),
       state_channel_(config.channel_prefix + channels::kState),
       command_channel_(config.channel_prefix + channels::kCommand),
       arm_channel_(config.channel_prefix + channels::kArm) {}
@@ -68,21 +65,13 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
   }
   if (receiver_.consecutiveReceiveErrors() >= kReceiveErrorTrip) core_.reportFault(Trip::kReceiveError);
   const int controller_before = core_.walking().active();
-  const bool walking_before = core_.mode() == FirmwareMode::kWalking || core_.mode() == FirmwareMode::kRampIn;
+  const bool walking_before = isWalking(core_.mode());
+  postTickInput(now_ns, fresh);
   const std::int64_t t_input = monotonicNs();
   const FirmwareCore::Output out = core_.tick(fresh ? &latest_ : nullptr, now_ns);
   const std::int64_t t_core = monotonicNs();
 
-  biped_lcm::motor_command_t cmd;
-  cmd.seq = ++command_seq_;
-  cmd.utime = now_ns / 1000;
-  cmd.state_seq = out.state_seq;
-  for (int j = 0; j < kNumPhysicalJoints; ++j) cmd.torque[j] = out.command.torque[j];
-  const bool walking = out.mode == FirmwareMode::kWalking || out.mode == FirmwareMode::kRampIn;
-  cmd.mode = walking ? biped_lcm::motor_command_t::MODE_WALK
-             : out.damping ? biped_lcm::motor_command_t::MODE_SAFE_DAMPING
-                           : biped_lcm::motor_command_t::MODE_ZERO_TORQUE;
-  cmd.controller_index = static_cast<std::int8_t>(out.controller);
+  const biped_lcm::motor_command_t cmd = commandMessage(out, ++command_seq_, now_ns);
   std::int64_t t_command;
   if (threadSend()) {
     sender_.post(cmd, now_ns);
@@ -96,8 +85,7 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
     command_timing_.add(now_ns, t_core, t_command);
   }
 
-  // A step started this tick (touchdown, or the first tick after arming): its decision record.
-  if (walking && (out.touchdown || !walking_before)) postDecision(now_ns, latest_, controller_before);
+  if (startsStep(out, walking_before)) postDecision(now_ns, latest_, controller_before);
   if (out.touchdown || out.mode_changed || now_ns - last_status_ns_ >= 100000000LL) postStatus(now_ns);
   if (now_ns - last_timing_ns_ >= 100000000LL) postTiming(now_ns);
   timing_.addTick();
@@ -109,32 +97,24 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
 }
 
 void FirmwareLoop::postDecision(std::int64_t now_ns, const ReceivedState& s, int previous_controller) {
-  const Supervisor& sup = core_.walking().supervisor();
-  biped_lcm::step_decision_t d{};
-  d.seq = ++decision_seq_;
-  d.utime = now_ns / 1000;
-  d.sensor_time_s = s.state.time_s;
-  d.step = core_.walking().stepsCompleted();
-  d.mode = static_cast<std::int8_t>(sup.config().mode);
-  d.window_closed = sup.windowClosed();
-  const WindowReport& w = sup.lastWindow();
-  d.candidate_count = static_cast<std::int16_t>(w.count);
-  // The nine lowest monitoring signals, best first (selection, no heap).
-  bool taken[kMaxCandidates] = {};
-  for (int slot = 0; slot < 9; ++slot) {
-    int best = -1;
-    for (int i = 0; i < w.count; ++i)
-      if (!taken[i] && (best < 0 || w.monitoring[i] < w.monitoring[best])) best = i;
-    d.candidates_kg[slot] = best >= 0 ? w.candidates_kg[best] : -1.0;
-    d.monitoring[slot] = best >= 0 ? w.monitoring[best] : -1.0;
-    if (best >= 0) taken[best] = true;
-  }
-  d.p_hat_kg = sup.pHat();
-  d.previous_controller = static_cast<std::int8_t>(previous_controller);
-  d.chosen_controller = static_cast<std::int8_t>(core_.walking().active());
-  d.restarts = sup.restarts();
-  if (telemetry_.postDecision(d)) ++decisions_posted_;
+  if (telemetry_.postDecision(decisionMessage(core_, ++decision_seq_, now_ns, s, previous_controller))) ++decisions_posted_;
   else ++decisions_dropped_;
+}
+
+void FirmwareLoop::postTickInput(std::int64_t now_ns, bool fresh) {
+  biped_lcm::tick_input_t t{};
+  t.seq = command_seq_ + 1;  // the command this tick is about to send
+  t.now_ns = now_ns;
+  if (fresh) {
+    t.state_seq = latest_.seq;
+    t.state_utime = latest_.utime;
+    t.state_received_ns = latest_.received_ns;
+  }
+  t.states_received = receiver_.received();
+  t.arm_requests = arms_seen_;
+  t.disarm_requests = disarms_seen_;
+  t.fault = static_cast<std::int8_t>(core_.pendingFault());
+  telemetry_.postTickInput(t);
 }
 
 void FirmwareLoop::postStatus(std::int64_t now_ns) {

@@ -35,6 +35,10 @@ struct LoopConfig {
   FirmwareConfig firmware;
 };
 
+// The core's configuration for a loop: in the timed loop the silence a tick adds is capped at two
+// periods (FirmwareConfig::stale_tick_cap_ms). tools/replay builds its core with this too.
+FirmwareConfig coreConfig(const LoopConfig& c);
+
 class FirmwareLoop {
  public:
   // Consecutive failing lcm_handle_timeout calls that trip kReceiveError.
@@ -43,6 +47,8 @@ class FirmwareLoop {
   FirmwareLoop(const GaitParameters* library, int count, std::uint64_t library_hash, const LoopConfig& config);
   ~FirmwareLoop();
 
+  // Before start(): the options record published on FIRMWARE_CONFIG (app/firmware_options.h).
+  void setConfigRecord(const biped_lcm::firmware_config_t& c) { telemetry_.setConfig(c); }
   bool start(std::string& error);  // LCM set up, receive and telemetry threads running
   void run(const std::atomic<bool>& keep_running);  // returns at the end of duration or when asked
   void stop();
@@ -87,6 +93,8 @@ class FirmwareLoop {
   void postStatus(std::int64_t now_ns);
   void postTiming(std::int64_t now_ns);
   void postDecision(std::int64_t now_ns, const ReceivedState& s, int previous_controller);
+  // What the core is given this tick (TICK_INPUT, for tools/replay); before core_.tick.
+  void postTickInput(std::int64_t now_ns, bool fresh);
   // Sleeps until the absolute deadline; false if stopped. Errors are counted, backed off, tripped.
   bool sleepUntil(std::int64_t deadline, const std::atomic<bool>& keep_running);
 

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/firmware_loop.h"
+#include "app/firmware_options.h"
 #include "app/realtime_setup.h"
 #include "app/stack_watermark.h"
 #include "channels.h"
@@ -111,35 +112,7 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
-                  {"channel-prefix", true, "prefix of every channel name (keeps runs apart)", "P"},
-                  {"rate-hz", true, "control rate, 500-5000 (default 1000)", "HZ"},
-                  {"clock", true, "timed (hard timed loop, default) or lockstep (one tick per state)", "MODE"},
-                  {"command-send", true, "who sends the motor command: loop (the loop thread, default) or thread (a sender thread at the loop's priority, fed through a lock-free slot; docs/timing.md)", "WHO"},
-                  {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
-                  {"cpu", true, "pin the loop to this CPU", "N"},
-                  {"stale-ms", true, "no valid state this long trips safe mode, and after it a new consistent stream (a restarted publisher) is accepted (default 20; 500 with --clock lockstep)", "MS"},
-                  {"safe-mode", true, "damping (default: u = -2 qd while states are fresh, zero torque once stale) or zero", "ACTION"},
-                  {"arm-at-start", false, "arm on the first valid state (the SIL harness; otherwise wait for an ARM request)", ""},
-                  {"ramp-ms", true, "torque ramp-in after arming, sensor time (default 50; 0: none)", "MS"},
-                  {"arm-valid-ms", true, "an arm request not accepted within this expires (default 500)", "MS"},
-                  {"trip-torso-pitch", true, "fall trip: |torso pitch| above this (default 0.7 rad)", "RAD"},
-                  {"trip-hip-height", true, "fall trip: hip height above the stance toe below this (default 0.55 m)", "M"},
-                  {"trip-phase", true, "missed-touchdown trip: phase s above this (default 1.5)", "S"},
-                  {"trip-step-factor", true, "missed-touchdown trip: step time above this x the gait's (default 2)", "X"},
-                  {"trip-joint-margin", true, "joint-position trip: this far beyond a joint limit (default 0.2 rad)", "RAD"},
-                  {"trip-joint-rate", true, "joint-rate trip: |joint rate| above this (default 40 rad/s)", "RAD_S"},
-                  {"trip-saturation-ms", true, "torque-saturation trip: saturated this long (default 100 ms)", "MS"},
-                  {"trip-overruns", true, "overrun trip: this many consecutive loop overruns (default 5)", "N"},
-                  {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
-                  {"sensor-latency-ticks", true, "ticks from a sensor sample to the tick that uses it, when estimating (default 1)", "N"},
-                  {"estimation", true, "state estimate: auto (default: estimated when the state carries no joint velocities), measured (trust the IMU's pitch) or estimated (docs/estimation.md)", "MODE"},
-                  {"controller", true, "initial library controller (default 0)", "R"},
-                  {"dwell-steps", true, "supervisor dwell time in steps (default 1)", "N"},
-                  {"duration", true, "stop after this many seconds (default: run until SIGINT/SIGTERM)", "S"},
-                  {"stats-json", true, "write the final statistics here", "FILE"},
-                  {"quiet", false, "only errors and the final statistics", ""},
-                  {"help", false, "show this help", ""}});
+  cli::Args args(firmwareOptionSpecs());
   if (!args.parse(argc, argv)) return usageError(args.error());
   if (args.has("help")) {
     std::cout << args.usage("firmware",
@@ -152,62 +125,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   LoopConfig cfg;
-  cfg.lcm_url = args.string("lcm-url", channels::kDefaultUrl);
-  cfg.channel_prefix = args.string("channel-prefix");
-  double cpu = -1, controller = 0, dwell = 1;
-  if (!args.number("rate-hz", 1000, cfg.rate_hz) || !args.number("cpu", -1, cpu) ||
-      !args.number("stale-ms", args.string("clock", "timed") == "lockstep" ? kLockstepStaleMs : kTimedStaleMs,
-                   cfg.firmware.stale_ms) ||
-      !args.number("controller", 0, controller) ||
-      !args.number("dwell-steps", 1, dwell) || !args.number("duration", 0, cfg.duration_s))
-    return usageError(args.error());
-  if (cfg.rate_hz < 500 || cfg.rate_hz > 5000) return usageError("--rate-hz must be within [500, 5000]");
-  if (cfg.firmware.stale_ms <= 0 || cfg.firmware.stale_ms > 10000) return usageError("--stale-ms must be in (0, 10000]");
-  if (controller < 0 || controller >= gains::kGaitCount || controller != static_cast<int>(controller))
-    return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
-  if (dwell < 1 || dwell != static_cast<int>(dwell)) return usageError("--dwell-steps must be a positive integer");
-  if (cfg.duration_s < 0) return usageError("--duration must be >= 0");
-  TripLimits& tl = cfg.firmware.trips;
-  double overruns = tl.overrun_ticks;
-  if (!args.number("ramp-ms", 50, cfg.firmware.ramp_ms) || !args.number("arm-valid-ms", 500, cfg.firmware.arm_valid_ms) ||
-      !args.number("trip-torso-pitch", tl.max_torso_pitch_rad, tl.max_torso_pitch_rad) ||
-      !args.number("trip-hip-height", tl.min_hip_height_m, tl.min_hip_height_m) ||
-      !args.number("trip-phase", tl.max_phase, tl.max_phase) ||
-      !args.number("trip-step-factor", tl.max_step_time_factor, tl.max_step_time_factor) ||
-      !args.number("trip-joint-margin", tl.joint_range_margin_rad, tl.joint_range_margin_rad) ||
-      !args.number("trip-joint-rate", tl.max_joint_rate_rad_s, tl.max_joint_rate_rad_s) ||
-      !args.number("trip-saturation-ms", tl.saturation_ms, tl.saturation_ms) ||
-      !args.number("trip-overruns", overruns, overruns))
-    return usageError(args.error());
-  if (cfg.firmware.ramp_ms < 0 || cfg.firmware.ramp_ms > 5000) return usageError("--ramp-ms must be in [0, 5000]");
-  if (cfg.firmware.arm_valid_ms <= 0) return usageError("--arm-valid-ms must be > 0");
-  if (tl.max_torso_pitch_rad <= 0 || tl.max_phase <= 1 || tl.max_step_time_factor <= 1 || tl.max_joint_rate_rad_s <= 0 ||
-      tl.saturation_ms <= 0)
-    return usageError("trip limits: --trip-torso-pitch, --trip-joint-rate, --trip-saturation-ms > 0; --trip-phase, --trip-step-factor > 1");
-  if (overruns < 1 || overruns != static_cast<int>(overruns)) return usageError("--trip-overruns must be a positive integer");
-  tl.overrun_ticks = static_cast<int>(overruns);
-  cfg.firmware.arm_at_start = args.has("arm-at-start");
+  double cpu = -1;
+  std::string error;
+  if (!firmwareConfigFromArgs(args, gains::kGaitCount, cfg, error)) return usageError(error);
+  if (!args.number("cpu", -1, cpu)) return usageError(args.error());
   const std::string clock = args.string("clock", "timed");
-  if (clock == "lockstep") cfg.clock = ClockMode::kLockstep;
-  else if (clock != "timed") return usageError("--clock must be timed or lockstep");
-  const std::string command_send = args.string("command-send", "loop");
-  if (command_send == "thread") cfg.command_send = CommandSend::kThread;
-  else if (command_send != "loop") return usageError("--command-send must be loop or thread");
-  const std::string safe = args.string("safe-mode", "damping");
-  if (safe == "zero") cfg.firmware.safe_action = SafeAction::kZeroTorque;
-  else if (safe != "damping") return usageError("--safe-mode must be damping or zero");
-  if (!parseSupervisorMode(args.string("supervisor", "bracket").c_str(), cfg.firmware.supervisor.mode) ||
-      cfg.firmware.supervisor.mode == SupervisorMode::kRandom)
-    return usageError("--supervisor must be off, binary, bracket, bank9 or bank401");
-  if (!parseEstimationMode(args.string("estimation", "auto").c_str(), cfg.firmware.estimation.mode))
-    return usageError("--estimation must be auto, measured or estimated");
-  double latency = cfg.firmware.estimation.sensor_latency_ticks;
-  if (!args.number("sensor-latency-ticks", latency, latency) || latency < 0 || latency > 3 || latency != static_cast<int>(latency))
-    return usageError("--sensor-latency-ticks must be an integer in [0, 3]");
-  cfg.firmware.estimation.sensor_latency_ticks = static_cast<int>(latency);
-  cfg.firmware.initial_controller = static_cast<int>(controller);
-  cfg.firmware.supervisor.fixed_controller = cfg.firmware.initial_controller;
-  cfg.firmware.supervisor.dwell_steps = static_cast<int>(dwell);
   const bool quiet = args.has("quiet");
 
   // Start-up: the compiled gain library must be the one the generator wrote.
@@ -226,7 +148,7 @@ int main(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);
   // Static storage: the estimator bank and buffers live in .bss, not on the stack or the heap.
   static FirmwareLoop loop(gains::kGaits, gains::kGaitCount, hash, cfg);
-  std::string error;
+  loop.setConfigRecord(firmwareConfigRecord(argc, argv, hash));
   if (!loop.start(error)) {
     std::cerr << "firmware: " << error << "\n";
     return 1;
