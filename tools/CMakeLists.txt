@@ -43,3 +43,8 @@ target_link_libraries(lcm-log-csv PRIVATE lcmtypes_cpp project_warnings)
 add_executable(lcm-record log/lcm_record_main.cpp)
 target_link_libraries(lcm-record PRIVATE lcmtypes_cpp project_warnings)
 target_include_directories(lcm-record PRIVATE ${CMAKE_SOURCE_DIR}/firmware)
+
+# replay: the firmware's core on a log's recorded inputs, checked bit for bit (tools/replay).
+add_executable(replay log/replay_main.cpp log/replay_engine.cpp log/replay_log.cpp log/replay_compare.cpp
+                      log/replay_report.cpp log/lcm_log_reader.cpp)
+target_link_libraries(replay PRIVATE tools_common firmware_app gain_library nlohmann_json::nlohmann_json project_warnings)
