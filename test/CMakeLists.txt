@@ -87,6 +87,9 @@ set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_recorder_complete COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_recorder_complete.sh
                                             ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_recorder_complete PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME replay_bit_exact COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/replay_bit_exact.sh
+                                       ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(replay_bit_exact PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_realistic_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/realistic_walk.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_realistic_walk PROPERTIES LABELS sil TIMEOUT 300)
 add_executable(foreign-state sil/foreign_state_main.cpp)

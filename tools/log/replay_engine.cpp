@@ -111,8 +111,10 @@ ReplayReport runReplay(const RecordedRun& run, const LoopConfig& config, bool in
   auto core = std::make_unique<FirmwareCore>(gains::kGaits, gains::kGaitCount, coreConfig(config));
   auto reception = std::make_unique<Reception>(run, static_cast<std::int64_t>(config.firmware.stale_ms * 1e6));
   Inputs inputs(run, infer_inputs);
-  const std::int64_t last_tick =
-      std::max(run.commands.back().msg.seq, run.inputs.empty() ? std::int64_t{0} : run.inputs.rbegin()->first);
+  // The log's outputs end with its last COMMAND: ticks the recorder did not see end (a real-time
+  // firmware ticks on while the harness stops the recorder) have nothing to compare.
+  const std::int64_t last_tick = run.commands.back().msg.seq;
+  if (!run.inputs.empty()) r.ticks_after_last_command = std::max<std::int64_t>(0, run.inputs.rbegin()->first - last_tick);
   std::size_t cmd_index = 0, decision_index = 0;
   std::int64_t arms_seen = 0, disarms_seen = 0, decision_seq = 0;
   ReceivedState latest{};

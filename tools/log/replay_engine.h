@@ -35,6 +35,7 @@ struct ReplayReport {
   std::int64_t ticks_exact = 0, ticks_inferred = 0;  // inputs from TICK_INPUT, or inferred
   std::int64_t commands_compared = 0, commands_differing = 0, commands_missing = 0;
   std::int64_t decisions_compared = 0, decisions_differing = 0;
+  std::int64_t ticks_after_last_command = 0;  // recorded inputs of ticks after the log's last COMMAND (not replayed)
   std::optional<Divergence> first;                           // the earliest, whichever message
   std::optional<Divergence> first_command, first_decision;  // the earliest of each
   std::string input_problem;  // the replay could not give the core the firmware's input (stopped there)

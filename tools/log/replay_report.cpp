@@ -93,6 +93,7 @@ void printReport(std::ostream& o, const ReportContext& ctx, const RecordedRun& r
       << " inferred from COMMAND), " << r.commands_compared << " commands and " << r.decisions_compared
       << " step decisions compared; " << r.commands_differing << " commands and " << r.decisions_differing << " decisions differ";
     if (r.commands_missing) o << "; " << r.commands_missing << " ticks without a recorded COMMAND";
+    if (r.ticks_after_last_command) o << "; " << r.ticks_after_last_command << " ticks after the log's last COMMAND not replayed";
     if (run.tick_inputs_dropped) o << "; the firmware dropped " << run.tick_inputs_dropped << " tick inputs";
     if (run.later_runs_ignored) o << "; a later firmware run in the log is not replayed";
     o << "\n";
@@ -122,6 +123,7 @@ nlohmann::json reportJson(const ReportContext& ctx, const RecordedRun& run, cons
                    {"commands_compared", r.commands_compared},
                    {"commands_differing", r.commands_differing},
                    {"commands_missing", r.commands_missing},
+                   {"ticks_after_last_command", r.ticks_after_last_command},
                    {"decisions_compared", r.decisions_compared},
                    {"decisions_differing", r.decisions_differing},
                    {"tick_inputs_dropped", run.tick_inputs_dropped},

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# tools/replay runs the firmware's core on a SIL log's recorded inputs and finds every COMMAND and
+# STEP_DECISION again, bit for bit: the main job's lockstep log, a realistic robot's, a real-time
+# run's, and (inputs inferred from COMMAND, as for an older log) the lockstep one. It fails where it
+# must: one bit flipped in one recorded torque is reported at that tick and field; a counterfactual
+# replay with the supervisor off first commands differently at the step where the recorded run
+# first switched controllers; a missing or non-LCM file and bad options exit 2.
+set -euo pipefail
+root=$1; bin=$2; out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+sil() { "$root/tools/sil" --no-build --log-dir "$out/$1" "${@:2}" > "$out/$1.log" 2>&1 || true; test -s "$out/$1/run.lcmlog"; }
+sil ideal --steps 8
+sil realistic --steps 8 --robot realistic --robot-seed 2
+sil realtime --steps 4 --mode realtime
+
+check() {  # LOG JSON [OPTIONS]: must replay identically, every tick from its recorded inputs unless inferred
+  "$bin/replay" "$1" --json "$2" "${@:3}" > "$2.txt" || { cat "$2.txt"; echo "replay of $1 ${*:3} diverged"; exit 1; }
+  python3 - "$2" "${@:3}" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+inferred = "--infer-inputs" in sys.argv[2:]
+assert r["identical"] and r["first_divergence"] is None, r
+assert r["commands_compared"] == r["ticks"] > 1000, r
+assert r["decisions_compared"] == len(r["recorded_decisions"]) >= 4, r
+assert r["ticks_inferred" if inferred else "ticks_exact"] == r["ticks"], r
+print(f"{r['log']}: {r['ticks']} ticks, {r['commands_compared']} commands and {r['decisions_compared']} decisions identical"
+      + (" (inputs inferred)" if inferred else ""))
+PY
+}
+check "$out/ideal/run.lcmlog" "$out/ideal.json"
+check "$out/realistic/run.lcmlog" "$out/realistic.json"
+check "$out/realtime/run.lcmlog" "$out/realtime.json"
+check "$out/ideal/run.lcmlog" "$out/inferred.json" --infer-inputs
+
+# One bit of one recorded torque flipped (COMMAND seq 500, torque[2]): found at that tick and field.
+python3 - "$out/ideal/run.lcmlog" "$out/tampered.lcmlog" <<'PY'
+import struct, sys
+data = bytearray(open(sys.argv[1], "rb").read())
+pos, done = 0, False
+while pos < len(data) and not done:
+    magic, num, ts, clen, dlen = struct.unpack_from(">IqqII", data, pos)
+    assert magic == 0xEDA1DA01
+    channel = bytes(data[pos + 28:pos + 28 + clen]).decode()
+    body = pos + 28 + clen
+    # motor_command_t: fingerprint, seq, utime, state_seq, torque[6] (big-endian)
+    if channel == "COMMAND" and struct.unpack_from(">q", data, body + 8)[0] == 500:
+        data[body + 8 + 24 + 2 * 8 + 7] ^= 1  # the lowest bit of torque[2]
+        done = True
+    pos = body + dlen
+assert done
+open(sys.argv[2], "wb").write(data)
+PY
+set +e
+"$bin/replay" "$out/tampered.lcmlog" --json "$out/tampered.json" > "$out/tampered.txt"; tampered=$?
+"$bin/replay" "$out/ideal/run.lcmlog" --with "--supervisor off" --json "$out/off.json" > "$out/off.txt"; off=$?
+"$bin/replay" "$out/no-such.lcmlog" 2> /dev/null; missing=$?
+"$bin/replay" "$out/ideal.log" 2> /dev/null; garbage=$?
+"$bin/replay" 2> /dev/null; nolog=$?
+"$bin/replay" "$out/ideal/run.lcmlog" --bogus 2> /dev/null; bogus=$?
+"$bin/replay" "$out/ideal/run.lcmlog" --with "--supervisor nonsense" 2> /dev/null; badwith=$?
+set -e
+grep "first divergence" "$out/tampered.txt"
+cat "$out/off.txt" | tail -n 3
+echo "exit codes: tampered $tampered, supervisor off $off, missing $missing, not a log $garbage, no log $nolog, unknown option $bogus, bad firmware option $badwith"
+[[ $tampered == 1 && $off == 1 && $missing == 2 && $garbage == 2 && $nolog == 2 && $bogus == 2 && $badwith == 2 ]]
+python3 - "$out/tampered.json" "$out/off.json" <<'PY'
+import json, sys
+t, off = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+d = t["first_divergence"]
+assert (d["tick"], d["message"], d["field"]) == (500, "COMMAND", "torque[2]"), d
+assert t["commands_differing"] == 1 and t["decisions_differing"] == 0, t
+# Supervisor off: the same commands until the recorded run's first switch, then controller 0 kept.
+switch = next(r for r in off["recorded_decisions"] if r["chosen_controller"] != r["previous_controller"])
+c = off["first_command_divergence"]
+assert c["step"] == switch["step"] and c["sensor_time_s"] == switch["sensor_time_s"], (c, switch)
+assert c["field"] == "controller_index" and c["replayed"] == "0", c
+assert all(r["chosen_controller"] == 0 for r in off["replayed_decisions"]), off["replayed_decisions"]
+print(f"tampered torque found at tick {d['tick']}; supervisor off diverges at step {c['step']} (tick {c['tick']}), "
+      f"where the recorded run switched to controller {switch['chosen_controller']}")
+PY
