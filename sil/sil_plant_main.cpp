@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "common/write_file.h"
 #include "gait_library.h"
 #include "ode/ode_plant.h"
 #include "plant_bus.h"
@@ -59,10 +60,14 @@ int main(int argc, char** argv) {
   const sim::PlantRun run{o, plant, bus.inbox(), publisher.counts(), loop, steps};
   sim::printSummary(run);
   if (!o.json_path.empty()) {
-    std::ofstream out(o.json_path);
+    std::ofstream out;
+    if (!openForWriting(out, o.json_path, error)) {
+      std::cerr << "sil-plant: " << error << "\n";
+      return 1;
+    }
     sim::writePlantJson(out, run);
-    if (!out) {
-      std::cerr << "sil-plant: cannot write " << o.json_path << "\n";
+    if (!finishWriting(out, o.json_path, error)) {
+      std::cerr << "sil-plant: " << error << "\n";
       return 1;
     }
   }

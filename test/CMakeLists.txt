@@ -90,6 +90,11 @@ set_tests_properties(sil_recorder_complete PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME replay_bit_exact COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/replay_bit_exact.sh
                                        ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(replay_bit_exact PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME tools_write_failures COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_write_failures.sh
+                                           ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools_write_failures PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME python_tools_outputs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_python_outputs.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_tools_outputs PROPERTIES LABELS unit)
 add_test(NAME sil_realistic_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/realistic_walk.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_realistic_walk PROPERTIES LABELS sil TIMEOUT 300)
 add_executable(foreign-state sil/foreign_state_main.cpp)

@@ -39,6 +39,7 @@ target_link_libraries(campaign PRIVATE walk_session gain_library Threads::Thread
 
 add_executable(lcm-log-csv log/lcm_log_csv_main.cpp)
 target_link_libraries(lcm-log-csv PRIVATE lcmtypes_cpp project_warnings)
+target_include_directories(lcm-log-csv PRIVATE ${CMAKE_SOURCE_DIR}/firmware)
 
 add_executable(lcm-record log/lcm_record_main.cpp)
 target_link_libraries(lcm-record PRIVATE lcmtypes_cpp project_warnings)

@@ -1,5 +1,5 @@
 // firmware: the walking robot's controller and supervisor as a process (see --help).
-// Exit codes: 0 clean stop (signal or --duration), 1 set-up failure, 2 usage, 4 gain library
+// Exit codes: 0 clean stop (signal or --duration), 1 set-up failure (or --stats-json not written), 2 usage, 4 gain library
 // integrity check failed.
 #include <csignal>
 #include <cstdio>
@@ -12,6 +12,7 @@
 #include "app/stack_watermark.h"
 #include "channels.h"
 #include "common/cli_args.h"
+#include "common/write_file.h"
 #include "control/gait_hash.h"
 #include "gait_library.h"
 
@@ -121,7 +122,8 @@ int main(int argc, char** argv) {
                             "LOOP_TIMING and STEP_DECISION (telemetry thread) over LCM. Walking starts only when\n"
                             "armed (--arm-at-start, or build/bin/firmware-arm); after any trip (docs/safety.md) it\n"
                             "waits in safe mode to be armed again.\n"
-                            "Exit codes: 0 clean stop, 1 set-up failure, 2 usage, 4 gain library integrity failure.");
+                            "Exit codes: 0 clean stop, 1 set-up failure or --stats-json not written, 2 usage, 4 gain library\n"
+                            "integrity failure.");
     return 0;
   }
   LoopConfig cfg;
@@ -171,8 +173,16 @@ int main(int argc, char** argv) {
 
   writeStats(std::cout, loop, cfg, rt.text.c_str(), stack);
   if (args.has("stats-json")) {
-    std::ofstream out(args.string("stats-json"));
+    std::ofstream out;
+    if (!openForWriting(out, args.string("stats-json"), error)) {
+      std::cerr << "firmware: " << error << "\n";
+      return 1;
+    }
     writeStats(out, loop, cfg, rt.text.c_str(), stack);
+    if (!finishWriting(out, args.string("stats-json"), error)) {
+      std::cerr << "firmware: " << error << "\n";
+      return 1;
+    }
   }
   return 0;
 }

@@ -4,7 +4,7 @@
 # run's, and (inputs inferred from COMMAND, as for an older log) the lockstep one. It fails where it
 # must: one bit flipped in one recorded torque is reported at that tick and field; a counterfactual
 # replay with the supervisor off first commands differently at the step where the recorded run
-# first switched controllers; a missing or non-LCM file and bad options exit 2.
+# first switched controllers; a missing or non-LCM file, bad options and an unwritable --json exit 2.
 set -euo pipefail
 root=$1; bin=$2; out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -52,7 +52,8 @@ open(sys.argv[2], "wb").write(data)
 PY
 set +e
 "$bin/replay" "$out/tampered.lcmlog" --json "$out/tampered.json" > "$out/tampered.txt"; tampered=$?
-"$bin/replay" "$out/ideal/run.lcmlog" --with "--supervisor off" --json "$out/off.json" > "$out/off.txt"; off=$?
+"$bin/replay" "$out/ideal/run.lcmlog" --with "--supervisor off" --json "$out/new/folder/off.json" > "$out/off.txt"; off=$?
+"$bin/replay" "$out/ideal/run.lcmlog" --json /dev/full > /dev/null 2>&1; full=$?
 "$bin/replay" "$out/no-such.lcmlog" 2> /dev/null; missing=$?
 "$bin/replay" "$out/ideal.log" 2> /dev/null; garbage=$?
 "$bin/replay" 2> /dev/null; nolog=$?
@@ -61,9 +62,9 @@ set +e
 set -e
 grep "first divergence" "$out/tampered.txt"
 cat "$out/off.txt" | tail -n 3
-echo "exit codes: tampered $tampered, supervisor off $off, missing $missing, not a log $garbage, no log $nolog, unknown option $bogus, bad firmware option $badwith"
-[[ $tampered == 1 && $off == 1 && $missing == 2 && $garbage == 2 && $nolog == 2 && $bogus == 2 && $badwith == 2 ]]
-python3 - "$out/tampered.json" "$out/off.json" <<'PY'
+echo "exit codes: tampered $tampered, supervisor off $off, missing $missing, not a log $garbage, no log $nolog, unknown option $bogus, bad firmware option $badwith, --json on a full disk $full"
+[[ $tampered == 1 && $off == 1 && $missing == 2 && $garbage == 2 && $nolog == 2 && $bogus == 2 && $badwith == 2 && $full == 2 ]]
+python3 - "$out/tampered.json" "$out/new/folder/off.json" <<'PY'
 import json, sys
 t, off = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 d = t["first_divergence"]

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "common/cli_args.h"
+#include "common/write_file.h"
 #include "control/gait_hash.h"
 #include "hzd/gait_table.h"
 
@@ -75,9 +76,10 @@ int main(int argc, char** argv) {
   for (const auto& t : tables) gaits.push_back(t.gait);
   const std::uint64_t hash = gaitLibraryHash(gaits.data(), static_cast<int>(gaits.size()));
 
-  std::ofstream o(args.string("out"));
-  if (!o) {
-    std::cerr << "gain-library-header: cannot write " << args.string("out") << "\n";
+  std::ofstream o;
+  std::string error;
+  if (!openForWriting(o, args.string("out"), error)) {
+    std::cerr << "gain-library-header: " << error << "\n";
     return 1;
   }
   char hash_text[32];
@@ -102,6 +104,10 @@ int main(int argc, char** argv) {
     o << "}},\n";
   }
   o << "};\n\n}  // namespace biped::gains\n";
+  if (!finishWriting(o, args.string("out"), error)) {
+    std::cerr << "gain-library-header: " << error << "\n";
+    return 1;
+  }
   std::cerr << "gain-library-header: " << gaits.size() << " gaits, hash " << hash_text << ", wrote " << args.string("out") << "\n";
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "common/cli_args.h"
+#include "common/write_file.h"
 #include "hzd/gait_table.h"
 
 namespace {
@@ -58,6 +59,11 @@ int main(int argc, char** argv) {
     return usageError(args.error());
   if (!args.has("payload-kg") && !args.has("repeat")) return usageError("--payload-kg is required");
   if (!args.has("out")) return usageError("--out is required");
+  // The design takes minutes: a folder that cannot be made fails now, not after it.
+  if (std::string folder_error; !makeParentFolders(args.string("out"), folder_error)) {
+    std::cerr << "hzd-design: " << folder_error << "\n";
+    return 1;
+  }
   if (cfg.payload_kg < 0.0 || cfg.payload_kg > 2.0) return usageError("--payload-kg must be within [0, 2]");
   if (degree < 5 || degree > kMaxBezierDegree || degree != static_cast<int>(degree))
     return usageError("--degree must be an integer in [5, " + std::to_string(kMaxBezierDegree) + "]");
@@ -124,13 +130,17 @@ int main(int argc, char** argv) {
   table.warm_start = warm;
   table.initial_design_variables = x0;
 
-  std::ofstream out(args.string("out"));
-  if (!out) {
-    std::cerr << "hzd-design: cannot write " << args.string("out") << "\n";
+  std::ofstream out;
+  std::string error;
+  if (!openForWriting(out, args.string("out"), error)) {
+    std::cerr << "hzd-design: " << error << "\n";
     return 1;
   }
   hzd::writeGaitTable(out, table);
-  out.close();
+  if (!finishWriting(out, args.string("out"), error)) {
+    std::cerr << "hzd-design: " << error << "\n";
+    return 1;
+  }
   if (progress) {
     *progress << "hzd-design: step " << table.step_length_m << " m in " << table.step_duration_s << " s (" << table.speed_mps
               << " m/s), energy " << table.energy_per_step_J << " J/step, restricted multiplier "

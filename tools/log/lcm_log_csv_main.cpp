@@ -4,15 +4,20 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <algorithm>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "biped_lcm/loop_timing_t.hpp"
 #include "biped_lcm/motor_command_t.hpp"
 #include "biped_lcm/plant_truth_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "biped_lcm/step_decision_t.hpp"
 #include "biped_lcm/supervisor_status_t.hpp"
+#include "biped_lcm/tick_inputs_t.hpp"
 #include "channels.h"
+#include "common/write_file.h"
 
 namespace {
 
@@ -73,6 +78,22 @@ bool writeRow(const std::string& name, const void* data, int size, std::ostream&
     row(o, m.wakeup_latency_us);
     row(o, m.exec_time_us);
     o << ',' << m.valid_states << ',' << drops << ',' << +m.safe_mode << ',' << m.safe_mode_entries << '\n';
+  } else if (name == biped::channels::kStepDecision) {
+    step_decision_t m{};
+    if (m.decode(data, 0, size) < 0) return false;
+    if (header) o << "seq,utime,sensor_time_s,step,mode,window_closed,candidate_count,p_hat_kg,previous_controller,chosen_controller,restarts,best_kg,best_monitoring\n";
+    o << m.seq << ',' << m.utime << ',' << m.sensor_time_s << ',' << m.step << ',' << +m.mode << ',' << +m.window_closed << ','
+      << m.candidate_count << ',' << m.p_hat_kg << ',' << +m.previous_controller << ',' << +m.chosen_controller << ','
+      << m.restarts << ',' << m.candidates_kg[0] << ',' << m.monitoring[0] << '\n';
+  } else if (name == biped::channels::kTickInput) {
+    tick_inputs_t m{};
+    if (m.decode(data, 0, size) < 0 || m.count < 0 || m.count > tick_inputs_t::MAX_TICKS) return false;
+    if (header) o << "seq,now_ns,state_seq,state_utime,state_received_ns,states_received,arm_requests,disarm_requests,fault\n";
+    for (int i = 0; i < m.count; ++i) {
+      const tick_input_t& t = m.ticks[i];
+      o << t.seq << ',' << t.now_ns << ',' << t.state_seq << ',' << t.state_utime << ',' << t.state_received_ns << ','
+        << t.states_received << ',' << t.arm_requests << ',' << t.disarm_requests << ',' << +t.fault << '\n';
+    }
   } else {
     return false;
   }
@@ -82,31 +103,61 @@ bool writeRow(const std::string& name, const void* data, int size, std::ostream&
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3 || std::string(argv[1]) == "--help") {
+  if (argc < 3 || argc > 4 || std::string(argv[1]) == "--help") {
     std::cout << "Usage: lcm-log-csv LOGFILE OUTDIR [CHANNEL_PREFIX]\n"
-                 "Writes OUTDIR/<CHANNEL>.csv for every project channel in an lcm-logger log.\n";
-    return argc < 3 ? 2 : 0;
+                 "Writes OUTDIR/<CHANNEL>.csv for every project channel in an lcm-logger log (OUTDIR is created).\n"
+                 "Exit codes: 0 written, 1 a file could not be written, 2 usage or unreadable log.\n";
+    return argc >= 2 && std::string(argv[1]) == "--help" ? 0 : 2;
   }
   const std::string prefix = argc > 3 ? argv[3] : "";
+  const std::string out_dir = argv[2];
   lcm_eventlog_t* log = lcm_eventlog_create(argv[1], "r");
   if (log == nullptr) {
     std::cerr << "lcm-log-csv: cannot read " << argv[1] << "\n";
+    return 2;
+  }
+  std::string error;
+  if (!biped::makeParentFolders(out_dir + "/x.csv", error)) {
+    std::cerr << "lcm-log-csv: " << error << "\n";
+    lcm_eventlog_destroy(log);
     return 1;
   }
   std::map<std::string, std::ofstream> files;
   std::map<std::string, long> counts;
   long skipped = 0;
-  for (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log); e != nullptr; e = lcm_eventlog_read_next_event(log)) {
+  bool failed = false;
+  for (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log); e != nullptr && !failed;
+       e = lcm_eventlog_read_next_event(log)) {
     std::string channel(e->channel, static_cast<std::size_t>(e->channellen));
     const std::string name = channel.rfind(prefix, 0) == 0 ? channel.substr(prefix.size()) : channel;
-    auto it = files.find(channel);
-    const bool first = it == files.end();
-    if (first) it = files.emplace(channel, std::ofstream(std::string(argv[2]) + "/" + channel + ".csv")).first;
-    if (writeRow(name, e->data, static_cast<int>(e->datalen), it->second, first)) ++counts[channel]; else ++skipped;
+    std::ostringstream row;
+    const bool first = files.count(channel) == 0;
+    if (writeRow(name, e->data, static_cast<int>(e->datalen), row, first)) {
+      auto it = files.find(channel);
+      if (it == files.end()) {
+        it = files.emplace(channel, std::ofstream()).first;
+        failed = !biped::openForWriting(it->second, out_dir + "/" + channel + ".csv", error);
+      }
+      if (!failed && !(it->second << row.str())) {
+        failed = true;
+        error = "writing " + out_dir + "/" + channel + ".csv failed";
+      }
+      const std::string text = row.str();
+      counts[channel] += std::count(text.begin(), text.end(), '\n') - (first ? 1 : 0);
+    } else {
+      ++skipped;
+    }
     lcm_eventlog_free_event(e);
   }
   lcm_eventlog_destroy(log);
-  for (const auto& [c, n] : counts) std::cout << "lcm-log-csv: " << c << ": " << n << " rows\n";
+  for (auto& [c, f] : files)
+    if (!failed && !biped::finishWriting(f, out_dir + "/" + c + ".csv", error)) failed = true;
+  if (failed) {
+    std::cerr << "lcm-log-csv: " << error << "\n";
+    return 1;
+  }
+  for (const auto& [c, n] : counts)
+    if (n > 0) std::cout << "lcm-log-csv: " << c << ": " << n << " rows in " << out_dir << "/" << c << ".csv\n";
   if (skipped) std::cout << "lcm-log-csv: " << skipped << " messages of unknown channels or types skipped\n";
   return 0;
 }

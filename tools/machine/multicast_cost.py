@@ -9,12 +9,14 @@ CPU 0 (a wake-up there is a cross-CPU interrupt; in a VM, a vCPU kick) or CPU 1 
 Run it inside a private network namespace: tools/netns-run tools/machine/multicast_cost.py
 Prints a markdown table (p50 / p99 / max us per case) with the load average, and --json FILE."""
 import argparse
-import json
 import os
 import socket
 import struct
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from pylib import outputs  # noqa: E402
 
 GROUP, PORT = "239.255.76.99", 7699
 
@@ -118,8 +120,8 @@ def main():
         out.append({"case": name, "p50_us": p(0.5), "p99_us": p(0.99), "max_us": t[-1], "load": load[:2]})
         print(f"| {name} | {p(0.5):.1f} / {p(0.99):.1f} / {t[-1]:.0f} | {load[0]:.2f}, {load[1]:.2f} |", flush=True)
     if args.json:
-        json.dump({"count": args.count, "bytes": args.bytes, "rate_hz": args.rate_hz, "load_start": load0,
-                   "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "cases": out}, open(args.json, "w"), indent=1)
+        outputs.write_json(args.json, {"count": args.count, "bytes": args.bytes, "rate_hz": args.rate_hz, "load_start": load0,
+                   "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "cases": out})
     return 0
 
 

@@ -26,5 +26,10 @@ int main(int argc, char** argv) {
     return biped::cli::kExitUsage;
   }
   biped::urdf::writeUrdf(std::cout, payload);
-  return std::cout ? 0 : 1;
+  std::cout.flush();  // a full disk or a closed pipe shows at the flush
+  if (!std::cout) {
+    std::cerr << "export-urdf: writing the URDF to stdout failed\n";
+    return 1;
+  }
+  return 0;
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "common/cli_args.h"
+#include "common/write_file.h"
 #include "common/json_writer.h"
 #include "common/parallel_for.h"
 #include "gait_library.h"
@@ -68,15 +69,15 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
+// False (with a message on stderr) when a file cannot be written.
 bool writeOutputs(const CampaignOptions& c, const std::string& json, const std::string& markdown) {
   std::cout << markdown;
-  if (!c.json_path.empty()) {
-    std::ofstream o(c.json_path);
-    if (!(o << json)) return false;
-  }
-  if (!c.markdown_path.empty()) {
-    std::ofstream o(c.markdown_path);
-    if (!(o << markdown)) return false;
+  std::string error;
+  for (const auto& [path, text] : {std::pair{c.json_path, json}, std::pair{c.markdown_path, markdown}}) {
+    if (!path.empty() && !writeTextFile(path, text, error)) {
+      std::cerr << "campaign: " << error << "\n";
+      return false;
+    }
   }
   return true;
 }

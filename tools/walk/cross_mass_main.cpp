@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "common/cli_args.h"
+#include "common/write_file.h"
 #include "common/json_writer.h"
 #include "gait_library.h"
 #include "walk/walk_session.h"
@@ -76,7 +77,12 @@ int main(int argc, char** argv) {
   std::cout << "cross-mass: " << n << " controllers x " << n << " payloads, " << static_cast<int>(steps)
             << " steps each: " << falls << " falls\n";
   if (args.has("json")) {
-    std::ofstream o(args.string("json"));
+    std::ofstream o;
+    std::string error;
+    if (!openForWriting(o, args.string("json"), error)) {
+      std::cerr << "cross-mass: " << error << "\n";
+      return 1;
+    }
     o << "{\n  \"steps\": " << static_cast<int>(steps) << ",\n  \"library_hash\": \"" << std::hex << gains::kLibraryHash
       << std::dec << "\",\n  \"control_mode\": " << json::quoted(args.string("control-mode", "firmware"))
       << ",\n  \"masses_kg\": [";
@@ -90,6 +96,10 @@ int main(int argc, char** argv) {
         << ", \"fall_reason\": " << (c.fell ? json::quoted(c.reason) : "null") << "}" << (job + 1 < n * n ? ",\n" : "\n");
     }
     o << "  ]\n}\n";
+    if (!finishWriting(o, args.string("json"), error)) {
+      std::cerr << "cross-mass: " << error << "\n";
+      return 1;
+    }
   }
   return falls == 0 ? 0 : 3;
 }

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "common/cli_args.h"
+#include "common/write_file.h"
 #include "gait_library.h"
 #include "supervisor/supervisor_config.h"
 #include "walk/walk_session.h"
@@ -105,12 +106,10 @@ int main(int argc, char** argv) {
   o.robot = sim::drawRobotProfile(robot);
 
   std::ofstream trace_file;
-  if (args.has("trace")) {
-    trace_file.open(args.string("trace"));
-    if (!trace_file) {
-      std::cerr << "walk: cannot write " << args.string("trace") << "\n";
-      return 1;
-    }
+  std::string error;
+  if (args.has("trace") && !openForWriting(trace_file, args.string("trace"), error)) {
+    std::cerr << "walk: " << error << "\n";
+    return 1;
   }
   const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o, args.has("trace") ? &trace_file : nullptr);
   if (!args.has("quiet")) {
@@ -131,13 +130,21 @@ int main(int argc, char** argv) {
   std::cout << "walk: " << r.steps_completed << "/" << o.steps << " steps on the " << r.plant << " plant, payload "
             << o.payload.describe() << " kg" << (r.fell ? ", FELL: " + r.fall_reason : ", no fall")
             << ", steady energy " << walk::steadyEnergyPerStep(r) << " J/step (" << r.wall_seconds << " s wall)\n";
+  if (args.has("trace") && !finishWriting(trace_file, args.string("trace"), error)) {
+    std::cerr << "walk: " << error << "\n";
+    return 1;
+  }
   if (args.has("json")) {
-    std::ofstream out(args.string("json"));
-    if (!out) {
-      std::cerr << "walk: cannot write " << args.string("json") << "\n";
+    std::ofstream out;
+    if (!openForWriting(out, args.string("json"), error)) {
+      std::cerr << "walk: " << error << "\n";
       return 1;
     }
     walk::writeWalkJson(out, o, r);
+    if (!finishWriting(out, args.string("json"), error)) {
+      std::cerr << "walk: " << error << "\n";
+      return 1;
+    }
   }
   return r.fell ? 3 : 0;
 }

@@ -1,0 +1,1 @@
+"""Python helpers shared by the project's scripts in tools/."""
