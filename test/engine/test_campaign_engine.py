@@ -158,15 +158,21 @@ def free_port():
         return s.getsockname()[1]
 
 
+DASK_SCHEDULER = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
+DASK_WORKER = [sys.executable, "-m", "distributed.cli.dask_worker"]
+
+
 def test_external(tmp):
     engine(f"{tmp}/local")
     port = free_port()
     address = f"tcp://127.0.0.1:{port}"
-    procs = [subprocess.Popen(["dask", "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+    # The Dask CLI through this python3's own modules: pip may put no `dask` command on PATH
+    # (pyenv without a rehash), and a `dask` on PATH may belong to another Python.
+    procs = [subprocess.Popen([*DASK_SCHEDULER, "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
     try:
         for _ in range(2):
-            procs.append(subprocess.Popen(["dask", "worker", address, "--host", "127.0.0.1", "--nthreads", "1", "--no-dashboard"],
+            procs.append(subprocess.Popen([*DASK_WORKER, address, "--host", "127.0.0.1", "--nthreads", "1", "--no-dashboard"],
                                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
         from dask.distributed import Client
         with Client(address, timeout="60s") as c:

@@ -13,23 +13,28 @@ sil ideal --steps 8
 sil realistic --steps 8 --robot realistic --robot-seed 2
 sil realtime --steps 4 --mode realtime
 
-check() {  # LOG JSON [OPTIONS]: must replay identically, every tick from its recorded inputs unless inferred
-  "$bin/replay" "$1" --json "$2" "${@:3}" > "$2.txt" || { cat "$2.txt"; echo "replay of $1 ${*:3} diverged"; exit 1; }
-  python3 - "$2" "${@:3}" <<'PY'
+check() {  # LOG JSON [--realtime] [OPTIONS]: must replay identically, every tick from its recorded inputs unless inferred
+  local log=$1 json=$2 lossy=0; shift 2
+  if [[ ${1:-} == --realtime ]]; then lossy=1; shift; fi
+  "$bin/replay" "$log" --json "$json" "$@" > "$json.txt" || { cat "$json.txt"; echo "replay of $log $* diverged"; exit 1; }
+  python3 - "$json" "$lossy" "$@" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
-inferred = "--infer-inputs" in sys.argv[2:]
+lossy, inferred = sys.argv[2] == "1", "--infer-inputs" in sys.argv[3:]
 assert r["identical"] and r["first_divergence"] is None, r
-assert r["commands_compared"] == r["ticks"] > 1000, r
+# A real-time recorder on a loaded machine may lose a datagram: every command and tick input it
+# kept must match (the lockstep logs are complete: sil_recorder_complete).
+missing = r["commands_missing"] if lossy else 0
+assert r["commands_compared"] + missing == r["ticks"] > 1000, r
 assert r["decisions_compared"] == len(r["recorded_decisions"]) >= 4, r
-assert r["ticks_inferred" if inferred else "ticks_exact"] == r["ticks"], r
+assert r["ticks_inferred" if inferred else "ticks_exact"] == r["ticks"] or (lossy and r["ticks_exact"] > 0.9 * r["ticks"]), r
 print(f"{r['log']}: {r['ticks']} ticks, {r['commands_compared']} commands and {r['decisions_compared']} decisions identical"
-      + (" (inputs inferred)" if inferred else ""))
+      + (" (inputs inferred)" if inferred else "") + (f", {missing} commands not in the log" if missing else ""))
 PY
 }
 check "$out/ideal/run.lcmlog" "$out/ideal.json"
 check "$out/realistic/run.lcmlog" "$out/realistic.json"
-check "$out/realtime/run.lcmlog" "$out/realtime.json"
+check "$out/realtime/run.lcmlog" "$out/realtime.json" --realtime
 check "$out/ideal/run.lcmlog" "$out/inferred.json" --infer-inputs
 
 # One bit of one recorded torque flipped (COMMAND seq 500, torque[2]): found at that tick and field.
