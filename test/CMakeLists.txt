@@ -70,6 +70,7 @@ project_gtest(test_plant_disturbances sil sil/test_plant_disturbances.cpp LIBS o
 project_gtest(test_lcm_messages unit firmware/test_lcm_messages.cpp LIBS lcmtypes_cpp)
 project_gtest(test_firmware_input unit firmware/test_firmware_input.cpp LIBS firmware_app gain_library)
 project_gtest(test_firmware_safety unit firmware/test_firmware_safety.cpp LIBS firmware_app gain_library)
+project_gtest(test_firmware_options unit firmware/test_firmware_options.cpp LIBS firmware_app gain_library)
 project_gtest(test_stack_watermark unit firmware/test_stack_watermark.cpp LIBS firmware_app)
 
 # Tests that use LCM multicast run inside a private network namespace.
@@ -140,6 +141,8 @@ foreach(engine_test workers kinds resume kill external)
   # integration) do not build.
   set_tests_properties(engine_${engine_test} PROPERTIES LABELS campaign TIMEOUT 300)
 endforeach()
+add_test(NAME engine_progress COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_progress.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(engine_progress PROPERTIES LABELS unit)
 # tools/fault-campaign on the engine: 4 lockstep levels x 3 seeds over LCM, 1 and 2 workers.
 add_test(NAME engine_faults
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_fault_campaign.py ${CMAKE_SOURCE_DIR}

@@ -43,24 +43,44 @@ def load_done(path, args):
 
 
 class Progress:
+    """A campaign's progress on stderr. On a terminal a tqdm bar (walks done, rate, elapsed and
+    time left, shards and steps/s beside it); on a log, where a bar's carriage returns garble the
+    file, one line every 2 s with the same numbers."""
+
     def __init__(self, name, total_shards, total_walks, out=sys.stderr):
         self.name, self.total_shards, self.total_walks, self.out = name, total_shards, total_walks, out
         self.start = time.time()
         self.last = 0.0
         self.shards = self.walks = self.steps = 0
+        self.bar = None
+        if getattr(out, "isatty", lambda: False)():
+            from tqdm import tqdm
+            self.bar = tqdm(total=total_walks, desc=name, unit="walk", file=out, mininterval=0.5, dynamic_ncols=True)
 
     def add(self, walks, steps, force=False):
         self.shards += 1
         self.walks += walks
         self.steps += steps
         now = time.time()
+        t = now - self.start
+        if self.bar is not None:
+            self.bar.set_postfix_str(f"{self.shards}/{self.total_shards} shards, {self.steps / t if t > 0 else 0:.1f} steps/s",
+                                     refresh=False)
+            self.bar.update(walks)
+            if self.shards == self.total_shards:
+                self.close()
+            return
         if force or now - self.last >= 2.0 or self.shards == self.total_shards:
             self.last = now
-            t = now - self.start
             rate = self.walks / t if t > 0 else 0.0
             left = (self.total_walks - self.walks) / rate if rate > 0 else float("nan")
             print(f"{self.name}: {self.shards}/{self.total_shards} shards, {self.walks}/{self.total_walks} walks, "
                   f"{self.steps / t if t > 0 else 0:.1f} steps/s, {t:.0f} s elapsed, ~{left:.0f} s left", file=self.out, flush=True)
+
+    def close(self):
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
 
 
 def shard_function():
@@ -116,6 +136,7 @@ def run_campaign(campaign, binary, out_root, name, scheduler=None, workers=1, sh
     workers_used = {}
     if todo:
         run_shard = shard_function()
+        progress = None
         client, cluster = start_client(scheduler, workers)
         cluster_seconds = time.time() - started
         try:
@@ -138,6 +159,8 @@ def run_campaign(campaign, binary, out_root, name, scheduler=None, workers=1, sh
                 workers_used[r["worker"]] = workers_used.get(r["worker"], 0) + 1
                 progress.add(shards[i][1], campaign.steps_walked(result))
         finally:
+            if progress is not None:
+                progress.close()
             client.close()
             if cluster is not None:
                 cluster.close()
