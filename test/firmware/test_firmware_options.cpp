@@ -37,7 +37,8 @@ TEST(FirmwareOptions, LongCommandLineIsCutAndSaysSo) {
   const char* argv[] = {"firmware", "--channel-prefix", big.c_str(), "--supervisor", big.c_str()};
   const biped_lcm::firmware_config_t r = firmwareConfigRecord(5, argv, 0);
   EXPECT_TRUE(r.args_truncated);
-  EXPECT_EQ(firmwareConfigArgs(r).size(), 2u);  // the whole arguments that fitted, none cut in half
+  // The whole arguments that fitted (4096 bytes: the first three), none cut in half.
+  EXPECT_EQ(firmwareConfigArgs(r), (std::vector<std::string>{"--channel-prefix", big, "--supervisor"}));
 }
 
 TEST(FirmwareOptions, ConfigurationAsTheFirmwareRunsIt) {
@@ -50,6 +51,7 @@ TEST(FirmwareOptions, ConfigurationAsTheFirmwareRunsIt) {
   EXPECT_EQ(cfg.firmware.supervisor.dwell_steps, 2);
   EXPECT_EQ(coreConfig(cfg).stale_tick_cap_ms, 0.0);  // lockstep: uncapped
   // A later option wins (what replay --with relies on); the timed loop caps silence at 2 periods.
+  cfg = LoopConfig{};
   ASSERT_TRUE(configFrom({"--supervisor", "bank9", "--supervisor", "off", "--rate-hz", "2000"}, cfg, error)) << error;
   EXPECT_EQ(cfg.firmware.supervisor.mode, SupervisorMode::kOff);
   EXPECT_EQ(cfg.firmware.stale_ms, kTimedStaleMs);
