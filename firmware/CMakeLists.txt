@@ -36,6 +36,8 @@ target_link_libraries(message_auth PUBLIC PkgConfig::SODIUM PRIVATE project_warn
 add_library(firmware_app STATIC
   app/input_validator.cpp
   app/firmware_core.cpp
+  app/core_messages.cpp
+  app/firmware_options.cpp
   app/trip_monitor.cpp
   app/telemetry.cpp
   app/loop_timing.cpp

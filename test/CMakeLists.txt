@@ -73,6 +73,7 @@ project_gtest(test_firmware_safety unit firmware/test_firmware_safety.cpp LIBS f
 project_gtest(test_command_auth unit firmware/test_command_auth.cpp LIBS firmware_app gain_library allocation_counter)
 target_compile_definitions(test_command_auth PRIVATE FIRMWARE_BIN="$<TARGET_FILE:firmware>")
 add_dependencies(test_command_auth firmware)
+project_gtest(test_firmware_options unit firmware/test_firmware_options.cpp LIBS firmware_app gain_library)
 project_gtest(test_stack_watermark unit firmware/test_stack_watermark.cpp LIBS firmware_app)
 
 # Tests that use LCM multicast run inside a private network namespace.
@@ -90,6 +91,14 @@ set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_recorder_complete COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_recorder_complete.sh
                                             ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_recorder_complete PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME replay_bit_exact COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/replay_bit_exact.sh
+                                       ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(replay_bit_exact PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME tools_write_failures COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_write_failures.sh
+                                           ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools_write_failures PROPERTIES LABELS integration TIMEOUT 300)
+add_test(NAME python_tools_outputs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_python_outputs.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_tools_outputs PROPERTIES LABELS unit)
 add_test(NAME sil_realistic_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/realistic_walk.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_realistic_walk PROPERTIES LABELS sil TIMEOUT 300)
 add_executable(foreign-state sil/foreign_state_main.cpp)
@@ -142,6 +151,8 @@ foreach(engine_test workers kinds resume kill external)
   # integration) do not build.
   set_tests_properties(engine_${engine_test} PROPERTIES LABELS campaign TIMEOUT 300)
 endforeach()
+add_test(NAME engine_progress COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_progress.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(engine_progress PROPERTIES LABELS unit)
 # tools/fault-campaign on the engine: 4 lockstep levels x 3 seeds over LCM, 1 and 2 workers.
 add_test(NAME engine_faults
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_fault_campaign.py ${CMAKE_SOURCE_DIR}
