@@ -199,9 +199,9 @@ int main(int argc, char** argv) {
     return 4;
   }
   if (!quiet && have_robot_file)
-    std::fprintf(stderr, "firmware: robot file %s ('%s', hash %s): identified model, IMU offset %+.4f rad\n",
+    std::fprintf(stderr, "firmware: robot file %s ('%s', hash %s): IMU offset %+.4f rad, estimate bias %+.1f g\n",
                  args.string("robot-file").c_str(), robot_file.name.c_str(), hexHash(robot_file.identity.file_hash).c_str(),
-                 robot_file.identity.imu_offset_rad);
+                 robot_file.identity.imu_offset_rad, 1e3 * robot_file.identity.payload_bias_kg);
   if (!quiet)
     std::fprintf(stderr, "firmware: gain library %d controllers, hash %016llx (revision %s) OK\n", gains::kGaitCount,
                  static_cast<unsigned long long>(hash), gains::kLibrarySourceRevision);

@@ -41,7 +41,7 @@ std::vector<cli::OptionSpec> firmwareOptionSpecs() {
                   {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
                   {"sensor-latency-ticks", true, "ticks from a sensor sample to the tick that uses it, when estimating (default 1)", "N"},
                   {"estimation", true, "state estimate: auto (default: estimated when the state carries no joint velocities), measured (trust the IMU's pitch) or estimated (docs/estimation.md)", "MODE"},
-                  {"robot-file", true, "the robot file from tools/commission: this robot's IMU offset and estimate bias (default: the nominal robot)", "FILE"},
+                  {"robot-file", true, "the robot file from tools/commission: this robot's IMU offset, estimate bias and (if identified) bodies (default: the nominal robot)", "FILE"},
                   {"controller", true, "initial library controller (default 0)", "R"},
                   {"dwell-steps", true, "supervisor dwell time in steps (default 1)", "N"},
                   {"duration", true, "stop after this many seconds (default: run until SIGINT/SIGTERM)", "S"},

@@ -66,14 +66,13 @@ bool parseNumbers(const std::string& s, std::vector<double>& out) {
     if (body.back() != ']') return false;
     body = body.substr(1, body.size() - 2);
   }
+  if (body.find_first_not_of(" \t") == std::string::npos) return bracketed;  // "[]"
+  if (body.back() == ',') return false;                                         // "[1,]"
   std::stringstream in(body);
   std::string item;
   while (std::getline(in, item, ',')) {
     const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-    if (b == std::string::npos) {
-      if (bracketed && out.empty() && !in.good()) break;  // "[]"
-      return false;
-    }
+    if (b == std::string::npos) return false;
     item = item.substr(b, e - b + 1);
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
@@ -89,8 +88,14 @@ bool readTable(const std::string& text, std::map<std::string, Value>& table, std
   int n = 0;
   while (std::getline(in, line)) {
     ++n;
-    const bool in_string = line.find('"') != std::string::npos;
-    if (const auto hash = line.find('#'); hash != std::string::npos && !in_string) line.resize(hash);
+    bool quoted_part = false;  // a '#' inside a string is text, outside it starts a comment
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (line[i] == '"') quoted_part = !quoted_part;
+      if (line[i] == '#' && !quoted_part) {
+        line.resize(i);
+        break;
+      }
+    }
     const auto b = line.find_first_not_of(" \t\r"), e = line.find_last_not_of(" \t\r");
     if (b == std::string::npos) continue;
     line = line.substr(b, e - b + 1);
@@ -271,8 +276,19 @@ bool checkPhysicalBounds(const RobotFileContents& c, std::string& error) {
     return (error = "[imu] offset_rad must be within 0.2 rad"), false;
   if (!(r.imu_offset_sigma_rad >= 0.0 && r.imu_offset_sigma_rad <= kMaxImuOffset_rad))
     return (error = "[imu] offset_sigma_rad must be within [0, 0.2] rad"), false;
-  if (!(std::abs(r.payload_bias_kg) <= kMaxPayloadBias_kg) || !(r.payload_bias_sigma_kg >= 0.0))
-    return (error = "[supervisor] payload_bias_kg must be within 0.1 kg and its sigma >= 0"), false;
+  if (!(std::abs(r.payload_bias_kg) <= kMaxPayloadBias_kg) || !(r.payload_bias_sigma_kg >= 0.0 && r.payload_bias_sigma_kg <= kMaxPayloadBias_kg))
+    return (error = "[supervisor] payload_bias_kg and its sigma must be within 0.1 kg (the sigma >= 0)"), false;
+  if (!(c.residual_rms_Nm >= 0.0 && std::isfinite(c.residual_rms_Nm))) return (error = "residual_rms_Nm must be finite and >= 0"), false;
+  for (int j = 0; j < 6; ++j)
+    if (!(c.torque_constant_sigma[j] >= 0.0 && std::isfinite(c.torque_constant_sigma[j]) && c.friction_sigma[j] >= 0.0 &&
+          std::isfinite(c.friction_sigma[j])))
+      return (error = "[actuators] sigmas must be finite and >= 0"), false;
+  for (int s = 0; s < 2; ++s) {
+    const MassDistribution& e = c.sigma[s];
+    if (!(e.K.allFinite() && e.first_moment.allFinite() && e.link_inertia.allFinite() && std::isfinite(e.mass_kg)) ||
+        e.K.minCoeff() < 0.0 || e.first_moment.minCoeff() < 0.0 || e.link_inertia.minCoeff() < 0.0 || e.mass_kg < 0.0)
+      return (error = std::string("[") + kStanceSection[s] + "] sigmas must be finite and >= 0"), false;
+  }
   for (int j = 0; j < 6; ++j)
     if (!(c.torque_constant_scale[j] > 0.5 && c.torque_constant_scale[j] < 1.5 && c.friction_scale[j] >= 0.0 &&
           c.friction_scale[j] < 5.0))
@@ -300,14 +316,16 @@ bool parseRobotFile(const std::string& text, RobotFileContents& c, std::string& 
                   r.numbers("actuators.friction_sigma", c.friction_sigma.data(), 6) &&
                   readDistribution(r, kStanceSection[0], c.identity.pinned[0], c.sigma[0]) &&
                   readDistribution(r, kStanceSection[1], c.identity.pinned[1], c.sigma[1]);
+  if (!format.empty() && format != kFormat)
+    return (error = "format is '" + format + "', this firmware reads '" + kFormat + "'"), false;
   if (!ok) return (error = r.error()), false;
   if (!r.leftovers(error)) return false;
-  if (format != kFormat) return (error = "format is '" + format + "', this firmware reads '" + kFormat + "'"), false;
   if (hash != hexHash(modelHash()))
     return (error = "model_hash " + hash + " is not this firmware's model (" + hexHash(modelHash()) +
                     "): the file was identified against another model; commission the robot again"),
            false;
   if (offset_known != 0 && offset_known != 1) return (error = "[imu] offset_known must be 0 or 1"), false;
+  if (!(samples >= 0 && samples <= 2e9 && samples == std::floor(samples))) return (error = "samples must be a whole number >= 0"), false;
   c.identity.imu_offset_known = offset_known == 1;
   c.samples = static_cast<int>(samples);
   c.identity.file_hash = fnv1a(text);
@@ -324,7 +342,7 @@ bool loadRobotFile(const std::string& path, RobotFileContents& out, std::string&
 }
 
 cli::OptionSpec robotFileOptionSpec() {
-  return {"robot-file", true, "the robot file from tools/commission: the firmware's model and IMU offset of this robot (default: the nominal model)",
+  return {"robot-file", true, "the robot file from tools/commission: this robot's IMU offset, estimate bias and (if identified) bodies (default: the nominal robot)",
           "FILE"};
 }
 

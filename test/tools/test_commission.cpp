@@ -106,6 +106,28 @@ TEST(Commission, InertialFitFindsTheBodiesWithExactSensors) {
   }
 }
 
+// A robot file holding the nominal robot (no IMU offset known, no bias) changes nothing in a
+// realistic walk with the firmware estimating its state: every step's figures bit for bit.
+TEST(Commission, NominalRobotFileChangesNoRealisticWalk) {
+  commission::CommissionSettings s = settingsFor(robotWith(sim::kAllGroups, 424245));
+  RobotIdentity nominal;
+  nominal.pinned[0] = nominal.pinned[1] = pinnedMassDistribution();
+  walk::WalkOptions o = s.walk;
+  o.payload = plant::PayloadSchedule(0.17);
+  o.steps = 12;
+  const walk::WalkResult plain = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+  o.robot_identity = &nominal;
+  const walk::WalkResult with = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+  ASSERT_EQ(plain.steps.size(), with.steps.size());
+  ASSERT_GE(plain.steps.size(), 12u);
+  for (std::size_t k = 0; k < plain.steps.size(); ++k) {
+    EXPECT_EQ(plain.steps[k].energy_J, with.steps[k].energy_J) << k;
+    EXPECT_EQ(plain.steps[k].duration_s, with.steps[k].duration_s) << k;
+    EXPECT_EQ(plain.steps[k].p_hat_kg, with.steps[k].p_hat_kg) << k;
+    EXPECT_EQ(plain.steps[k].controller_index, with.steps[k].controller_index) << k;
+  }
+}
+
 TEST(Commission, SameSeedSameFileByteForByte) {
   commission::CommissionSettings s = settingsFor(robotWith(sim::kAllGroups, 424244));
   s.steps = 30;  // shorter walks: determinism does not need the full procedure

@@ -60,12 +60,14 @@ int main(int argc, char** argv) {
   for (const cli::OptionSpec& spec : sim::robotProfileOptionSpecs()) specs.push_back(spec);
   cli::Args args(specs);
   const char* summary =
-      "Commissions a robot: walks it with known loads (none, then a known calibration mass) through the\n"
-      "firmware's own controller and state estimate, and identifies from what the firmware sees and commands\n"
-      "(never the plant's truth) the robot's mass distribution (the base parameters of each stance), its\n"
-      "torque constants and friction, and the IMU's mounting offset. Writes them with their 1-sigma\n"
-      "uncertainties to a robot file that firmware, walk, campaign and tools/sil load with --robot-file.\n"
-      "Here the robot is the ODE plant with a robot profile (--robot, --robot-seed choose it).\n"
+      "Commissions a robot: walks it with known loads through the firmware's own controller and state estimate\n"
+      "(raw sensors and its own commands, never the plant's truth): 70 steps unloaded on the 0 g controller, then\n"
+      "70 steps carrying a known calibration load with the supervisor in the loop. Writes a robot file with the\n"
+      "IMU's mounting offset and the supervisor's estimate bias on this robot (what it read above the known\n"
+      "load), each with its 1-sigma uncertainty; the inertial fit of the bodies (base parameters), torque\n"
+      "constants and friction is printed, and written into the file only with --model identified\n"
+      "(experimental: see docs/commissioning.md). firmware, walk, campaign, tools/sil and tools/replay load\n"
+      "the file with --robot-file. Here the robot is the ODE plant with a robot profile (--robot, --robot-seed).\n"
       "Exit codes: 0 written, 1 the walks or the fit failed (nothing written), 2 bad arguments.";
   if (!args.parse(argc, argv)) return usageError(args.error());
   if (args.has("help")) {

@@ -303,7 +303,7 @@ bool fitRobot(const std::vector<WalkRecord>& walks, const FitSettings& s, FitRep
   for (int c = 0; c < 7; ++c)
     if ((s.rows & (1u << c)) == 0) weight[c] = 0.0;
   Unknowns x = x0;
-  Normal inverse = Normal::Zero();
+  Normal data_information = Normal::Zero();
   for (int pass = 0; pass < 2; ++pass) {
     Normal N = Normal::Zero();
     Unknowns rhs = Unknowns::Zero();
@@ -312,6 +312,7 @@ bool fitRobot(const std::vector<WalkRecord>& walks, const FitSettings& s, FitRep
       N.noalias() += r.Y.transpose() * Yw;
       rhs.noalias() += Yw.transpose() * r.b;
     }
+    data_information = N;
     for (int i = 0; i < kUnknowns; ++i) {
       N(i, i) += 1.0 / (sigma[i] * sigma[i]);
       rhs[i] += x0[i] / (sigma[i] * sigma[i]);
@@ -319,7 +320,6 @@ bool fitRobot(const std::vector<WalkRecord>& walks, const FitSettings& s, FitRep
     Eigen::LDLT<Normal> ldlt(N);
     if (ldlt.info() != Eigen::Success) return (error = "the identification's normal equations are singular"), false;
     x = ldlt.solve(rhs);
-    inverse = ldlt.solve(Normal::Identity());
     // Each coordinate's residual level: weights for the second pass, and the report.
     Vec7<double> sum = Vec7<double>::Zero();
     for (const SampleRows& r : samples) sum += (r.Y * x - r.b).cwiseAbs2();
@@ -331,17 +331,19 @@ bool fitRobot(const std::vector<WalkRecord>& walks, const FitSettings& s, FitRep
       if ((s.rows & (1u << c)) == 0) weight[c] = 0.0;
   }
   // Neighbouring samples are not independent (low-passed at cutoff_hz, taken every `stride`
-  // ticks): the formal covariance is inflated by that correlation length.
+  // ticks): the data's information is deflated by that correlation length, the prior's is not.
   const double rate = 1.0 / walks.front().tick_s / s.stride;
   const double inflation = std::max(1.0, rate / (2.0 * s.cutoff_hz));
-  const Unknowns sd = (inverse.diagonal() * inflation).cwiseSqrt();
+  Normal information = data_information / inflation;
+  for (int i = 0; i < kUnknowns; ++i) information(i, i) += 1.0 / (sigma[i] * sigma[i]);
+  const Normal covariance = information.ldlt().solve(Normal::Identity());
+  const Unknowns sd = covariance.diagonal().cwiseSqrt();
 
   RobotFileContents& c = out.contents;
   const MassDistribution& nominal = pinnedMassDistribution();
   const auto pairs = offDiagonalPairs();
   const Eigen::Matrix<double, kBodyParameters, 1> bodies = x.head<kBodyParameters>();
-  const Eigen::Matrix<double, kBodyParameters, kBodyParameters> body_cov =
-      inverse.topLeftCorner<kBodyParameters, kBodyParameters>() * inflation;
+  const Eigen::Matrix<double, kBodyParameters, kBodyParameters> body_cov = covariance.topLeftCorner<kBodyParameters, kBodyParameters>();
   out.bodies.assign(bodies.data(), bodies.data() + kBodyParameters);
   out.bodies_nominal.assign(x0.data(), x0.data() + kBodyParameters);
   for (int i = 0; i < kBodyParameters; ++i) out.bodies_sigma.push_back(std::sqrt(body_cov(i, i)));

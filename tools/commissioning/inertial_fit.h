@@ -29,8 +29,7 @@ struct FitSettings {
   int stride = 4;                        // every n-th tick becomes a sample
   double skip_after_touchdown_s = 0.12;  // the impact, smeared by the zero-phase filter, and its edge
   double skip_before_touchdown_s = 0.12;
-  double prior_relative = 0.10;          // prior sigma: this share of each nominal entry ...
-  double prior_floor = 0.01;             // ... plus this share of the largest entry
+  double prior_relative = 0.10;          // prior sigma: this share of each body's nominal m, m d and J
   double torque_constant_prior = 0.10;
   double friction_prior = 0.5;
   // The model coordinates whose equations enter the fit (bit c: coordinate c). Default: the swing
