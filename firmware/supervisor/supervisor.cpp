@@ -180,7 +180,11 @@ double Supervisor::refineEstimate(int best) const {
   const double curvature = a - 2.0 * b + c;
   if (!(curvature > 0.0)) return m0;
   const double vertex = xm + 0.5 * h * (a - c) / curvature;
-  return std::clamp(std::clamp(vertex, m0 - 0.5 * h, m0 + 0.5 * h), params::kPayloadMin_kg, params::kPayloadMax_kg);
+  // A robot whose estimate reads below (above) the true load reaches a load at the range's end only
+  // below (above) it: the range the vertex may take is widened by the robot's estimate bias.
+  const double low = params::kPayloadMin_kg + std::min(estimate_bias_kg_, 0.0);
+  const double high = params::kPayloadMax_kg + std::max(estimate_bias_kg_, 0.0);
+  return std::clamp(std::clamp(vertex, m0 - 0.5 * h, m0 + 0.5 * h), low, high);
 }
 
 void Supervisor::closeWindow() {
