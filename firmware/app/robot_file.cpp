@@ -118,7 +118,9 @@ bool readTable(const std::string& text, std::map<std::string, Value>& table, std
     } else if (!parseNumbers(value, v.numbers)) {
       return (error = "line " + std::to_string(n) + ": '" + key + "' is not a number or a list of numbers"), false;
     }
-    const std::string full = section.empty() ? key : section + "." + key;
+    std::string full = section;
+    if (!full.empty()) full += '.';
+    full += key;
     if (table.count(full)) return (error = "line " + std::to_string(n) + ": '" + full + "' given twice"), false;
     table[full] = v;
   }

@@ -20,7 +20,7 @@ struct RobotFileContents {
   std::string name;              // e.g. "sil realistic seed 5001" or the robot's serial
   std::string procedure;         // what commissioning ran (walks, steps, calibration mass)
   RobotIdentity identity;        // file_hash is filled in by the reader
-  MassDistribution sigma[2];     // 1-sigma of each entry of identity.pinned (same layout)
+  std::array<MassDistribution, 2> sigma;  // 1-sigma of each entry of identity.pinned (same layout)
   std::array<double, 6> torque_constant_scale{1, 1, 1, 1, 1, 1};  // identified, physical joints
   std::array<double, 6> torque_constant_sigma{};
   std::array<double, 6> friction_scale{1, 1, 1, 1, 1, 1};
@@ -38,7 +38,7 @@ std::uint64_t fnv1a(const std::string& bytes);
 // The file's text, byte for byte the same for the same contents (17 significant digits).
 std::string formatRobotFile(const RobotFileContents& c);
 // Parses and validates; false with a one-line reason (line number where it applies).
-bool parseRobotFile(const std::string& text, RobotFileContents& out, std::string& error);
+bool parseRobotFile(const std::string& text, RobotFileContents& c, std::string& error);
 bool loadRobotFile(const std::string& path, RobotFileContents& out, std::string& error);
 // Physical bounds: finite, each stance's link-space inertia positive definite, every entry within
 // the build tolerance of the nominal table, the IMU offset within 0.2 rad.

@@ -6,6 +6,7 @@
 // commands. Fixed-size; the firmware holds one for its whole run.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "model/coordinates.h"
@@ -14,7 +15,7 @@
 namespace biped {
 
 struct RobotIdentity {
-  MassDistribution pinned[2];  // indexed by the stance leg (io/sensed_state.h: 0 left, 1 right)
+  std::array<MassDistribution, 2> pinned;  // indexed by the stance leg (io/sensed_state.h: 0 left, 1 right)
   bool imu_offset_known = false;
   double imu_offset_rad = 0.0;
   double imu_offset_sigma_rad = 0.0;

@@ -136,11 +136,19 @@ int main(int argc, char** argv) {
       auto it = files.find(channel);
       if (it == files.end()) {
         it = files.emplace(channel, std::ofstream()).first;
-        failed = !biped::openForWriting(it->second, out_dir + "/" + channel + ".csv", error);
+        std::string path = out_dir;
+        path += "/";
+        path += channel;
+        path += ".csv";
+        failed = !biped::openForWriting(it->second, path, error);
       }
       if (!failed && !(it->second << row.str())) {
         failed = true;
-        error = "writing " + out_dir + "/" + channel + ".csv failed";
+        error = "writing ";
+        error += out_dir;
+        error += "/";
+        error += channel;
+        error += ".csv failed";
       }
       const std::string text = row.str();
       counts[channel] += std::count(text.begin(), text.end(), '\n') - (first ? 1 : 0);
@@ -150,8 +158,13 @@ int main(int argc, char** argv) {
     lcm_eventlog_free_event(e);
   }
   lcm_eventlog_destroy(log);
-  for (auto& [c, f] : files)
-    if (!failed && !biped::finishWriting(f, out_dir + "/" + c + ".csv", error)) failed = true;
+  for (auto& [c, f] : files) {
+    std::string path = out_dir;
+    path += "/";
+    path += c;
+    path += ".csv";
+    if (!failed && !biped::finishWriting(f, path, error)) failed = true;
+  }
   if (failed) {
     std::cerr << "lcm-log-csv: " << error << "\n";
     return 1;

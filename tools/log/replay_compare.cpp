@@ -24,7 +24,11 @@ class Comparer {
     if (!diff_ && a != b) diff_ = FieldDiff{name, std::to_string(a), std::to_string(b)};
   }
   void real(const std::string& name, double a, double b) {
-    if (!diff_ && std::memcmp(&a, &b, sizeof a) != 0) diff_ = FieldDiff{name, exactDouble(a), exactDouble(b)};
+    // Bit for bit (a NaN equals the same NaN, +0 differs from -0): compare the 64-bit patterns.
+    std::uint64_t x = 0, y = 0;
+    std::memcpy(&x, &a, sizeof x);
+    std::memcpy(&y, &b, sizeof y);
+    if (!diff_ && x != y) diff_ = FieldDiff{name, exactDouble(a), exactDouble(b)};
   }
   template <std::size_t N> void reals(const char* name, const double (&a)[N], const double (&b)[N]) {
     for (std::size_t i = 0; i < N; ++i) real(std::string(name) + "[" + std::to_string(i) + "]", a[i], b[i]);

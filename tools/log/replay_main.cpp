@@ -118,6 +118,7 @@ int main(int argc, char** argv) {
   all.insert(all.end(), fw_args.begin(), fw_args.end());
   all.insert(all.end(), with.begin(), with.end());
   std::vector<const char*> fw_argv;
+  fw_argv.reserve(all.size());
   for (const auto& s : all) fw_argv.push_back(s.c_str());
   cli::Args fw(firmwareOptionSpecs());
   LoopConfig cfg;
