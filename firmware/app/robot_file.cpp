@@ -107,7 +107,7 @@ bool readTable(const std::string& text, std::map<std::string, Value>& table, std
     const auto eq = line.find('=');
     if (eq == std::string::npos) return (error = "line " + std::to_string(n) + ": expected key = value"), false;
     std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-    key = key.substr(0, key.find_last_not_of(" \t") + 1);
+    key.resize(key.find_last_not_of(" \t") + 1);
     value = value.substr(value.find_first_not_of(" \t") == std::string::npos ? value.size() : value.find_first_not_of(" \t"));
     Value v;
     v.line = n;
