@@ -12,6 +12,8 @@
 
 namespace biped::sim {
 
+inline constexpr double kTouchdownWindow_s = 0.03;
+
 struct StepRecord {
   int k = 0;                  // 0-based step index
   double payload_kg = 0.0;    // the plant's true payload at the step's end (it may change within it)
@@ -23,6 +25,9 @@ struct StepRecord {
   double min_normal_force_N = 1e300;
   double max_friction_ratio = 0.0;
   double max_abs_torque_Nm = 0.0;
+  // The largest |u| in the step's first kTouchdownWindow_s: what the touchdown that began the step
+  // provokes (a velocity estimate that lags the impact's jump shows here as a spike).
+  double touchdown_peak_torque_Nm = 0.0;
   double min_swing_clearance_m = 1e300;  // swing toe height while it passes the stance toe
   double impact_friction_ratio = 0.0;
   Vec7<double> q_post = Vec7<double>::Zero();   // model coordinates right after touchdown

@@ -23,6 +23,7 @@ StepReport stepReport(const StepRecord& r, const GaitParameters* library, int co
   s.min_normal_force_N = r.min_normal_force_N;
   s.max_friction_ratio = r.max_friction_ratio;
   s.max_abs_torque_Nm = r.max_abs_torque_Nm;
+  s.touchdown_peak_torque_Nm = r.touchdown_peak_torque_Nm;
   s.min_swing_clearance_m = r.min_swing_clearance_m;
   s.fixed_point_distance = fixedPointDistance(library[controller_index], r.q_post, r.qd_post);
   return s;

@@ -12,6 +12,7 @@ void writeStepJson(std::ostream& out, const StepReport& s) {
       << ", \"min_normal_force_N\": " << json::number(s.min_normal_force_N)
       << ", \"max_friction_ratio\": " << json::number(s.max_friction_ratio)
       << ", \"max_abs_torque_Nm\": " << json::number(s.max_abs_torque_Nm)
+      << ", \"touchdown_peak_torque_Nm\": " << json::number(s.touchdown_peak_torque_Nm)
       << ", \"min_swing_clearance_m\": " << json::number(s.min_swing_clearance_m)
       << ", \"fixed_point_distance\": " << json::number(s.fixed_point_distance);
   if (s.p_hat_kg >= 0.0) {

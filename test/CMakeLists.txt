@@ -32,6 +32,7 @@ project_gtest(test_model_actuators unit model/test_actuators.cpp)
 project_gtest(test_joint_velocity_filter unit estimation/test_joint_velocity_filter.cpp)
 project_gtest(test_torso_pitch_filter unit estimation/test_torso_pitch_filter.cpp LIBS gain_library)
 project_gtest(test_state_estimator unit estimation/test_state_estimator.cpp LIBS biped_control gain_library)
+project_gtest(test_arming_estimate unit estimation/test_arming_estimate.cpp LIBS biped_control gain_library)
 project_gtest(test_model_payload_bank unit model/test_payload_bank.cpp)
 project_gtest(test_model_allocations unit model/test_model_allocations.cpp LIBS allocation_counter)
 
@@ -64,6 +65,7 @@ set_tests_properties(layering PROPERTIES LABELS unit)
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
 project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_common biped_control gain_library allocation_counter)
 project_gtest(test_startup_pitch sil estimation/test_startup_pitch.cpp LIBS ode_plant sil_common biped_control gain_library)
+project_gtest(test_touchdown_torque sil sil/test_touchdown_torque.cpp LIBS walk_session sil_common gain_library)
 project_gtest(test_ode_agreement sil sil/test_ode_agreement.cpp LIBS ode_plant reference_plant biped_control gain_library)
 project_gtest(test_plant_disturbances sil sil/test_plant_disturbances.cpp LIBS ode_plant biped_control gain_library)
 
@@ -130,6 +132,10 @@ set_tests_properties(regenerate_gait_400g PROPERTIES LABELS integration TIMEOUT 
 # to the end, with no sanitizer report and no allocation on the loop thread (counted through the
 # sanitizer's malloc hook, see support/allocation_counter.cpp).
 if(BIPED_SANITIZE)
+  # A whole Ceres gait design runs 5-20x slower under ASan and timed out at 300 s on CI's 2
+  # cores, so in the sanitizer builds it leaves the asan preset's labels. The design code still
+  # runs there in test_gain_library (label integration).
+  set_tests_properties(regenerate_gait_400g PROPERTIES LABELS design)
   set_tests_properties(firmware_timed_loop PROPERTIES
     PASS_REGULAR_EXPRESSION "\\[==========\\] [0-9]+ tests? from [0-9]+ test suites? ran"
     FAIL_REGULAR_EXPRESSION "ThreadSanitizer|AddressSanitizer|LeakSanitizer|runtime error|loop-thread allocations [1-9]")

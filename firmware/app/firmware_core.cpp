@@ -34,6 +34,7 @@ void FirmwareCore::requestArm(std::int64_t now_ns) {
     return;
   }
   arm_pending_ = true;
+  arm_refused_noted_ = false;
   arm_expires_ns_ = now_ns + static_cast<std::int64_t>(config_.arm_valid_ms * 1e6);
 }
 
@@ -106,26 +107,37 @@ FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t
     StanceTracker probe(fresh->state.foot_contact[kRightLeg] && !fresh->state.foot_contact[kLeftLeg] ? kRightLeg
                                                                                                      : kLeftLeg);
     probe.toModel(fresh->state, q, qd);
-    if (monitor_.checkState(fresh->state, q) == Trip::kNone) arm(*fresh);
+    if (monitor_.checkState(fresh->state, q) == Trip::kNone) {
+      // Without an absolute pitch reference step 1 would walk on the IMU's raw pitch (its mounting
+      // offset and all): the request waits for one (both feet down) or expires.
+      if (walking_.estimator().hasPitchReference(fresh->state, probe.stance())) {
+        arm(*fresh);
+      } else if (!arm_refused_noted_) {
+        arm_refused_noted_ = true;
+        ++arms_without_pitch_reference_;
+      }
+    }
   }
+  // Disarmed, the estimate keeps following the robot (velocities, pitch, the gyro bias and the
+  // IMU offset), so an arming continues it instead of starting from rest.
+  if (mode_ != FirmwareMode::kWalking && mode_ != FirmwareMode::kRampIn && fresh != nullptr) walking_.observe(fresh->state);
   pending_fault_ = Trip::kNone;
   disarm_requested_ = false;
 
   if ((mode_ == FirmwareMode::kWalking || mode_ == FirmwareMode::kRampIn) && fresh != nullptr) {
-    const WalkingController::Tick t = walking_.tick(fresh->state);
+    // The ramp-in scales the torque before the supervisor sees it: its estimators predict with
+    // the torque the motors really apply.
+    double scale = 1.0;
+    if (mode_ == FirmwareMode::kRampIn) scale = std::clamp((fresh->state.time_s - ramp_start_s_) / (config_.ramp_ms * 1e-3), 0.0, 1.0);
+    const WalkingController::Tick t = walking_.tick(fresh->state, scale);
     const Trip tr = monitor_.checkTick(t.estimated, t, walking_.gait(t.active_index));
     out.touchdown = t.touchdown;
     if (tr != Trip::kNone) {
       out.trip = tr;
       trip(tr, now_ns);
     } else {
-      double scale = 1.0;
-      if (mode_ == FirmwareMode::kRampIn) {
-        scale = (fresh->state.time_s - ramp_start_s_) / (config_.ramp_ms * 1e-3);
-        if (scale >= 1.0) mode_ = FirmwareMode::kWalking;
-        scale = std::clamp(scale, 0.0, 1.0);
-      }
-      for (int j = 0; j < kNumPhysicalJoints; ++j) held_.torque[j] = scale * t.command.torque[j];
+      if (mode_ == FirmwareMode::kRampIn && scale >= 1.0) mode_ = FirmwareMode::kWalking;
+      held_ = t.command;
     }
   }
   if (mode_ == FirmwareMode::kWalking || mode_ == FirmwareMode::kRampIn) {

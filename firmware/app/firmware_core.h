@@ -89,6 +89,8 @@ class FirmwareCore {
   std::int64_t armings() const { return armings_; }
   std::int64_t armsExpired() const { return arms_expired_; }
   std::int64_t armsIgnored() const { return arms_ignored_; }  // while armed already
+  // Requests that waited for lack of an absolute pitch reference (StateEstimator::hasPitchReference).
+  std::int64_t armsWithoutPitchReference() const { return arms_without_pitch_reference_; }
   // Ticks in a row with a stream that is not stale (saturates, never overflows).
   std::int64_t freshTicks() const { return fresh_ticks_; }
   // Time from the last valid state to the tick that entered safe mode on staleness (last entry,
@@ -120,6 +122,8 @@ class FirmwareCore {
   Trip pending_fault_ = Trip::kNone;
   double ramp_start_s_ = 0;
   std::int64_t safe_entries_ = 0, armings_ = 0, arms_expired_ = 0, arms_ignored_ = 0;
+  std::int64_t arms_without_pitch_reference_ = 0;
+  bool arm_refused_noted_ = false;
   std::array<std::int64_t, kNumTrips> trip_counts_{};
   Trip last_trip_ = Trip::kNone;
   Trip first_trip_ = Trip::kNone;

@@ -131,6 +131,7 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
     << "\",\n  \"first_trip_sensor_time_s\": " << core.firstTripSensorTime()
     << ",\n  \"last_trip_sensor_time_s\": " << core.lastTripSensorTime() << ",\n  \"armings\": " << core.armings()
     << ",\n  \"arm_requests\": " << loop.armRequests() << ",\n  \"arms_expired\": " << core.armsExpired()
+    << ",\n  \"arms_without_pitch_reference\": " << core.armsWithoutPitchReference()
     << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"operator_commands\": {";
   for (int a = 0; a < kNumAuthOutcomes; ++a)
     o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a)) << "\": "

@@ -40,6 +40,7 @@ std::vector<cli::OptionSpec> firmwareOptionSpecs() {
                   {"trip-overruns", true, "overrun trip: this many consecutive loop overruns (default 5)", "N"},
                   {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
                   {"sensor-latency-ticks", true, "ticks from a sensor sample to the tick that uses it, when estimating (default 1)", "N"},
+                  {"touchdown-velocity", true, "joint velocities at a touchdown when filtering them: impact-map (default: the model's impact map of the pre-impact estimate) or filter (the filter follows the jump alone, a torque spike)", "HOW"},
                   {"estimation", true, "state estimate: auto (default: estimated when the state carries no joint velocities), measured (trust the IMU's pitch) or estimated (docs/estimation.md)", "MODE"},
                   {"robot-file", true, "the robot file from tools/commission: this robot's IMU offset, estimate bias and (if identified) bodies (default: the nominal robot)", "FILE"},
                   {"controller", true, "initial library controller (default 0)", "R"},
@@ -100,6 +101,8 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
     return fail(error, "--supervisor must be off, binary, bracket, bank9 or bank401");
   if (!parseEstimationMode(args.string("estimation", "auto").c_str(), cfg.firmware.estimation.mode))
     return fail(error, "--estimation must be auto, measured or estimated");
+  if (!parseTouchdownVelocity(args.string("touchdown-velocity", "impact-map"), cfg.firmware.estimation.impact_map_velocities))
+    return fail(error, "--touchdown-velocity must be impact-map or filter");
   double latency = cfg.firmware.estimation.sensor_latency_ticks;
   if (!args.number("sensor-latency-ticks", latency, latency) || latency < 0 || latency > 3 || latency != static_cast<int>(latency))
     return fail(error, "--sensor-latency-ticks must be an integer in [0, 3]");

@@ -20,7 +20,8 @@ MotorCommand StanceTracker::toPhysical(const Vec6<double>& u_model) const {
   return m;
 }
 
-bool StanceTracker::detectTouchdown(const SensedState& s, const Vec7<double>& q, double phase, bool estimated) {
+bool StanceTracker::detectTouchdown(const SensedState& s, const Vec7<double>& q, double phase, bool estimated,
+                                    bool impact_seen) {
   const bool switch_closed = settings_.use_contact_switch && s.foot_contact[otherLeg(stance_)];
   closed_states_ = switch_closed ? closed_states_ + 1 : 0;
   if (phase < settings_.min_phase) return false;
@@ -32,7 +33,7 @@ bool StanceTracker::detectTouchdown(const SensedState& s, const Vec7<double>& q,
     down = swing_toe[1] <= settings_.height_threshold_m || switch_closed;
   } else {
     const bool debounced = closed_states_ >= settings_.estimated_debounce_states;
-    down = (debounced && swing_toe[1] <= settings_.estimated_switch_max_height_m) ||
+    down = ((debounced || impact_seen) && swing_toe[1] <= settings_.estimated_switch_max_height_m) ||
            swing_toe[1] <= settings_.estimated_height_threshold_m;
   }
   if (ahead && down) {

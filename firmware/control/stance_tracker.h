@@ -19,6 +19,15 @@ struct TouchdownSettings {
   int estimated_debounce_states = 1;
   double estimated_switch_max_height_m = 0.03;
   double estimated_height_threshold_m = -0.01;
+  // The impact seen in the encoders: the swing toe's velocity relative to the stance toe (from the
+  // joint-velocity estimate) changing this much in one tick, with the toe within
+  // estimated_switch_max_height_m. The encoders show the impact a tick or two before a lagging,
+  // bouncing switch closes, and until the legs swap the control law acts on the new stance leg's
+  // velocities as if it still swung (the ticks that hit the torque limit). Measured on the ODE
+  // walk (realistic seed 2, 250 g): a gait's own change is at most ~0.015 m/s a tick late in the
+  // step; the impact's first tick through the 200 Hz filter is ~0.19 m/s (the old stance toe
+  // starts to lift).
+  double estimated_impact_jump_mps = 0.1;
 };
 
 class StanceTracker {
@@ -36,7 +45,10 @@ class StanceTracker {
 
   // True (and the legs swap) when the swing foot has touched down. estimated: the state is the
   // firmware's estimate from raw sensors (debounced switch, checked against the kinematics).
-  bool detectTouchdown(const SensedState& s, const Vec7<double>& q, double phase, bool estimated = false);
+  // impact_seen: the encoders show the impact (estimated only; see estimated_impact_jump_mps).
+  bool detectTouchdown(const SensedState& s, const Vec7<double>& q, double phase, bool estimated = false,
+                       bool impact_seen = false);
+  const TouchdownSettings& settings() const { return settings_; }
 
  private:
   Leg stance_;

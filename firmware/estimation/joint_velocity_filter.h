@@ -43,6 +43,18 @@ template <int N> class JointVelocityFilter {
     primed_ = true;
   }
 
+  // Moving at these velocities through these positions (one tick of `period` s before them the
+  // positions were position - velocity * period): the next outputs continue the velocity instead
+  // of ringing from rest. Used at a touchdown, when the impact's velocity jump is known.
+  void resetMoving(const double* position, const double* velocity, double period) {
+    for (int j = 0; j < N; ++j) {
+      x1_[j] = position[j];
+      x2_[j] = position[j] - velocity[j] * period;
+      y1_[j] = y2_[j] = velocity[j];
+    }
+    primed_ = true;
+  }
+
   // One tick of positions; writes the velocities. The first call primes the filter at rest.
   void update(const double* position, double* velocity) {
     if (!primed_) reset(position);

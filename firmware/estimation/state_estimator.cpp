@@ -26,10 +26,45 @@ bool parseEstimationMode(const char* text, EstimationMode& out) {
   return false;
 }
 
+bool parseTouchdownVelocity(const std::string& text, bool& impact_map) {
+  if (text != "impact-map" && text != "filter") return false;
+  impact_map = text == "impact-map";
+  return true;
+}
+
 StateEstimator::StateEstimator(const EstimationSettings& s)
     : settings_(s), velocity_(s.velocity), pitch_(s.pitch), low_pass_(s.velocity.lowPass()) {}
 
-SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
+bool StateEstimator::estimatesPitchFor(const SensedState& raw) const {
+  return settings_.mode == EstimationMode::kEstimated || (settings_.mode == EstimationMode::kAuto && !raw.has_joint_velocity);
+}
+
+bool StateEstimator::warmFor(const SensedState& raw) const {
+  if (!have_last_) return false;
+  const double periods = (raw.time_s - last_time_s_) * settings_.velocity.rate_hz;
+  return periods > 0.5 && periods < settings_.max_gap_periods + 0.5;
+}
+
+bool StateEstimator::startToeLineWanted(const SensedState& raw, Leg stance) const {
+  if (!raw.foot_contact[stance]) return false;
+  if (raw.foot_contact[otherLeg(stance)]) return true;
+  // Arming starts a step: the robot stands in a step's start, the gait's post-impact state, with
+  // both toes on the ground. The new swing foot carries next to no load there, so its switch may
+  // read open (48 of 180 ODE starts); with the swing toe behind the stance toe the toe line is
+  // taken all the same, unless the offset is known: then a swing foot that may be in the air (a
+  // re-arming mid-step) is not worth the risk (docs/estimation.md, "Start-up").
+  if (pitch_.offsetSigma() <= kKnownOffsetSigma_rad) return false;
+  Vec7<double> q, qd;
+  StanceTracker(stance).toModel(raw, q, qd);
+  q[kTorsoPitch] = pitch_.pitch();
+  return swingToeAtZeroPitch(q)[0] < 0.0;
+}
+
+bool StateEstimator::hasPitchReference(const SensedState& raw, Leg stance) const {
+  return !estimatesPitchFor(raw) || pitch_.offsetSigma() <= kKnownOffsetSigma_rad || startToeLineWanted(raw, stance);
+}
+
+void StateEstimator::restartFilters(const SensedState& raw) {
   velocity_.reset(raw.joint_position, raw.has_joint_velocity ? raw.joint_velocity : nullptr);
   for (int j = 0; j < kNumPhysicalJoints; ++j) {
     last_position_[j] = raw.joint_position[j];
@@ -37,24 +72,43 @@ SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
   }
   last_time_s_ = raw.time_s;
   have_last_ = true;
-  pitch_.reset(std::isfinite(raw.torso_pitch) ? raw.torso_pitch : 0.0,
-               std::isfinite(raw.torso_pitch_rate) ? raw.torso_pitch_rate : 0.0);
-  have_contact_error_ = false;
+  const double imu = std::isfinite(raw.torso_pitch) ? raw.torso_pitch : 0.0;
+  const double gyro = std::isfinite(raw.torso_pitch_rate) ? raw.torso_pitch_rate : 0.0;
+  if (filter_started_) {
+    pitch_.restartPitch(imu, gyro);  // the bias and the offset are the robot's: kept
+  } else {
+    pitch_.reset(imu, gyro);
+  }
+  filter_started_ = true;
   rate_filter_.settle(raw.torso_pitch_rate);
   rate_low_passed_ = raw.torso_pitch_rate;
-  // Arming starts a step (the step count, the supervisor's first window): the robot stands in a
-  // step's start, the gait's post-impact state, with both toes on the ground. The new swing foot
-  // carries next to no load there, so its switch may read open (48 of 180 ODE starts); with the
-  // stance switch closed and the swing toe behind the stance toe the toe line is taken all the
-  // same. Without it the first step would walk on the IMU's pitch, its unknown mounting offset
-  // and all (docs/estimation.md, "Start-up").
-  if (raw.foot_contact[stance]) {
+}
+
+SensedState StateEstimator::reset(const SensedState& raw, Leg stance) {
+  estimating_pitch_ = estimatesPitchFor(raw);
+  if (warmFor(raw)) {
+    ++counters_.warm_starts;
+    advance(raw);
+  } else {
+    restartFilters(raw);
+  }
+  have_contact_error_ = false;
+  if (startToeLineWanted(raw, stance)) {
     Vec7<double> q, qd;
     StanceTracker(stance).toModel(raw, q, qd);
     q[kTorsoPitch] = pitch_.pitch();
-    if (raw.foot_contact[otherLeg(stance)] || swingToeAtZeroPitch(q)[0] < 0.0) touchdownFix(q);
+    touchdownFix(q);
   }
   return output(raw);
+}
+
+void StateEstimator::observe(const SensedState& raw) {
+  if (!have_last_) {
+    estimating_pitch_ = estimatesPitchFor(raw);
+    restartFilters(raw);
+    return;
+  }
+  update(raw);
 }
 
 void StateEstimator::updateVelocities(const SensedState& raw, double dt) {
@@ -81,23 +135,27 @@ void StateEstimator::updateVelocities(const SensedState& raw, double dt) {
   velocity_.update(raw.joint_position, velocity_out_);
 }
 
-SensedState StateEstimator::update(const SensedState& raw) {
-  ++counters_.states;
-  if (!have_last_) return reset(raw, kLeftLeg);
+void StateEstimator::advance(const SensedState& raw) {
   const double dt = raw.time_s - last_time_s_;
   updateVelocities(raw, dt);
   if (!pitch_.tick(dt, raw.torso_pitch_rate, raw.torso_pitch)) ++counters_.pitch_skipped;
   for (int j = 0; j < kNumPhysicalJoints; ++j) last_position_[j] = raw.joint_position[j];
   last_time_s_ = raw.time_s;
   have_last_ = true;
+  filter_started_ = true;
+}
+
+SensedState StateEstimator::update(const SensedState& raw) {
+  ++counters_.states;
+  if (!have_last_) return reset(raw, kLeftLeg);
+  if (estimatesPitchFor(raw) != estimating_pitch_) ++counters_.source_flag_changes;
+  advance(raw);
   const SensedState out = output(raw);
   rate_low_passed_ = rate_filter_.step(low_pass_, out.torso_pitch_rate);
   return out;
 }
 
 SensedState StateEstimator::output(const SensedState& raw) {
-  const EstimationMode mode = settings_.mode;
-  estimating_pitch_ = mode == EstimationMode::kEstimated || (mode == EstimationMode::kAuto && !raw.has_joint_velocity);
   SensedState out = raw;
   velocities_filtered_ = !raw.has_joint_velocity;
   if (!raw.has_joint_velocity)
@@ -108,6 +166,13 @@ SensedState StateEstimator::output(const SensedState& raw) {
     out.torso_pitch_rate = pitch_.pitchRate();
   }
   return out;
+}
+
+void StateEstimator::setJointVelocities(const double* velocity) {
+  for (int j = 0; j < kNumPhysicalJoints; ++j)
+    if (!std::isfinite(velocity[j])) return;
+  velocity_.resetMoving(last_position_, velocity, 1.0 / settings_.velocity.rate_hz);
+  for (int j = 0; j < kNumPhysicalJoints; ++j) velocity_out_[j] = velocity[j];
 }
 
 void StateEstimator::noteSwingContact(const Vec7<double>& q_before, const Vec7<double>& q_now) {

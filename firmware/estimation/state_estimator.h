@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "estimation/joint_velocity_filter.h"
 #include "estimation/torso_pitch_filter.h"
@@ -20,6 +21,8 @@ namespace biped {
 enum class EstimationMode : int { kAuto = 0, kMeasured = 1, kEstimated = 2 };
 const char* estimationModeName(EstimationMode m);
 bool parseEstimationMode(const char* text, EstimationMode& out);
+// "impact-map" (true) or "filter" (false): EstimationSettings::impact_map_velocities.
+bool parseTouchdownVelocity(const std::string& text, bool& impact_map);
 
 struct EstimationSettings {
   EstimationMode mode = EstimationMode::kAuto;
@@ -31,6 +34,10 @@ struct EstimationSettings {
   // exact state has none); the realistic profile's is 1 (--sensor-latency-ticks). At most 3.
   int sensor_latency_ticks = 1;
   double max_toe_line_jump_rad = 0.15;  // a toe-line fix this far from the estimate is refused
+  // At a confirmed touchdown with filtered velocities, restart the velocity filter on the model's
+  // impact map of the pre-impact estimate (false: the filter follows the jump on its own, lagging
+  // it by a few ticks, which the control law's derivative term turns into a torque spike).
+  bool impact_map_velocities = true;
 };
 
 struct EstimatorCounters {
@@ -40,16 +47,32 @@ struct EstimatorCounters {
   std::int64_t pitch_skipped = 0;      // states the pitch filter refused (non-finite, bad dt)
   std::int64_t toe_line_fixes = 0;
   std::int64_t toe_line_refused = 0;
+  std::int64_t warm_starts = 0;          // armings that continued the running estimate
+  std::int64_t source_flag_changes = 0;  // states whose velocity flag contradicts the latched source
 };
 
 class StateEstimator {
  public:
   explicit StateEstimator(const EstimationSettings& s = EstimationSettings{});
 
-  // A new start (arming): the filters restart from this state. With both feet down the toe line
-  // fixes the pitch at once, so a mounting offset is known before the first step.
-  // Returns the estimate for this first state.
+  // A new start (arming). The pitch source (estimated or measured, --estimation auto) is decided
+  // here and kept until the next arming. If the estimate has followed the stream up to this state
+  // (observe() while disarmed, a gap of at most max_gap_periods), it continues: the joint
+  // velocities are the filter's, not zero. Otherwise the filters restart from this state, keeping
+  // what is a constant of the robot (the gyro bias, the IMU mounting offset and their covariance)
+  // once they have been estimated. The toe line fixes the pitch with both switches closed, or, while
+  // the mounting offset is not yet known, at a step's start (stance switch closed, the swing toe
+  // behind the stance toe); a robot that knows its offset takes no fix from a swing foot that may
+  // be in the air (a re-arming mid-step). Returns the estimate for this first state.
   SensedState reset(const SensedState& raw, Leg stance);
+  // Every state while the walking controller is not armed: the filters keep following the robot.
+  void observe(const SensedState& raw);
+  // Arming on this state would have an absolute pitch reference: the pitch is measured, the
+  // mounting offset is known (commissioned or estimated on earlier steps, sigma at most
+  // kKnownOffsetSigma_rad), or reset() would take a toe-line fix. Without one, step 1 would walk on
+  // the IMU's raw pitch, its offset and all.
+  bool hasPitchReference(const SensedState& raw, Leg stance) const;
+  static constexpr double kKnownOffsetSigma_rad = 0.01;
   // The state the controller and the supervisor use.
   SensedState update(const SensedState& raw);
   // The swing foot's switch closed between the state before (q_before) and this one (q_now), both
@@ -60,6 +83,10 @@ class StateEstimator {
   // (carried to now: the estimate plus the error seen then), else from q now (model coordinates
   // of the step that ends). Returns whether the fix was taken.
   bool touchdownFix(const Vec7<double>& q_before_swap);
+  // A confirmed touchdown with filtered velocities: the joints' velocities right after the
+  // impact (physical order; from the model's impact map). The filter continues from them, so the
+  // control law does not act for ~5 ms on a velocity that lags the impact's jump.
+  void setJointVelocities(const double* velocity);
 
   bool estimatingPitch() const { return estimating_pitch_; }
   // The last state's joint velocities came from the filter (the stream had none).
@@ -75,6 +102,11 @@ class StateEstimator {
  private:
   void updateVelocities(const SensedState& raw, double dt);
   SensedState output(const SensedState& raw);
+  bool estimatesPitchFor(const SensedState& raw) const;
+  bool warmFor(const SensedState& raw) const;
+  bool startToeLineWanted(const SensedState& raw, Leg stance) const;
+  void restartFilters(const SensedState& raw);  // from this state, keeping the robot's constants
+  void advance(const SensedState& raw);         // one state through the filters
 
   EstimationSettings settings_;
   JointVelocityFilter<kNumPhysicalJoints> velocity_;
@@ -84,6 +116,7 @@ class StateEstimator {
   double last_position_[kNumPhysicalJoints] = {};
   double velocity_out_[kNumPhysicalJoints] = {};
   bool have_last_ = false;
+  bool filter_started_ = false;  // the pitch filter has run: its bias and offset are the robot's
   bool estimating_pitch_ = false;
   bool velocities_filtered_ = false;
   LowPass2Coefficients low_pass_;

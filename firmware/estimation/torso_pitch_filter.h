@@ -52,6 +52,16 @@ class TorsoPitchFilter {
     P_(kOffset, kOffset) = offset_sigma * offset_sigma;
   }
 
+  // A new start of a robot already known (a re-arming): the gyro bias and the mounting offset are
+  // the robot's constants, so they and their covariance stay; only the pitch starts again from
+  // the IMU's output less the offset, uncorrelated, with its initial uncertainty.
+  void restartPitch(double imu_pitch, double gyro = 0.0) {
+    x_[kPitch] = imu_pitch - x_[kOffset];
+    rate_ = gyro - x_[kBias];
+    P_(kPitch, kBias) = P_(kBias, kPitch) = P_(kPitch, kOffset) = P_(kOffset, kPitch) = 0.0;
+    P_(kPitch, kPitch) = s_.initial_pitch_sigma * s_.initial_pitch_sigma;
+  }
+
   // One tick: dt (s) since the last, the gyro's pitch rate (rad/s), the IMU's pitch output (rad).
   // Non-finite inputs or a non-positive dt skip the tick (the caller counts them).
   bool tick(double dt, double gyro, double imu_pitch) {
@@ -74,6 +84,7 @@ class TorsoPitchFilter {
   double gyroBias() const { return x_[kBias]; }
   double mountingOffset() const { return x_[kOffset]; }
   double pitchSigma() const { return std::sqrt(P_(kPitch, kPitch)); }
+  double offsetSigma() const { return std::sqrt(P_(kOffset, kOffset)); }
   const Mat3& covariance() const { return P_; }
 
  private:

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "control/phase.h"
+#include "io/joint_map.h"
+#include "model/extended_dynamics.h"
 
 namespace biped {
 
@@ -24,9 +26,23 @@ void WalkingController::restart(int initial_index, Leg stance) {
   supervisor_.reset(initial_index);
   started_ = false;
   had_tick_ = false;
+  have_pre_impact_ = false;
 }
 
-WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
+void WalkingController::applyImpactToVelocities(Tick& t, const Vec7<double>& q_pre, const Vec7<double>& qd_pre) {
+  // The impact is rigid and inelastic in the model: the swing toe stops, the rest follows from
+  // the momentum balance. The payload is the active controller's (the estimate's neighbour); the
+  // gyro already measures the torso's new rate, so only the joints take the map's values.
+  const ImpactResult<double> r = impactMap<double>(q_pre, qd_pre, library_[active_].nominal_payload_kg);
+  double velocity[kNumPhysicalJoints];
+  for (int c = 0; c < kNumActuated; ++c) velocity[physicalIndex(c, tracker_.stance())] = r.qd_post[c];
+  for (double v : velocity)
+    if (!std::isfinite(v)) return;
+  estimator_.setJointVelocities(velocity);
+  for (int j = 0; j < kNumPhysicalJoints; ++j) t.estimated.joint_velocity[j] = velocity[j];
+}
+
+WalkingController::Tick WalkingController::tick(const SensedState& sensed, double torque_scale) {
   Tick t{};
   t.estimated = started_ ? estimator_.update(sensed) : estimator_.reset(sensed, tracker_.stance());
   const bool estimated = estimator_.estimatingPitch();
@@ -35,10 +51,22 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
   // (the impact fell between them), which is where the toe line is exact; by the time touchdown
   // is confirmed the old stance toe has already lifted.
   const bool swing_closed = t.estimated.foot_contact[otherLeg(tracker_.stance())];
-  if (started_ && swing_closed && !swing_was_closed_) estimator_.noteSwingContact(previous_q_, t.q);
+  if (started_ && swing_closed && !swing_was_closed_) {
+    estimator_.noteSwingContact(previous_q_, t.q);
+    pre_impact_q_ = previous_q_;
+    pre_impact_qd_ = previous_qd_;
+    have_pre_impact_ = true;
+  }
+  if (!swing_closed) have_pre_impact_ = false;  // a scuff that opened again is no impact
   swing_was_closed_ = swing_closed;
   const double phase = normalizedPhase(library_[active_], stanceLegAngle<double>(t.q));
-  t.touchdown = started_ && tracker_.detectTouchdown(t.estimated, t.q, phase, estimated);
+  const LinkTrig<double> trig_before(t.q, t.qd);
+  const Vec2<double> swing_toe_velocity = pointJacobian<double>(pinned::kSwingToe, trig_before) * t.qd;
+  const bool impact_seen =
+      started_ && had_tick_ && estimated && estimator_.settings().impact_map_velocities &&
+      (swing_toe_velocity - previous_swing_toe_velocity_).norm() > tracker_.settings().estimated_impact_jump_mps;
+  t.touchdown = started_ && tracker_.detectTouchdown(t.estimated, t.q, phase, estimated, impact_seen);
+  previous_swing_toe_velocity_ = swing_toe_velocity;
   if (t.touchdown) {
     ++steps_;
     if (robot_ && robot_->imu_offset_known && estimated && !robot_mismatch_ && steps_ >= kRobotMismatchAfterSteps &&
@@ -46,14 +74,21 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
       robot_mismatch_ = true;
       supervisor_.setEstimateBias(0.0);
     }
+    const Vec7<double> q_pre = have_pre_impact_ ? pre_impact_q_ : t.q;
+    const Vec7<double> qd_pre = have_pre_impact_ ? pre_impact_qd_ : previous_qd_;
+    have_pre_impact_ = false;
     if (estimator_.touchdownFix(t.q) && estimated) {
       t.estimated.torso_pitch = estimator_.pitchFilter().pitch();
       t.estimated.torso_pitch_rate = estimator_.pitchFilter().pitchRate();
     }
+    if (estimator_.velocitiesFiltered() && estimator_.settings().impact_map_velocities)
+      applyImpactToVelocities(t, q_pre, qd_pre);
     tracker_.toModel(t.estimated, t.q, t.qd);  // relabelled
+    previous_swing_toe_velocity_ = pointJacobian<double>(pinned::kSwingToe, LinkTrig<double>(t.q, t.qd)) * t.qd;
     swing_was_closed_ = t.estimated.foot_contact[otherLeg(tracker_.stance())];
   }
   previous_q_ = t.q;
+  previous_qd_ = t.qd;
   // Sensor time travels as integer microseconds (robot_state_t.utime): quantize the tick the same
   // way in-process, so `walk` and the LCM harness see identical tick lengths. A gap that is not a
   // plausible tick (negative, non-finite, a second or more) gives dt = 0: the estimators skip it
@@ -71,6 +106,7 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed) {
   const DynamicsTerms<double> terms = robot_ ? computeDynamicsTerms<double>(trig, robot_->forStance(tracker_.stance()))
                                              : computeDynamicsTerms<double>(trig);
   t.control = hzdControl(library_[active_], t.q, t.qd, terms);
+  if (torque_scale < 1.0) t.control.u *= std::isfinite(torque_scale) && torque_scale > 0.0 ? torque_scale : 0.0;
   // The estimators predict with the joint torque: the motor command less the friction it compensates.
   // With filtered joint velocities, the pitch rate the estimators compare is delayed alike.
   Vec7<double> qd_seen = t.qd;

@@ -31,8 +31,11 @@ class WalkingController {
     int step;               // steps completed so far
   };
 
-  // One raw sensor state (as the robot's sensors give it).
-  Tick tick(const SensedState& sensed);
+  // One raw sensor state (as the robot's sensors give it). torque_scale: the firmware's ramp-in
+  // (0..1); the command and the torque the supervisor is given are both scaled.
+  Tick tick(const SensedState& sensed, double torque_scale = 1.0);
+  // A state while not armed: only the estimate follows it (StateEstimator::observe).
+  void observe(const SensedState& sensed) { estimator_.observe(sensed); }
 
   // Restarts stepping, the state estimate and the supervisor's search (start-up, re-entry from
   // safe mode); the estimator restarts on the next tick's state.
@@ -61,6 +64,9 @@ class WalkingController {
   int librarySize() const { return count_; }
 
  private:
+  // A touchdown: the estimate's joint velocities become the impact map's post-impact velocities.
+  void applyImpactToVelocities(Tick& t, const Vec7<double>& q_pre, const Vec7<double>& qd_pre);
+
   const GaitParameters* library_;
   int count_;
   int active_;
@@ -70,6 +76,12 @@ class WalkingController {
   double last_time_ = 0.0;
   bool swing_was_closed_ = true;  // a switch already closed at the start is no new contact
   Vec7<double> previous_q_ = Vec7<double>::Zero();
+  Vec7<double> previous_qd_ = Vec7<double>::Zero();
+  // The swing toe's velocity relative to the stance toe, from the estimate, last tick (m/s).
+  Vec2<double> previous_swing_toe_velocity_ = Vec2<double>::Zero();
+  // The state just before the swing switch closed this step (the impact fell after it).
+  bool have_pre_impact_ = false;
+  Vec7<double> pre_impact_q_ = Vec7<double>::Zero(), pre_impact_qd_ = Vec7<double>::Zero();
   // The joint torques of the last ticks, newest first: with sensor latency L the state seen now
   // was sampled L ticks ago, when the torque of L ticks ago started to act.
   static constexpr int kTorqueHistory = 4;

@@ -237,6 +237,8 @@ void OdePlant::accumulate(const double torque[kNumPhysicalJoints], const double 
     power_after += std::abs(u * ode::jointRate(*robot_, p));
     u2 += u * u;
     current_.max_abs_torque_Nm = std::max(current_.max_abs_torque_Nm, std::abs(u));
+    if (time_ - step_start_ <= kTouchdownWindow_s)
+      current_.touchdown_peak_torque_Nm = std::max(current_.touchdown_peak_torque_Nm, std::abs(u));
   }
   current_.energy_J += 0.5 * (power_before + power_after) * h;  // trapezoid
   current_.u2 += u2 * h;

@@ -309,3 +309,29 @@ TEST(FirmwareSafety, FreshTickCounterSaturatesInsteadOfOverflowing) {
 
 }  // namespace
 }  // namespace biped
+
+namespace biped {
+namespace {
+
+// Issue 20's review: a robot lowered from a stand (both switches open, the stance foot not yet
+// loaded) armed on the IMU's raw pitch; with an IMU offset of +0.017 rad or more step 1 came out
+// long, a touchdown was missed and the robot fell. Now the request waits for an absolute pitch
+// reference (a foot down at a step's start here) and is counted once.
+TEST(FirmwareSafety, ArmingWaitsForAnAbsolutePitchReference) {
+  Rig r;
+  r.s.state.has_joint_velocity = false;  // a robot's raw stream: the pitch is estimated
+  r.s.state.foot_contact[kLeftLeg] = r.s.state.foot_contact[kRightLeg] = false;
+  r.s.state.torso_pitch += 0.02;  // the IMU's mounting offset
+  for (int i = 0; i < 5; ++i) r.tick();
+  r.core->requestArm(r.now);
+  for (int i = 0; i < 100; ++i) ASSERT_EQ(r.tick().mode, FirmwareMode::kWaiting) << i;
+  EXPECT_EQ(r.core->armsWithoutPitchReference(), 1);
+  EXPECT_EQ(r.core->armings(), 0);
+  r.s.state.foot_contact[kLeftLeg] = true;  // set down: the toe line at the step's start
+  EXPECT_EQ(r.tick().mode, FirmwareMode::kRampIn);
+  EXPECT_EQ(r.core->armings(), 1);
+  EXPECT_NEAR(r.core->walking().estimator().pitchFilter().pitch(), gains::kGaits[0].fixed_point[kTorsoPitch], 1e-3);
+}
+
+}  // namespace
+}  // namespace biped

@@ -133,6 +133,8 @@ void ReferencePlant::checkStep(const ModelTorqueLaw& law) {
   current_.min_normal_force_N = std::min(current_.min_normal_force_N, fz);
   if (fz > 0.0) current_.max_friction_ratio = std::max(current_.max_friction_ratio, std::abs(fx) / fz);
   current_.max_abs_torque_Nm = std::max(current_.max_abs_torque_Nm, u.cwiseAbs().maxCoeff());
+  if (time_ - step_start_ <= sim::kTouchdownWindow_s)
+    current_.touchdown_peak_torque_Nm = std::max(current_.touchdown_peak_torque_Nm, u.cwiseAbs().maxCoeff());
   const LinkTrig<double> t(q_, qd_);
   const Vec2<double> toe = pointPosition<double>(pinned::kSwingToe, t);
   if (std::abs(toe[0]) <= options_.clearance_window_m)

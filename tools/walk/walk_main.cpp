@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
                   {"supervisor", true, "off (default), binary, bracket, bank9 or bank401", "MODE"},
                   {"random-switching", true, "a uniformly random controller every step, seeded (no supervisor)", "SEED"},
                   {"dwell-steps", true, "supervisor dwell time N_d in steps (default 1)", "N"},
+                  {"firmware-latency-ticks", true, "the firmware's own sensor-latency setting, 0-3 (default 1; the plant's is --sensor-latency-ticks)", "N"},
+                  {"touchdown-velocity", true, "joint velocities at a touchdown when filtering them: impact-map (default: the model's impact map of the pre-impact estimate) or filter (the filter follows the jump alone, a torque spike)", "HOW"},
                   {"estimation", true, "the firmware's state estimate: auto (default: estimated without joint velocities), measured or estimated", "MODE"},
                   {"window-fraction", true, "monitoring window T_h / nominal step duration (default 0.8)", "F"},
                   {"lambda", true, "estimator pole, A_p = -lambda I (default 10)", "1/S"},
@@ -93,6 +95,13 @@ int main(int argc, char** argv) {
   if (dwell < 1 || dwell != static_cast<int>(dwell)) return usageError("--dwell-steps must be a positive integer");
   if (!parseEstimationMode(args.string("estimation", "auto").c_str(), o.estimation.mode))
     return usageError("--estimation must be auto, measured or estimated");
+  if (!parseTouchdownVelocity(args.string("touchdown-velocity", "impact-map"), o.estimation.impact_map_velocities))
+    return usageError("--touchdown-velocity must be impact-map or filter");
+  double firmware_latency = o.estimation.sensor_latency_ticks;
+  if (!args.number("firmware-latency-ticks", firmware_latency, firmware_latency) || firmware_latency < 0 ||
+      firmware_latency > 3 || firmware_latency != static_cast<int>(firmware_latency))
+    return usageError("--firmware-latency-ticks must be an integer in [0, 3]");
+  o.estimation.sensor_latency_ticks = static_cast<int>(firmware_latency);
   o.supervisor.dwell_steps = static_cast<int>(dwell);
   if (o.supervisor.window_fraction <= 0 || o.supervisor.window_fraction > 1.5) return usageError("--window-fraction must be in (0, 1.5]");
   if (o.supervisor.lambda < 0) return usageError("--lambda must be >= 0");

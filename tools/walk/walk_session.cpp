@@ -74,9 +74,9 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   } else {
     SupervisorConfig sup = o.supervisor;
     if (sup.mode == SupervisorMode::kOff) sup.fixed_controller = o.controller;
-    // The firmware is configured for its robot's sensor latency (docs/estimation.md).
+    // The firmware's sensor latency is its own setting (--firmware-latency-ticks, default 1: the
+    // robot's computer as designed), not the plant's: a real firmware is not told its robot's.
     EstimationSettings estimation = o.estimation;
-    estimation.sensor_latency_ticks = o.robot.sensors.latency_ticks;
     if (o.robot_identity) applyRobotIdentity(*o.robot_identity, estimation);
     WalkingController controller(library, count, sup, o.controller, kLeftLeg, TouchdownSettings{}, estimation);
     controller.setRobot(o.robot_identity);
