@@ -4,7 +4,8 @@
 
 namespace biped::sim::ode {
 
-GroundContact::GroundContact(ContactSurface surface) : surface_(surface), group_(dJointGroupCreate(0)) {}
+GroundContact::GroundContact(ContactSurface surface, GroundProfile ground)
+    : surface_(surface), ground_(ground), group_(dJointGroupCreate(0)) {}
 
 GroundContact::~GroundContact() {
   if (group_) dJointGroupDestroy(group_);
@@ -44,12 +45,23 @@ void GroundContact::update(const OdeRobot& robot, const bool in_contact[2], doub
     c.geom.normal[0] = 0.0;
     c.geom.normal[1] = 0.0;
     c.geom.normal[2] = 1.0;  // into body 1 (the tibia), out of the ground
-    if (toe[1] <= 0.0) {
-      c.geom.depth = -toe[1];  // pushed out at ERP/h times the depth
+    // On a slope or a step's ramp: the ground's normal and tangent at the toe, the height along
+    // the normal (the plane's own numbers when flat, the branch below exactly as before).
+    const double height = ground_.flat() ? toe[1] : ground_.clearance(toe);
+    if (!ground_.flat()) {
+      tangent_[leg] = ground_.tangent(toe[0]);
+      normal_[leg] = ground_.normal(toe[0]);
+      c.fdir1[0] = tangent_[leg][0];
+      c.fdir1[2] = tangent_[leg][1];
+      c.geom.normal[0] = normal_[leg][0];
+      c.geom.normal[2] = normal_[leg][1];
+    }
+    if (height <= 0.0) {
+      c.geom.depth = -height;  // pushed out at ERP/h times the depth
     } else {
       c.geom.depth = 0.0;  // drawn back at the same rate: a target normal velocity toward the plane
       c.surface.mode |= dContactMotionN;
-      c.surface.motionN = -surface_.erp / surface_.nominal_step_s * toe[1];
+      c.surface.motionN = -surface_.erp / surface_.nominal_step_s * height;
     }
     dJointID j = dJointCreateContact(robot.world(), group_, &c);
     dJointAttach(j, robot.tibia(leg), nullptr);
@@ -59,7 +71,9 @@ void GroundContact::update(const OdeRobot& robot, const bool in_contact[2], doub
 
 Vec2<double> GroundContact::force(Leg leg) const {
   if (!active_[leg]) return Vec2<double>::Zero();
-  return Vec2<double>(feedback_[leg].f1[0], feedback_[leg].f1[2]);
+  const Vec2<double> f(feedback_[leg].f1[0], feedback_[leg].f1[2]);
+  if (ground_.flat()) return f;
+  return Vec2<double>(f.dot(tangent_[leg]), f.dot(normal_[leg]));
 }
 
 }  // namespace biped::sim::ode

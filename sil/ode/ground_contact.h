@@ -27,6 +27,7 @@
 
 #include "io/sensed_state.h"
 #include "model/coordinates.h"
+#include "ode/ground_profile.h"
 #include "ode/ode_robot.h"
 
 namespace biped::sim::ode {
@@ -40,7 +41,8 @@ struct ContactSurface {
 
 class GroundContact {
  public:
-  explicit GroundContact(ContactSurface surface);
+  // ground: the profile the toes stand on (default: the plane z = 0).
+  explicit GroundContact(ContactSurface surface, GroundProfile ground = GroundProfile{});
   ~GroundContact();
   GroundContact(const GroundContact&) = delete;
   GroundContact& operator=(const GroundContact&) = delete;
@@ -54,13 +56,17 @@ class GroundContact {
   void clear();
 
   bool active(Leg leg) const { return active_[leg]; }
-  // Force of the ground on the toe (x, z) over the last step, N; zero without a contact joint.
+  // Force of the ground on the toe over the last step, N, in the ground's frame (along the ground
+  // toward +x, along its normal): world (x, z) on flat ground; zero without a contact joint.
   Vec2<double> force(Leg leg) const;
   // The toe's joint pushed on it in the last step (a closed contact switch).
   bool loaded(Leg leg) const { return force(leg)[1] > 0.0; }
 
  private:
   ContactSurface surface_;
+  GroundProfile ground_;
+  Vec2<double> tangent_[2] = {Vec2<double>(1, 0), Vec2<double>(1, 0)};  // the ground's frame at each contact
+  Vec2<double> normal_[2] = {Vec2<double>(0, 1), Vec2<double>(0, 1)};
   dJointGroupID group_ = nullptr;
   dJointFeedback feedback_[2] = {};
   bool active_[2] = {false, false};

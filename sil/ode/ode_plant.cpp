@@ -16,6 +16,9 @@ namespace {
 // Re-solves of a step whose contact force disobeys Coulomb's law, and the accepted relative excess.
 constexpr int kMaxFrictionIterations = 8;
 constexpr double kFrictionConeTolerance = 1e-3;
+// The stick-slip transition of the Stribeck friction (actuator-dynamics): five times sharper than
+// the fit's 0.05 rad/s, and still resolved by the 0.25 ms step (h F_s / (eps J) < 0.1).
+constexpr double kStictionSmoothing_radps = 0.01;
 
 double torqueLimit(int physical_joint) { return actuatorOf(physical_joint).torque_limit_Nm; }
 
@@ -26,8 +29,16 @@ OdePlant::OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step)
   if (!(options_.dt_s > 0.0)) throw std::invalid_argument("OdePlant: dt_s must be positive");
   if (!payload_at_step_) payload_at_step_ = [](int, double) { return 0.0; };
   robot_ = std::make_unique<ode::OdeRobot>(options_.truth_errors);
-  contact_ = std::make_unique<ode::GroundContact>(
-      ode::ContactSurface{options_.contact_erp, options_.contact_cfm, options_.dt_s});
+  ground_ = ode::GroundProfile(options_.truth_errors);
+  // Soft ground (the profile's soft-ground group): k and c as ODE's ERP = h k / (h k + c) and
+  // CFM = 1 / (h k + c) at the nominal step.
+  double erp = options_.contact_erp, cfm = options_.contact_cfm;
+  const double k = options_.truth_errors.soft_ground_stiffness_N_per_m, c = options_.truth_errors.soft_ground_damping_Ns_per_m;
+  if (k > 0.0) {
+    erp = options_.dt_s * k / (options_.dt_s * k + c);
+    cfm = 1.0 / (options_.dt_s * k + c);
+  }
+  contact_ = std::make_unique<ode::GroundContact>(ode::ContactSurface{erp, cfm, options_.dt_s}, ground_);
   dWorldSetContactSurfaceLayer(robot_->world(), options_.contact_surface_layer_m);
   dWorldSetQuickStepNumIterations(robot_->world(), options_.quickstep_iterations);
   dWorldSetQuickStepW(robot_->world(), options_.quickstep_sor_w);
@@ -37,6 +48,8 @@ OdePlant::OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step)
 void OdePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance) {
   contact_->clear();
   robot_->place(q, qd, stance, 0.0, options_.initial_toe_height_m);
+  for (int p = 0; p < kNumPhysicalJoints; ++p) robot_->setRotor(p, ode::jointAngle(*robot_, p), ode::jointRate(*robot_, p));
+  rotors_preloaded_ = false;
   stance_ = stance;
   time_ = 0.0;
   step_start_ = 0.0;
@@ -73,7 +86,7 @@ SensedState OdePlant::sense() const {
   // Contact switch: the toe's contact pushed on it in the last step, or the toe is on the plane.
   bool contact[2];
   for (Leg leg : {kLeftLeg, kRightLeg})
-    contact[leg] = contact_->loaded(leg) || ode::onOrBelowGround(options_.disturbances, ode::toePosition(*robot_, leg));
+    contact[leg] = contact_->loaded(leg) || onGround(ode::toePosition(*robot_, leg));
   return ode::sensedState(*robot_, time_, contact);
 }
 
@@ -85,6 +98,19 @@ void OdePlant::advanceHeld(const MotorCommand& command, double duration) {
     torque[p] = std::clamp(command.torque[p], -torqueLimit(p), torqueLimit(p));
   }
   // Equal substeps of at most dt (a 1 ms hold at dt = 0.1 ms is exactly ten of them).
+  // Compliant gears start loaded: at the first command after a reset each spring is wound (past
+  // its backlash) to the torque commanded, as in a robot holding its pose before it walks.
+  if (!rotors_preloaded_) {
+    rotors_preloaded_ = true;
+    const PlantTruthErrors& e = options_.truth_errors;
+    for (int p = 0; p < kNumPhysicalJoints; ++p) {
+      if (!(e.gear_stiffness_Nm_per_rad[p] > 0.0)) continue;
+      const double q = ode::jointAngle(*robot_, p), qd = ode::jointRate(*robot_, p);
+      const double u = motorTorque(p, torque[p], qd), half = 0.5 * e.backlash_rad[p];
+      const double gap = u / e.gear_stiffness_Nm_per_rad[p] + (u > 0.0 ? half : (u < 0.0 ? -half : 0.0));
+      robot_->setRotor(p, q + gap, qd);
+    }
+  }
   const int n = std::max(1, static_cast<int>(std::ceil(duration / options_.dt_s - 1e-9)));
   const double h = duration / n;
   for (int i = 0; i < n && !failure_.failed; ++i) substep(torque, h);
@@ -100,22 +126,22 @@ bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7
   const Leg swing = otherLeg(stance_);
   bool in_contact[2];
   for (Leg leg : {kLeftLeg, kRightLeg})
-    in_contact[leg] = contact_->loaded(leg) || ode::onOrBelowGround(options_.disturbances, ode::toePosition(*robot_, leg));
+    in_contact[leg] = contact_->loaded(leg) || onGround(ode::toePosition(*robot_, leg));
   if (!in_contact[swing]) swing_left_ground_ = true;
 
   double remaining = h;
   for (int pass = 0; pass < 3 && remaining > 0.0; ++pass) {  // at most one split per toe
     robot_->save(snapshot_);
     double z0[2];
-    for (Leg leg : {kLeftLeg, kRightLeg}) z0[leg] = ode::toePosition(*robot_, leg)[1];
+    for (Leg leg : {kLeftLeg, kRightLeg}) z0[leg] = ground_.relative(ode::toePosition(*robot_, leg))[1];
     if (!worldStep(torque, remaining, in_contact)) return false;
     int landing = -1;
     double tau = remaining;
     for (Leg leg : {kLeftLeg, kRightLeg}) {
       if (in_contact[leg]) continue;
       const Vec2<double> toe1 = ode::toePosition(*robot_, leg);
-      const double z1 = toe1[1];
-      if (!ode::onOrBelowGround(options_.disturbances, toe1)) continue;  // above the plane, or over a hole
+      const double z1 = ground_.relative(toe1)[1];  // above the ground under it (world z when flat)
+      if (!onGround(toe1)) continue;  // above the ground, or over a hole
       // Linear in the toe height. z0 > 0 for a toe without contact, except one that the shortened
       // step before went a hair through the plane as well: that one lands at once.
       const double t = z0[leg] > 0.0 ? remaining * z0[leg] / (z0[leg] - z1) : 0.0;
@@ -184,14 +210,62 @@ void OdePlant::driveJoints(const double torque[kNumPhysicalJoints], double s) {
   const PlantTruthErrors& e = options_.truth_errors;
   for (int p = 0; p < kNumPhysicalJoints; ++p) {
     const ActuatorParameters& a = actuatorOf(p);
-    const double rate = ode::jointRate(*robot_, p);
-    const double tau = e.torque_constant_scale[p] * torque[p] - jointFriction<double>(a, rate, e.friction_scale[p]);
     const double inertia = a.reflectedInertia();
     dJointID hinge = robot_->hinge(p);
+    if (e.gear_stiffness_Nm_per_rad[p] > 0.0) {
+      driveCompliantJoint(p, torque[p], s);
+      continue;
+    }
+    const double rate = ode::jointRate(*robot_, p);
+    const double tau = motorTorque(p, torque[p], rate) - friction(p, rate);
     dJointSetHingeParam(hinge, dParamFMax, dInfinity);
     dJointSetHingeParam(hinge, dParamVel, rate + s * tau / inertia);
     dJointSetHingeParam(hinge, dParamCFM, s / inertia);
   }
+}
+
+// The torque the motor delivers for a command: the torque constant's error, and (actuator-dynamics)
+// the motor's torque-speed line: driving along the rate, at most the torque limit times
+// (1 - |rate| / no-load speed).
+double OdePlant::motorTorque(int p, double command, double rate) const {
+  const PlantTruthErrors& e = options_.truth_errors;
+  const double u = e.torque_constant_scale[p] * command;
+  const double w0 = e.no_load_speed_radps[p];
+  if (!(w0 > 0.0) || u * rate <= 0.0) return u;
+  const double limit = torqueLimit(p) * std::max(0.0, 1.0 - std::abs(rate) / w0);
+  return std::clamp(u, -limit, limit);
+}
+
+// The true friction at a rate: the fit's form times its scale, or (actuator-dynamics) Stribeck
+// friction with stiction: (F_c + (F_s - F_c) exp(-(w / v_s)^2)) tanh(w / 0.01) + b w, F_s the
+// break-away ratio times F_c, all times the friction scale.
+double OdePlant::friction(int p, double rate) const {
+  const PlantTruthErrors& e = options_.truth_errors;
+  const ActuatorParameters& a = actuatorOf(p);
+  if (!(e.breakaway_ratio[p] > 0.0)) return jointFriction<double>(a, rate, e.friction_scale[p]);
+  const double vs = e.stribeck_velocity_radps[p];
+  const double coulomb = a.coulomb_Nm * (1.0 + (e.breakaway_ratio[p] - 1.0) * std::exp(-(rate / vs) * (rate / vs)));
+  return e.friction_scale[p] * (coulomb * std::tanh(rate / kStictionSmoothing_radps) + a.viscous_Nms * rate);
+}
+
+// A compliant gear with backlash (actuator-dynamics): the rotor is a state of its own (angle and
+// rate, joint side), coupled to the link by a torsional spring-damper that acts only outside the
+// backlash band. Explicit (semi-implicit Euler) over the step: the coupling torque from the state
+// at its start goes on the hinge (motor row off), the rotor moves under motor torque, friction
+// and the coupling's reaction.
+void OdePlant::driveCompliantJoint(int p, double command, double s) {
+  const PlantTruthErrors& e = options_.truth_errors;
+  const double inertia = actuatorOf(p).reflectedInertia();
+  const double q = ode::jointAngle(*robot_, p), qd = ode::jointRate(*robot_, p);
+  const double theta = robot_->rotorAngle(p), omega = robot_->rotorRate(p);
+  const double half = 0.5 * e.backlash_rad[p], gap = theta - q;
+  const double d = gap > half ? gap - half : (gap < -half ? gap + half : 0.0);
+  const double coupling = d == 0.0 ? 0.0 : e.gear_stiffness_Nm_per_rad[p] * d + e.gear_damping_Nms[p] * (omega - qd);
+  const double omega1 = omega + s * (motorTorque(p, command, omega) - friction(p, omega) - coupling) / inertia;
+  robot_->setRotor(p, theta + s * omega1, omega1);
+  dJointID hinge = robot_->hinge(p);
+  dJointSetHingeParam(hinge, dParamFMax, 0.0);
+  dJointAddHingeTorque(hinge, coupling);
 }
 
 void OdePlant::substep(const double torque[kNumPhysicalJoints], double h) {
@@ -260,7 +334,9 @@ void OdePlant::accumulate(const double torque[kNumPhysicalJoints], const double 
 }
 
 void OdePlant::checkFailures() {
-  if (ode::hipPosition(*robot_)[1] < options_.min_hip_height_m) return fail("fall: hip too low");
+  // The hip's height above the ground under it (world z on the flat ground).
+  const Vec2<double> hip = ode::hipPosition(*robot_);
+  if (hip[1] - ground_.height(hip[0]) < options_.min_hip_height_m) return fail("fall: hip too low");
   if (std::abs(ode::torsoPitch(*robot_)) > options_.max_torso_pitch_rad) return fail("fall: torso pitch beyond limit");
   const double slip = std::abs(ode::toePosition(*robot_, stance_)[0] - stance_touchdown_x_);
   if (slip > options_.max_stance_slip_m) return fail("stance foot slip (" + std::to_string(slip) + " m)");
@@ -285,6 +361,10 @@ void OdePlant::finishStep(double touchdown_time) {
   swing_left_ground_ = false;
   startStep(current_.k + 1);
   if (on_step_) on_step_(finished);
+}
+
+bool OdePlant::onGround(const Vec2<double>& toe) const {
+  return ode::onOrBelowGround(options_.disturbances, ground_.relative(toe));
 }
 
 void OdePlant::fail(const std::string& reason) {

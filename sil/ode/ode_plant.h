@@ -60,6 +60,9 @@ class OdePlant final : public Plant {
                  double& swing_landing);
   bool worldStep(const double torque[kNumPhysicalJoints], double s, const bool in_contact[2]);
   void driveJoints(const double torque[kNumPhysicalJoints], double s);
+  void driveCompliantJoint(int p, double command, double s);
+  double motorTorque(int p, double command, double rate) const;
+  double friction(int p, double rate) const;
   void accumulate(const double torque[kNumPhysicalJoints], const double rate_before[kNumPhysicalJoints], double h,
                   bool touchdown_substep);
   void checkFailures();
@@ -67,11 +70,14 @@ class OdePlant final : public Plant {
   void startStep(int k);
   void updatePayload();  // a change within the step, before a substep
   void fail(const std::string& reason);
+  // A toe on or below the ground under it (and not over a hole).
+  bool onGround(const Vec2<double>& toe) const;
 
   OdePlantOptions options_;
   PayloadAtStep payload_at_step_;
   std::unique_ptr<ode::OdeRobot> robot_;  // owns the world; destroyed after contact_
   std::unique_ptr<ode::GroundContact> contact_;
+  ode::GroundProfile ground_;  // the plane z = 0 unless the profile tilts or steps it
   // The state every world step starts from: a step split at a touchdown or re-solved for
   // Coulomb's law goes back to it (integrate() saves it before each world step).
   ode::OdeRobot::Snapshot snapshot_{};
@@ -81,6 +87,7 @@ class OdePlant final : public Plant {
   double step_start_ = 0.0;
   double stance_touchdown_x_ = 0.0;  // where the stance toe touched down (slip reference)
   bool swing_left_ground_ = false;   // the swing toe has been above the ground during this step
+  bool rotors_preloaded_ = false;    // compliant gears wound to the first command (actuator-dynamics)
   StepRecord current_;
   std::vector<StepRecord> steps_;
   int steps_completed_ = 0;

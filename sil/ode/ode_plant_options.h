@@ -18,6 +18,40 @@ struct PlantTruthErrors {
   double mass_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};
   double inertia_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};     // about the body's own COM
   double com_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};         // COM distance from the proximal joint
+
+  // The harsh profile's plant errors (sil/ode/README.md, "Robot profiles"), outside the forms the
+  // firmware's model has. All zero: off, and the plant is exactly the one without them.
+  // kinematics: femur and tibia lengths of each leg differ from the table by this (m; left, right).
+  double femur_length_delta_m[2] = {0, 0};
+  double tibia_length_delta_m[2] = {0, 0};
+  // payload-geometry: the payload's centre of mass is off the model's hand point along the forearm
+  // (toward the elbow is negative) and across it (m), and it is a body with its own inertia about
+  // its centre of mass (kg m^2 per kg of payload: a box of sides a, b gives (a^2 + b^2) / 12).
+  double grasp_along_m = 0.0;
+  double grasp_across_m = 0.0;
+  double payload_inertia_per_kg_m2 = 0.0;
+  // actuator-dynamics, per physical joint: friction with stiction (break-away = ratio x Coulomb,
+  // falling to Coulomb over the Stribeck velocity) instead of the fit's tanh; backlash at the output
+  // (rad, the whole dead band) with a torsional gear spring-damper between rotor and link; the
+  // motor's torque limited linearly to zero at the no-load speed (joint side, rad/s).
+  double breakaway_ratio[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};   // 0: the fit's friction form
+  double stribeck_velocity_radps[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};
+  double backlash_rad[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};
+  double gear_stiffness_Nm_per_rad[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};  // 0: rigid gear (no backlash either)
+  double gear_damping_Nms[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};
+  double no_load_speed_radps[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};  // 0: no torque-speed limit
+  // The ground (not the robot, but as unknown to the firmware): a plane rising by tan(slope) per
+  // metre of +x, plus height steps (ramps of step_ramp_m) every step_every_m of x, each segment's
+  // height the one before plus or minus step_height_m (segment_height_m[i] for x in segment i).
+  double slope_rad = 0.0;
+  double step_every_m = 0.0;  // 0: no steps
+  double step_ramp_m = 0.02;
+  static constexpr int kMaxGroundSegments = 64;
+  double segment_height_m[kMaxGroundSegments] = {};
+  // soft-ground: the contact as a spring-damper of this stiffness and damping instead of the rigid
+  // default (0: off; OdePlant turns them into ERP and CFM at its step).
+  double soft_ground_stiffness_N_per_m = 0.0;
+  double soft_ground_damping_Ns_per_m = 0.0;
 };
 
 // Disturbances a fault campaign puts on the robot (sil/ode/disturbances.h): a horizontal push on

@@ -33,14 +33,22 @@ void setPointMassAndInertia(dBodyID body, double mass, double inertia) {
   dBodySetMass(body, &m);
 }
 
-Vec2<double> pointFromToe(const PointCoefficients& from_hip, const LinkTrig<double>& t) {
-  return pointPosition<double>(fromStanceToe(from_hip), t);
-}
-
 }  // namespace
 
 OdeRobot::OdeRobot(const PlantTruthErrors& errors) {
   for (int b = 0; b < kNumRobotBodies; ++b) com_scale_[b] = errors.com_scale[b];
+  for (int leg = 0; leg < 2; ++leg) {
+    femur_delta_[leg] = errors.femur_length_delta_m[leg];
+    tibia_delta_[leg] = errors.tibia_length_delta_m[leg];
+    if (femur_delta_[leg] != 0.0 || tibia_delta_[leg] != 0.0) kinematics_errors_ = true;
+  }
+  grasp_along_ = errors.grasp_along_m;
+  grasp_across_ = errors.grasp_across_m;
+  payload_inertia_per_kg_ = errors.payload_inertia_per_kg_m2;
+  // Zero configuration, left leg stance: the true geometry relative to the true stance toe.
+  auto pointFromToe = [this](const PointCoefficients& from_hip, const LinkTrig<double>& t) {
+    return pointPosition<double>(fromTrueStanceToe(from_hip, kLeftLeg), t);
+  };
   ensureOdeInitialized();
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   if (threading_ == nullptr) throw std::runtime_error("dThreadingAllocateSelfThreadedImplementation failed");
@@ -120,9 +128,15 @@ void OdeRobot::place(const Vec7<double>& q, const Vec7<double>& qd, Leg stance, 
   const LinkTrig<double> t(q, qd);
   const Vec7<double> phi = linkAngles<double>(q);
   auto put = [&](Part part, const PointCoefficients& com_from_hip, LinkId link) {
-    const PointCoefficients c = fromStanceToe(com_from_hip);
-    const Vec2<double> p = pointPosition<double>(c, t);
-    const Vec2<double> v = pointVelocity<double>(c, t);  // the stance toe is at rest
+    const PointCoefficients c = fromTrueStanceToe(com_from_hip, stance);
+    Vec2<double> p = pointPosition<double>(c, t);
+    Vec2<double> v = pointVelocity<double>(c, t);  // the stance toe is at rest
+    const double across = link == kForearm ? forearmComAcross(payload_kg_) : 0.0;
+    if (across != 0.0) {  // off the axis: along the body's x axis (cos phi, -sin phi), and omega x r
+      const double c_phi = std::cos(phi[link]), s_phi = std::sin(phi[link]), w = t.omega[link];
+      p += Vec2<double>(across * c_phi, -across * s_phi);
+      v += Vec2<double>(-w * across * s_phi, -w * across * c_phi);
+    }
     placeBody(part, toe_x + p[0], toe_z + p[1], phi[link], v[0], v[1], t.omega[link]);
   };
   for (const BodyDescription& d : kBodies)
@@ -135,17 +149,49 @@ PointCoefficients OdeRobot::comFromHip(const BodyDescription& d, Leg stance) con
   return c;
 }
 
+PointCoefficients OdeRobot::trueGeometry(PointCoefficients c, Leg stance) const {
+  if (!kinematics_errors_) return c;
+  const Leg swing = otherLeg(stance);
+  // A point at or beyond the knee has the femur's whole length in its femur coefficient, one at
+  // the toe the tibia's whole length in its tibia coefficient (COMs keep their distances).
+  auto length = [&c](LinkId link, double nominal, double delta) {
+    if (c.c[link] == -nominal) c.c[link] = -(nominal + delta);
+  };
+  length(kStanceFemur, params::kFemurBody.length_m, femur_delta_[stance]);
+  length(kSwingFemur, params::kFemurBody.length_m, femur_delta_[swing]);
+  length(kStanceTibia, params::kTibiaBody.length_m, tibia_delta_[stance]);
+  length(kSwingTibia, params::kTibiaBody.length_m, tibia_delta_[swing]);
+  return c;
+}
+
+PointCoefficients OdeRobot::fromTrueStanceToe(const PointCoefficients& from_hip, Leg stance) const {
+  if (!kinematics_errors_) return fromStanceToe(from_hip);
+  return trueGeometry(from_hip, stance).minus(trueGeometry(hip_relative::kStanceToe, stance));
+}
+
 // Forearm COM and hand lie on the forearm's axis (the body's z axis): only their forearm
-// coefficients differ, by the signed distance along it.
+// coefficients differ, by the signed distance along it. The payload's own centre of mass is
+// grasp_along_ further along the axis (payload-geometry; 0: at the hand) and grasp_across_ off it
+// (forearmComAcross).
 PointCoefficients OdeRobot::forearmWithPayloadCom(double payload_kg) const {
   const double m = forearm_mass_ + payload_kg;
-  return forearm_com_.scaled(forearm_mass_ / m).plus(hip_relative::kHand.scaled(payload_kg / m));
+  const PointCoefficients payload = hip_relative::kHand.plus(alongLink(kForearm, grasp_along_));
+  return forearm_com_.scaled(forearm_mass_ / m).plus(payload.scaled(payload_kg / m));
+}
+
+double OdeRobot::forearmComAcross(double payload_kg) const {
+  if (grasp_across_ == 0.0) return 0.0;
+  return grasp_across_ * payload_kg / (forearm_mass_ + payload_kg);
 }
 
 void OdeRobot::setForearmMass() {
-  // The forearm's inertia about its own COM plus both masses' about the common one.
-  const double d = hip_relative::kHand.c[kForearm] - forearm_com_.c[kForearm];
-  const double inertia = forearm_inertia_ + forearm_mass_ * payload_kg_ / (forearm_mass_ + payload_kg_) * d * d;
+  // The forearm's inertia about its own COM plus both masses' about the common one, plus the
+  // payload's own (payload-geometry; 0: a point mass).
+  const double d = hip_relative::kHand.c[kForearm] + grasp_along_ - forearm_com_.c[kForearm];
+  double inertia = forearm_inertia_ + forearm_mass_ * payload_kg_ / (forearm_mass_ + payload_kg_) * d * d;
+  if (grasp_across_ != 0.0 || payload_inertia_per_kg_ != 0.0)
+    inertia += forearm_mass_ * payload_kg_ / (forearm_mass_ + payload_kg_) * grasp_across_ * grasp_across_ +
+               payload_kg_ * payload_inertia_per_kg_;
   setPointMassAndInertia(body(Part::kForearm), forearm_mass_ + payload_kg_, inertia);
 }
 
@@ -153,6 +199,7 @@ void OdeRobot::setPayloadMass(double kg) {
   kg = std::max(kg, 0.0);
   if (kg == payload_kg_) return;
   const double shift = forearmWithPayloadCom(kg).c[kForearm] - forearmWithPayloadCom(payload_kg_).c[kForearm];
+  const double shift_x = forearmComAcross(kg) - forearmComAcross(payload_kg_);  // across the axis (body x)
   dBodyID forearm = body(Part::kForearm), upper_arm = body(Part::kUpperArm);
   dJointID elbow = hinge(kElbowJoint);  // body 1 the forearm, body 2 the upper arm
   // The elbow's anchors in each body's frame, the forearm's relative to its new origin.
@@ -162,8 +209,9 @@ void OdeRobot::setPayloadMass(double kg) {
   dBodyGetPosRelPoint(forearm, world1[0], world1[1], world1[2], a1);
   dBodyGetPosRelPoint(upper_arm, world2[0], world2[1], world2[2], a2);
   a1[2] -= shift;
-  dBodyGetRelPointPos(forearm, 0, 0, shift, p);  // the new COM, along the body's z axis
-  dBodyGetRelPointVel(forearm, 0, 0, shift, v);
+  a1[0] -= shift_x;
+  dBodyGetRelPointPos(forearm, shift_x, 0, shift, p);  // the new COM, along the body's z axis (and x)
+  dBodyGetRelPointVel(forearm, shift_x, 0, shift, v);
   // ODE sets a hinge's anchors from one world point and its zero angle from the bodies' present
   // orientations. Both bodies are put in the pose the hinge was made in (no rotation) with the
   // anchors at the origin, the anchors set, and the bodies put back: anchors as above, zero angle
@@ -217,6 +265,10 @@ void OdeRobot::save(Snapshot& s) const {
     }
     for (int k = 0; k < 4; ++k) s.quaternion[i][k] = q[k];
   }
+  for (int p = 0; p < kNumPhysicalJoints; ++p) {
+    s.rotor_angle[p] = rotor_angle_[p];
+    s.rotor_rate[p] = rotor_rate_[p];
+  }
 }
 
 void OdeRobot::restore(const Snapshot& s) {
@@ -229,6 +281,10 @@ void OdeRobot::restore(const Snapshot& s) {
     dBodySetAngularVel(b, s.angular_velocity[i][0], s.angular_velocity[i][1], s.angular_velocity[i][2]);
     dBodySetForce(b, 0, 0, 0);
     dBodySetTorque(b, 0, 0, 0);
+  }
+  for (int p = 0; p < kNumPhysicalJoints; ++p) {
+    rotor_angle_[p] = s.rotor_angle[p];
+    rotor_rate_[p] = s.rotor_rate[p];
   }
 }
 

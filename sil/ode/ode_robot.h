@@ -66,9 +66,20 @@ class OdeRobot {
     double quaternion[kNumParts][4];
     double linear_velocity[kNumParts][3];
     double angular_velocity[kNumParts][3];
+    double rotor_angle[kNumPhysicalJoints];  // compliant gears' rotors (actuator-dynamics)
+    double rotor_rate[kNumPhysicalJoints];
   };
   void save(Snapshot& s) const;
   void restore(const Snapshot& s);
+
+  // The rotor of a joint whose gear is compliant (actuator-dynamics; OdePlant integrates it), in
+  // joint-side angle and rate. Unused with rigid gears.
+  double rotorAngle(int p) const { return rotor_angle_[p]; }
+  double rotorRate(int p) const { return rotor_rate_[p]; }
+  void setRotor(int p, double angle, double rate) {
+    rotor_angle_[p] = angle;
+    rotor_rate_[p] = rate;
+  }
 
   // Toe of a leg in its tibia's frame; hip in the torso's frame.
   const dVector3& toeInTibia(Leg leg) const { return toe_local_[leg]; }
@@ -80,9 +91,20 @@ class OdeRobot {
   // Where a body's centre of mass is (from the hip), with its COM error; the forearm's with the payload.
   PointCoefficients comFromHip(const BodyDescription& d, Leg stance) const;
   PointCoefficients forearmWithPayloadCom(double payload_kg) const;
+  // The forearm body's centre of mass across the forearm's axis (body x), m: the payload's grasp
+  // offset across, weighted by its share of the body's mass.
+  double forearmComAcross(double payload_kg) const;
   void setForearmMass();
+  // A point's coefficients with the true femur and tibia lengths (kinematics errors; the point
+  // beyond a knee or at a toe moves by the length errors of the links between), and relative to
+  // the true stance toe.
+  PointCoefficients trueGeometry(PointCoefficients c, Leg stance) const;
+  PointCoefficients fromTrueStanceToe(const PointCoefficients& from_hip, Leg stance) const;
 
   std::array<double, kNumRobotBodies> com_scale_{};
+  double femur_delta_[2] = {0, 0}, tibia_delta_[2] = {0, 0};  // physical legs
+  bool kinematics_errors_ = false;
+  double grasp_along_ = 0.0, grasp_across_ = 0.0, payload_inertia_per_kg_ = 0.0;
 
   // Each world has its own (single-threaded) threading implementation: a world without one shares
   // ODE's process-wide built-in implementation, whose job list is not thread-safe, so two threads
@@ -94,6 +116,7 @@ class OdeRobot {
   double forearm_mass_ = 0.0, forearm_inertia_ = 0.0;  // the forearm's own (with truth errors)
   PointCoefficients forearm_com_{};                      // the forearm's own COM, from the hip
   double payload_kg_ = 0.0;
+  double rotor_angle_[kNumPhysicalJoints] = {}, rotor_rate_[kNumPhysicalJoints] = {};
   dVector3 toe_local_[2] = {};
   dVector3 hip_local_ = {};
 };

@@ -14,6 +14,7 @@ SensorTruth sensorTruth(const OdePlant& plant) {
   t.torso_pitch_rate = exact.torso_pitch_rate;
   t.foot_contact[0] = exact.foot_contact[0];
   t.foot_contact[1] = exact.foot_contact[1];
+  for (Leg leg : {kLeftLeg, kRightLeg}) t.foot_force_N[leg] = plant.contactForce(leg)[1];
   const dVector3& hip = plant.robot().hipInTorso();
   dVector3 v;
   dBodyGetRelPointVel(plant.robot().body(ode::Part::kTorso), hip[0], hip[1], hip[2], v);

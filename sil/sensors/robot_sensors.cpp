@@ -1,5 +1,6 @@
 #include "sensors/robot_sensors.h"
 
+#include <cmath>
 #include <random>
 
 namespace biped::sim {
@@ -7,6 +8,8 @@ namespace {
 
 // Random streams (sensor_settings.h, streamSeed).
 enum Stream : std::uint64_t { kGyroStream, kAccelStream, kPitchStream, kOffsetStream, kLeftContactStream, kRightContactStream };
+// The harsh profile's (imu-harsh, contacts-harsh): streams of their own, so the ones above draw the same.
+enum HarshStream : std::uint64_t { kVibrationStream = 10, kLeftThresholdStream, kRightThresholdStream };
 
 }  // namespace
 
@@ -25,22 +28,52 @@ RobotSensors::RobotSensors(const SensorSettings& s, double rate_hz, std::uint64_
       pitch_(s.imu_pitch_noise, drawImuOffset(s, seed), streamSeed(seed, kPitchStream)),
       contact_{ContactSwitch(s.contact_bounce_s, streamSeed(seed, kLeftContactStream)),
                ContactSwitch(s.contact_bounce_s, streamSeed(seed, kRightContactStream))},
-      delay_(s.latency_ticks) {}
+      delay_(s.latency_ticks),
+      harsh_(s.harsh()),
+      vibration_(s.vibration_gyro_radps, s.vibration_accel_mps2, s.vibration_hz, s.vibration_decay_s,
+                 streamSeed(seed, kVibrationStream)),
+      threshold_{ThresholdContact(s.contact_threshold_N, s.contact_lag_s, s.contact_miss_prob, streamSeed(seed, kLeftThresholdStream)),
+                 ThresholdContact(s.contact_threshold_N, s.contact_lag_s, s.contact_miss_prob, streamSeed(seed, kRightThresholdStream))} {}
 
 SensedState RobotSensors::sample(const SensorTruth& t) {
   SensedState s;
   s.time_s = t.time_s;
   for (int j = 0; j < kNumPhysicalJoints; ++j) {
-    s.joint_position[j] = encoder_.read(t.joint_position[j]);
+    const double angle = harsh_ ? t.joint_position[j] + settings_.encoder_offset_rad[j] : t.joint_position[j];
+    s.joint_position[j] = encoder_.read(angle);
     s.joint_velocity[j] = settings_.joint_velocity ? t.joint_velocity[j] : 0.0;
   }
   s.has_joint_velocity = settings_.joint_velocity;
   s.torso_pitch = pitch_.read(t.torso_pitch);
-  s.torso_pitch_rate = gyro_.read(t.torso_pitch_rate);
+  double rate = t.torso_pitch_rate, vibration_gyro = 0.0, vibration_accel[2] = {0.0, 0.0}, drift = 0.0;
+  if (harsh_) {
+    // A true contact that closes is a touchdown (not the first sample's standing foot).
+    for (int leg = 0; leg < 2; ++leg) {
+      if (have_last_contact_ && t.foot_contact[leg] && !last_contact_[leg] && vibration_.on()) vibration_.touchdown(t.time_s);
+      last_contact_[leg] = t.foot_contact[leg];
+    }
+    have_last_contact_ = true;
+    vibration_.at(t.time_s, vibration_gyro, vibration_accel);
+    if (settings_.drift_time_constant_s > 0.0) drift = 1.0 - std::exp(-t.time_s / settings_.drift_time_constant_s);
+    gyro_drift_now_ = settings_.gyro_drift_radps * drift;
+    rate += vibration_gyro + gyro_drift_now_;
+  }
+  s.torso_pitch_rate = gyro_.read(rate);
   double f[2];
   specific_force_.update(t.imu_velocity, t.time_s, t.torso_pitch + pitch_.offset(), f);
+  if (harsh_) {
+    // Each sensing axis turned by its own small angle, then the vibration and the drift.
+    const double* m = settings_.accel_axis_misalignment_rad;
+    const double fx = std::cos(m[0]) * f[0] + std::sin(m[0]) * f[1];
+    const double fz = -std::sin(m[1]) * f[0] + std::cos(m[1]) * f[1];
+    f[0] = fx + vibration_accel[0] + settings_.accel_drift_mps2[0] * drift;
+    f[1] = fz + vibration_accel[1] + settings_.accel_drift_mps2[1] * drift;
+  }
   accel_.read(f, s.accel);
-  for (int leg = 0; leg < 2; ++leg) s.foot_contact[leg] = contact_[leg].read(t.foot_contact[leg], t.time_s);
+  for (int leg = 0; leg < 2; ++leg) {
+    const bool c = harsh_ ? threshold_[leg].read(t.foot_contact[leg], t.foot_force_N[leg], t.time_s) : t.foot_contact[leg];
+    s.foot_contact[leg] = contact_[leg].read(c, t.time_s);
+  }
   SensedState out = delay_.push(s);
   out.time_s = t.time_s;  // stamped when published: the firmware does not know the data is old
   return out;

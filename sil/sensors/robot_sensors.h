@@ -10,6 +10,7 @@
 #include "sensors/accelerometer.h"
 #include "sensors/contact_switch.h"
 #include "sensors/gyro.h"
+#include "sensors/harsh_sensors.h"
 #include "sensors/imu_pitch.h"
 #include "sensors/joint_encoder.h"
 #include "sensors/sample_delay.h"
@@ -33,7 +34,7 @@ class RobotSensors {
   SensedState sample(const SensorTruth& truth);
 
   // The values the firmware would have to estimate, for the truth channel.
-  double gyroBias() const { return gyro_.bias(); }
+  double gyroBias() const { return harsh_ ? gyro_.bias() + gyro_drift_now_ : gyro_.bias(); }  // with the warm-up drift
   const double (&accelBias() const)[2] { return accel_.bias(); }
   double imuOffset() const { return pitch_.offset(); }
   const SensorSettings& settings() const { return settings_; }
@@ -47,6 +48,12 @@ class RobotSensors {
   SpecificForce specific_force_;
   ContactSwitch contact_[2];
   SampleDelay<SensedState> delay_;
+  // The harsh profile's (settings.harsh()): touchdown vibration, threshold/lag/miss switches.
+  bool harsh_ = false;
+  ImpactVibration vibration_;
+  ThresholdContact threshold_[2];
+  bool last_contact_[2] = {false, false}, have_last_contact_ = false;
+  double gyro_drift_now_ = 0.0;
 };
 
 }  // namespace biped::sim

@@ -21,6 +21,34 @@ struct SensorSettings {
   double imu_offset_rad = 0;
   double contact_bounce_s = 0;     // the switch chatters this long after every true change
   int latency_ticks = 0;           // 0 or 1: samples reach the bus this many ticks late
+
+  // The harsh profile's sensor errors (sil/ode/README.md, "Robot profiles"); all zero: off.
+  // kinematics: each encoder reads angle + its zero offset (rad, physical joint order).
+  double encoder_offset_rad[6] = {0, 0, 0, 0, 0, 0};
+  // imu-harsh: after each touchdown a decaying oscillation on gyro and accelerometer (amplitude
+  // times U[0.5, 1] per touchdown, frequency, 1/e decay time); the accelerometer's x and z sensing
+  // axes each turned by a small angle (not orthogonal, not the pitch output's frame); a slow
+  // warm-up drift of the biases, drift x (1 - exp(-t / time constant)).
+  double vibration_gyro_radps = 0;
+  double vibration_accel_mps2 = 0;
+  double vibration_hz = 0;
+  double vibration_decay_s = 0;
+  double accel_axis_misalignment_rad[2] = {0, 0};
+  double gyro_drift_radps = 0;
+  double accel_drift_mps2[2] = {0, 0};
+  double drift_time_constant_s = 0;
+  // contacts-harsh: the switch closes only above this normal force, follows the force this late,
+  // and misses a touchdown (stays open through that stance) with this probability.
+  double contact_threshold_N = 0;
+  double contact_lag_s = 0;
+  double contact_miss_prob = 0;
+  bool harsh() const {
+    for (double o : encoder_offset_rad)
+      if (o != 0) return true;
+    return vibration_gyro_radps > 0 || vibration_accel_mps2 > 0 || accel_axis_misalignment_rad[0] != 0 ||
+           accel_axis_misalignment_rad[1] != 0 || gyro_drift_radps != 0 || accel_drift_mps2[0] != 0 ||
+           accel_drift_mps2[1] != 0 || contact_threshold_N > 0 || contact_lag_s > 0 || contact_miss_prob > 0;
+  }
 };
 
 // Independent random streams from one seed, one per sensor (so switching one sensor on or off
