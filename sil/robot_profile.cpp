@@ -110,6 +110,7 @@ std::vector<cli::OptionSpec> robotProfileOptionSpecs() {
           {"breakaway-ratio-max", true, "actuator-dynamics: stiction = U[1.2, this] x Coulomb (default 1.6)", "R"},
           {"backlash-max-deg", true, "actuator-dynamics: backlash U[this/3, this], degrees (default 0.3)", "DEG"},
           {"gear-stiffness-scale", true, "actuator-dynamics: gear stiffness x this (default 1: legs U[1e4, 3e4], arm U[2e3, 6e3] N m/rad)", "F"},
+          {"gear-damping-scale", true, "actuator-dynamics: gear damping ratio x this (default 1: U[0.05, 0.1])", "F"},
           {"rigid-gears", false, "actuator-dynamics: no gear compliance (and so no backlash)", ""},
           {"no-load-speed", true, "actuator-dynamics: no-load joint speed x U[0.8, 1.2], rad/s (default 8)", "RAD/S"},
           {"imu-noise-factor-max", true, "imu-harsh: IMU noise and bias walk x U[1.5, this] of the datasheet's (default 2)", "F"},
@@ -164,6 +165,7 @@ bool parseRobotProfileOptions(cli::Args& args, RobotProfileOptions& o, std::stri
       !args.number("backlash-max-deg", l.backlash_max_deg, l.backlash_max_deg) ||
       !args.number("no-load-speed", l.no_load_speed_radps, l.no_load_speed_radps) ||
       !args.number("gear-stiffness-scale", l.gear_stiffness_scale, l.gear_stiffness_scale) ||
+      !args.number("gear-damping-scale", l.gear_damping_scale, l.gear_damping_scale) ||
       !args.number("imu-noise-factor-max", l.imu_noise_factor_max, l.imu_noise_factor_max) ||
       !args.number("imu-vibration-gyro", l.imu_vibration_gyro_radps, l.imu_vibration_gyro_radps) ||
       !args.number("imu-vibration-accel", l.imu_vibration_accel_mps2, l.imu_vibration_accel_mps2) ||
@@ -187,8 +189,8 @@ bool parseRobotProfileOptions(cli::Args& args, RobotProfileOptions& o, std::stri
                    l.imu_misalignment_max_rad, l.imu_drift_gyro_radps, l.imu_drift_accel_mps2, l.contact_threshold_max_N,
                    l.contact_lag_max_ms, l.soft_ground_stiffness_min_N_per_m})
     if (v < 0) return (error = "harsh levels must be >= 0"), false;
-  if (!(l.gear_stiffness_scale > 0) || l.gear_stiffness_scale > 1e3)
-    return (error = "--gear-stiffness-scale must be in (0, 1000]"), false;
+  if (!(l.gear_stiffness_scale > 0) || l.gear_stiffness_scale > 1e3 || l.gear_damping_scale < 0 || l.gear_damping_scale > 100)
+    return (error = "--gear-stiffness-scale must be in (0, 1000], --gear-damping-scale in [0, 100]"), false;
   if (l.link_length_error_m > 0.05 || l.grasp_along_max_m > 0.15 || l.grasp_across_max_m > 0.1 ||
       l.payload_box_max_m < 0.05 || l.payload_box_max_m > 0.5 || l.breakaway_ratio_max < 1.2 || l.breakaway_ratio_max > 5 ||
       l.backlash_max_deg > 5 || l.imu_noise_factor_max < 1.5 || l.imu_noise_factor_max > 10 || l.contact_lag_max_ms > 50 ||
@@ -227,7 +229,7 @@ bool parseRobotProfileOptions(cli::Args& args, RobotProfileOptions& o, std::stri
                          {"grasp-along-max-m", kGroupPayloadGeometry}, {"grasp-across-max-m", kGroupPayloadGeometry},
                          {"payload-box-max-m", kGroupPayloadGeometry}, {"breakaway-ratio-max", kGroupActuatorDynamics},
                          {"backlash-max-deg", kGroupActuatorDynamics}, {"rigid-gears", kGroupActuatorDynamics},
-                         {"gear-stiffness-scale", kGroupActuatorDynamics},
+                         {"gear-stiffness-scale", kGroupActuatorDynamics}, {"gear-damping-scale", kGroupActuatorDynamics},
                          {"no-load-speed", kGroupActuatorDynamics}, {"imu-noise-factor-max", kGroupImuHarsh},
                          {"imu-vibration-gyro", kGroupImuHarsh}, {"imu-vibration-accel", kGroupImuHarsh},
                          {"imu-misalignment-max", kGroupImuHarsh}, {"imu-drift-gyro", kGroupImuHarsh},
@@ -332,7 +334,7 @@ void drawHarsh(const RobotProfileOptions& o, std::uint64_t seed, RobotProfile& p
       t.stribeck_velocity_radps[j] = uniform(rng, 0.02, 0.1);
       const double backlash = uniform(rng, l.backlash_max_deg / 3.0, l.backlash_max_deg) * kDeg;
       const double stiffness = (arm ? uniform(rng, 2e3, 6e3) : uniform(rng, 1e4, 3e4)) * l.gear_stiffness_scale;
-      const double zeta = uniform(rng, 0.05, 0.1);
+      const double zeta = uniform(rng, 0.05, 0.1) * l.gear_damping_scale;
       const double rotor = arm ? 0.18 : 0.83;  // reflected rotor inertia, kg m^2 (model/actuators.h)
       t.no_load_speed_radps[j] = l.no_load_speed_radps * uniform(rng, 0.8, 1.2);
       if (l.gear_compliance) {

@@ -78,6 +78,7 @@ struct RobotLevels {
   double backlash_max_deg = 0.3;     // U[max / 3, max]
   bool gear_compliance = true;
   double gear_stiffness_scale = 1.0;  // x the drawn stiffness
+  double gear_damping_scale = 1.0;    // x the drawn damping ratio
   double no_load_speed_radps = 8.0;  // x U[0.8, 1.2] per joint
   // imu-harsh
   double imu_noise_factor_max = 2.0;  // the imu group's noise and bias walk x U[1.5, max]
