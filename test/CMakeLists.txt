@@ -62,6 +62,7 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layeri
 set_tests_properties(layering PROPERTIES LABELS unit)
 
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
+project_gtest(test_harsh_plant unit sil/test_harsh_plant.cpp LIBS ode_plant sil_common gain_library)
 project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_common biped_control gain_library allocation_counter)
 project_gtest(test_startup_pitch sil estimation/test_startup_pitch.cpp LIBS ode_plant sil_common biped_control gain_library)
 project_gtest(test_ode_agreement sil sil/test_ode_agreement.cpp LIBS ode_plant reference_plant biped_control gain_library)

@@ -25,7 +25,7 @@ struct PlantTruthErrors {
   double femur_length_delta_m[2] = {0, 0};
   double tibia_length_delta_m[2] = {0, 0};
   // payload-geometry: the payload's centre of mass is off the model's hand point along the forearm
-  // (toward the elbow is negative) and across it (m), and it is a body with its own inertia about
+  // (positive toward the elbow: the link's direction u) and across it (the forearm body's x, m), and it is a body with its own inertia about
   // its centre of mass (kg m^2 per kg of payload: a box of sides a, b gives (a^2 + b^2) / 12).
   double grasp_along_m = 0.0;
   double grasp_across_m = 0.0;
