@@ -48,6 +48,19 @@ OdePlant::OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step)
 void OdePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance) {
   contact_->clear();
   robot_->place(q, qd, stance, 0.0, options_.initial_toe_height_m);
+  if (robot_->kinematicsErrors()) {
+    // True link lengths: at the post-impact state the swing toe, on the ground for the model, may
+    // be a millimetre or two below it. The robot with these joint angles standing on both toes is
+    // turned about the stance toe by the angle that brings the swing toe up to the ground (its
+    // torso pitch differs by that angle, a few mrad; joint angles and rates are the state's).
+    const Vec2<double> toe = ode::toePosition(*robot_, stance), swing = ode::toePosition(*robot_, otherLeg(stance));
+    const double below = -ground_.clearance(swing);
+    if (below > 0.0 && std::abs(swing[0] - toe[0]) > 1e-3) {
+      Vec7<double> turned = q;
+      turned[kTorsoPitch] += std::atan((swing[1] - ground_.height(swing[0]) - toe[1]) / (swing[0] - toe[0]));
+      robot_->place(turned, qd, stance, 0.0, options_.initial_toe_height_m);
+    }
+  }
   for (int p = 0; p < kNumPhysicalJoints; ++p) robot_->setRotor(p, ode::jointAngle(*robot_, p), ode::jointRate(*robot_, p));
   rotors_preloaded_ = false;
   stance_ = stance;

@@ -55,6 +55,7 @@ class OdeRobot {
   // forearm, the motion of the rigid forearm unchanged, and the elbow keeps its anchors.
   void setPayloadMass(double kg);
   double payloadBodyMass() const { return payload_kg_; }
+  bool kinematicsErrors() const { return kinematics_errors_; }  // true link lengths differ from the table
 
   // Removes the out-of-plane round-off ODE accumulates (y position and velocity, angular velocity
   // about x and z, rotation other than about y); see the README for why Plane2D is not used.

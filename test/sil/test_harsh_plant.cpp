@@ -85,6 +85,24 @@ TEST(HarshBodies, TrueLinkLengthsKeepEveryHingeTogether) {
   }
 }
 
+TEST(HarshBodies, ResetWithTrueLinkLengthsStandsOnBothToes) {
+  PlantTruthErrors e;
+  e.femur_length_delta_m[kRightLeg] = 0.001;  // the swing leg 2 mm long: its toe would be buried
+  e.tibia_length_delta_m[kRightLeg] = 0.001;
+  OdePlantOptions o;
+  o.truth_errors = e;
+  OdePlant plant(o, [](int, double) { return 0.0; });
+  plant.reset(fixedPointQ(), fixedPointQd(), kLeftLeg);
+  EXPECT_NEAR(plant.toePosition(kLeftLeg)[1], 0.0, 1e-12);
+  EXPECT_NEAR(plant.toePosition(kRightLeg)[1], 0.0, 1e-12);
+  Vec7<double> q, qd;
+  plant.modelState(q, qd);
+  for (int c = 0; c < kNumActuated; ++c) EXPECT_NEAR(q[c], fixedPointQ()[c], 1e-9);
+  const double turned = q[kTorsoPitch] - fixedPointQ()[kTorsoPitch];
+  EXPECT_GT(turned, 1e-3);  // about 2 mm over the step's 0.45 m
+  EXPECT_LT(turned, 1e-2);
+}
+
 TEST(HarshBodies, PayloadOffTheHandPointWithItsOwnInertia) {
   PlantTruthErrors e;
   e.grasp_along_m = 0.03;
