@@ -89,6 +89,9 @@ set_tests_properties(firmware_command_sender PROPERTIES LABELS integration TIMEO
 add_test(NAME sil_lockstep_equivalence COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_lockstep_equivalence.sh
                                                ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME sil_harsh_lockstep COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_harsh_lockstep.sh
+                                        ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_harsh_lockstep PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_recorder_complete COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_recorder_complete.sh
                                             ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_recorder_complete PROPERTIES LABELS sil TIMEOUT 300)
