@@ -53,6 +53,11 @@ class OdePlant final : public Plant {
   // crossing of the plane inside its substep: for checks against the model's impact map.
   const Vec7<double>& preTouchdownQ() const { return pre_touchdown_q_; }
   const Vec7<double>& preTouchdownQd() const { return pre_touchdown_qd_; }
+  // The actuators as they are (truth errors): the torque delivered for a command at a rate (torque
+  // constant, torque-speed line) and the friction at a rate (the fit's form times its scale, or
+  // Stribeck with stiction), physical joint p.
+  double motorTorque(int p, double command, double rate) const;
+  double friction(int p, double rate) const;
 
  private:
   void substep(const double torque[kNumPhysicalJoints], double h);
@@ -61,8 +66,6 @@ class OdePlant final : public Plant {
   bool worldStep(const double torque[kNumPhysicalJoints], double s, const bool in_contact[2]);
   void driveJoints(const double torque[kNumPhysicalJoints], double s);
   void driveCompliantJoint(int p, double command, double s);
-  double motorTorque(int p, double command, double rate) const;
-  double friction(int p, double rate) const;
   void accumulate(const double torque[kNumPhysicalJoints], const double rate_before[kNumPhysicalJoints], double h,
                   bool touchdown_substep);
   void checkFailures();

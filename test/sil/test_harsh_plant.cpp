@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gait_library.h"
+#include "model/actuators.h"
 #include "ode/ground_profile.h"
 #include "ode/ode_plant.h"
 #include "ode/ode_robot.h"
@@ -137,6 +138,61 @@ TEST(HarshBodies, PayloadOffTheHandPointWithItsOwnInertia) {
   EXPECT_LT(anchorGap(robot.hinge(kElbowJoint)), 1e-12);
   robot.setPayloadMass(0.0);
   EXPECT_LT(anchorGap(robot.hinge(kElbowJoint)), 1e-12);
+}
+
+TEST(HarshActuators, StribeckFrictionAndTheTorqueSpeedLine) {
+  OdePlantOptions o;
+  OdePlant rigid(o, nullptr);
+  PlantTruthErrors& e = o.truth_errors;
+  e.friction_scale[0] = 1.2;
+  e.breakaway_ratio[0] = 1.5;
+  e.stribeck_velocity_radps[0] = 0.05;
+  e.no_load_speed_radps[0] = 8.0;
+  OdePlant harsh(o, nullptr);
+  const ActuatorParameters& a = params::kLegActuator;
+  // Without the group: the fit's own form, the command as it is.
+  EXPECT_EQ(rigid.friction(0, 0.3), jointFriction<double>(a, 0.3));
+  EXPECT_EQ(rigid.motorTorque(0, 140.0, 7.0), 140.0);
+  // Stiction: above Coulomb near rest, Coulomb (plus viscous) once past the Stribeck velocity.
+  const double near_rest = harsh.friction(0, 0.05), moving = harsh.friction(0, 1.0);
+  EXPECT_NEAR(near_rest, 1.2 * (a.coulomb_Nm * (1 + 0.5 * std::exp(-1.0)) * std::tanh(5.0) + a.viscous_Nms * 0.05), 1e-12);
+  EXPECT_GT(near_rest, 1.2 * a.coulomb_Nm);
+  EXPECT_NEAR(moving, 1.2 * (a.coulomb_Nm + a.viscous_Nms), 1e-9);
+  EXPECT_EQ(harsh.friction(0, -0.2), -harsh.friction(0, 0.2));
+  // Driving along the rate: at most 150 N m x (1 - 4 / 8); braking is not limited.
+  EXPECT_DOUBLE_EQ(harsh.motorTorque(0, 140.0, 4.0), 75.0);
+  EXPECT_DOUBLE_EQ(harsh.motorTorque(0, -140.0, -4.0), -75.0);
+  EXPECT_EQ(harsh.motorTorque(0, 140.0, -4.0), 140.0);
+  EXPECT_EQ(harsh.motorTorque(0, 50.0, 4.0), 50.0);
+  EXPECT_EQ(harsh.motorTorque(0, 140.0, 9.0), 0.0);
+}
+
+TEST(HarshActuators, CompliantGearsHoldInFreeFallAndWindToTheCommand) {
+  OdePlantOptions o;
+  o.initial_toe_height_m = 0.5;
+  o.min_hip_height_m = -1e9;
+  o.max_torso_pitch_rad = 1e9;
+  for (int p = 0; p < kNumPhysicalJoints; ++p) {
+    o.truth_errors.gear_stiffness_Nm_per_rad[p] = 2e4;
+    o.truth_errors.gear_damping_Nms[p] = 20.0;
+    o.truth_errors.backlash_rad[p] = 0.003;
+  }
+  OdePlant plant(o, nullptr);
+  plant.reset(fixedPointQ(), Vec7<double>::Zero(), kLeftLeg);
+  MotorCommand none{};
+  for (int i = 0; i < 50; ++i) plant.advanceHeld(none, 1e-3);  // free fall: nothing to wind the springs
+  EXPECT_FALSE(plant.failure().failed) << plant.failure().reason;
+  Vec7<double> q, qd;
+  plant.modelState(q, qd);
+  for (int c = 0; c < kNumActuated; ++c) EXPECT_NEAR(q[c], fixedPointQ()[c], 1e-9) << c;
+  // A command at reset winds the spring past its backlash to that torque.
+  OdePlant wound(o, nullptr);
+  wound.reset(fixedPointQ(), Vec7<double>::Zero(), kLeftLeg);
+  MotorCommand knee{};
+  knee.torque[kLeftKneeJoint] = 40.0;
+  wound.advanceHeld(knee, 1e-3);
+  const double gap = wound.robot().rotorAngle(kLeftKneeJoint) - ode::jointAngle(wound.robot(), kLeftKneeJoint);
+  EXPECT_NEAR(gap, 40.0 / 2e4 + 0.0015, 2e-4);  // less the first millisecond's motion
 }
 
 TEST(HarshSensors, EncoderOffsetsAreAddedToTheAngles) {
