@@ -71,7 +71,7 @@ void GroundContact::update(const OdeRobot& robot, const bool in_contact[2], doub
 
 Vec2<double> GroundContact::force(Leg leg) const {
   if (!active_[leg]) return Vec2<double>::Zero();
-  const Vec2<double> f(feedback_[leg].f1[0], feedback_[leg].f1[2]);
+  Vec2<double> f(feedback_[leg].f1[0], feedback_[leg].f1[2]);
   if (ground_.flat()) return f;
   return Vec2<double>(f.dot(tangent_[leg]), f.dot(normal_[leg]));
 }
