@@ -63,6 +63,7 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layeri
 set_tests_properties(layering PROPERTIES LABELS unit)
 
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
+project_gtest(test_harsh_plant unit sil/test_harsh_plant.cpp LIBS ode_plant sil_common gain_library)
 project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_common biped_control gain_library allocation_counter)
 project_gtest(test_startup_pitch sil estimation/test_startup_pitch.cpp LIBS ode_plant sil_common biped_control gain_library)
 project_gtest(test_touchdown_torque sil sil/test_touchdown_torque.cpp LIBS walk_session sil_common gain_library)
@@ -90,6 +91,9 @@ set_tests_properties(firmware_command_sender PROPERTIES LABELS integration TIMEO
 add_test(NAME sil_lockstep_equivalence COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_lockstep_equivalence.sh
                                                ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_lockstep_equivalence PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME sil_harsh_lockstep COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_harsh_lockstep.sh
+                                        ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_harsh_lockstep PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_recorder_complete COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_recorder_complete.sh
                                             ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_recorder_complete PROPERTIES LABELS sil TIMEOUT 300)
@@ -103,6 +107,8 @@ add_test(NAME python_tools_outputs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/t
 set_tests_properties(python_tools_outputs PROPERTIES LABELS unit)
 add_test(NAME sil_realistic_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/realistic_walk.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_realistic_walk PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME sil_harsh_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/harsh_walk.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_harsh_walk PROPERTIES LABELS sil TIMEOUT 300)
 add_executable(foreign-state sil/foreign_state_main.cpp)
 target_link_libraries(foreign-state PRIVATE lcmtypes_cpp message_auth project_warnings)
 add_test(NAME sil_input_restarts COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_input_restarts.sh ${CMAKE_BINARY_DIR}/bin)

@@ -12,13 +12,18 @@
 #include "walking/walking_controller.h"
 #include "ode/ode_plant.h"
 #include "ode/sensor_truth_source.h"
+#include "app/firmware_core.h"
+#include "estimation/finite_difference_velocity.h"
 #include "app/robot_file.h"
 #include "plant/reference_plant.h"
 #include "sensors/robot_sensors.h"
 #include "step_report_json.h"
 
 namespace biped::walk {
+
 namespace {
+
+constexpr int kMaxArmWaitTicks = 2000;  // 2 s of a robot that never touches the ground
 
 void writeTraceRow(std::ostream& out, double time, const WalkingController::Tick& t, const Supervisor& sup) {
   const EstimatorBank& bank = sup.bank();
@@ -90,8 +95,36 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
       s.estimator_set_kg.assign(w.candidates_kg.begin(), w.candidates_kg.begin() + w.count);
       s.monitoring.assign(w.monitoring.begin(), w.monitoring.begin() + w.count);
     };
+    // Armed as the firmware core arms (app/firmware_core.cpp, --arm-at-start): not before the
+    // estimate has an absolute pitch reference (harsh switches that lag read open at first); until
+    // then the estimate only follows the robot and the core's safe output, damping, is applied.
+    const double damping = FirmwareConfig{}.damping_Nms;
+    FiniteDifferenceVelocity differenced;  // what the LCM receiver fills in for an encoder-only state
+    bool armed = false;
+    int waited = 0;
     while (plant.stepsCompleted() < o.steps && !plant.failure().failed) {
-      const WalkingController::Tick t = controller.tick(sensed());
+      const SensedState raw = sensed();
+      if (!armed) {
+        const Leg stance = raw.foot_contact[kRightLeg] && !raw.foot_contact[kLeftLeg] ? kRightLeg : kLeftLeg;
+        armed = controller.estimator().hasPitchReference(raw, stance);
+        if (!armed) {
+          if (++waited > kMaxArmWaitTicks) throw std::runtime_error("runWalk: no absolute pitch reference to arm on (both switches open)");
+          controller.observe(raw);
+          double rate[kNumPhysicalJoints];
+          for (int j = 0; j < kNumPhysicalJoints; ++j) rate[j] = raw.joint_velocity[j];
+          if (!raw.has_joint_velocity) {
+            const std::int64_t utime = std::llround(raw.time_s * 1e6);
+            differenced.differentiate(raw.joint_position, utime, rate);
+            differenced.commit(raw.joint_position, utime);
+          }
+          MotorCommand safe{};
+          for (int j = 0; j < kNumPhysicalJoints; ++j) safe.torque[j] = -damping * rate[j];
+          plant.advanceHeld(safe, tick);
+          continue;
+        }
+        if (stance != controller.stance()) controller.restart(o.controller, stance);
+      }
+      const WalkingController::Tick t = controller.tick(raw);
       if (t.touchdown) record_window(t);
       if (trace) writeTraceRow(*trace, plant.time(), t, controller.supervisor());
       if (o.on_tick) o.on_tick(t, controller);
