@@ -39,7 +39,7 @@ void FirmwareCore::requestArm(std::int64_t now_ns) {
 }
 
 void FirmwareCore::arm(const ReceivedState& s) {
-  const Leg stance = (s.state.foot_contact[kRightLeg] && !s.state.foot_contact[kLeftLeg]) ? kRightLeg : kLeftLeg;
+  const Leg stance = armingStance(s.state);
   const int controller = armings_ == 0 ? config_.initial_controller : walking_.active();
   walking_.restart(controller, stance);
   monitor_.restart(s.state.time_s);
@@ -104,8 +104,7 @@ FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t
   } else if (arm_pending_ && fresh != nullptr && !stale) {
     // A state that would trip at once is no state to arm on: the request waits (or expires).
     Vec7<double> q, qd;
-    StanceTracker probe(fresh->state.foot_contact[kRightLeg] && !fresh->state.foot_contact[kLeftLeg] ? kRightLeg
-                                                                                                     : kLeftLeg);
+    StanceTracker probe(armingStance(fresh->state));
     probe.toModel(fresh->state, q, qd);
     if (monitor_.checkState(fresh->state, q) == Trip::kNone) {
       // Without an absolute pitch reference step 1 would walk on the IMU's raw pitch (its mounting

@@ -25,6 +25,11 @@ namespace biped {
 enum class FirmwareMode : std::int8_t { kWaiting = 0, kWalking = 1, kSafe = 2, kRampIn = 3 };
 enum class SafeAction : std::int8_t { kZeroTorque = 0, kDamping = 1 };
 const char* firmwareModeName(FirmwareMode m);
+// The stance leg an arming starts on: the right leg if only its switch is closed, else the left.
+// (walk arms the same way, tools/walk/walk_session.cpp.)
+inline Leg armingStance(const SensedState& s) {
+  return s.foot_contact[kRightLeg] && !s.foot_contact[kLeftLeg] ? kRightLeg : kLeftLeg;
+}
 
 // Default staleness limits. Timed loop: 20 ms, 20 ticks at 1 kHz. Lockstep: simulated time only
 // advances when the plant steps, so a wall-clock gap says nothing about the robot and a busy

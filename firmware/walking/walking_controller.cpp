@@ -29,6 +29,10 @@ void WalkingController::restart(int initial_index, Leg stance) {
   have_pre_impact_ = false;
 }
 
+Vec2<double> WalkingController::swingToeVelocity(const Tick& t) {
+  return pointJacobian<double>(pinned::kSwingToe, LinkTrig<double>(t.q, t.qd)) * t.qd;
+}
+
 void WalkingController::applyImpactToVelocities(Tick& t, const Vec7<double>& q_pre, const Vec7<double>& qd_pre) {
   // The impact is rigid and inelastic in the model: the swing toe stops, the rest follows from
   // the momentum balance. The payload is the active controller's (the estimate's neighbour); the
@@ -60,10 +64,12 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed, doubl
   if (!swing_closed) have_pre_impact_ = false;  // a scuff that opened again is no impact
   swing_was_closed_ = swing_closed;
   const double phase = normalizedPhase(library_[active_], stanceLegAngle<double>(t.q));
-  const LinkTrig<double> trig_before(t.q, t.qd);
-  const Vec2<double> swing_toe_velocity = pointJacobian<double>(pinned::kSwingToe, trig_before) * t.qd;
+  // The impact seen in the encoders (TouchdownSettings::estimated_impact_jump_mps): only when
+  // estimating, so the exact-state walks of the paper's figures do no extra work.
+  const bool watch_impact = estimated && estimator_.settings().impact_map_velocities;
+  const Vec2<double> swing_toe_velocity = watch_impact ? swingToeVelocity(t) : Vec2<double>::Zero();
   const bool impact_seen =
-      started_ && had_tick_ && estimated && estimator_.settings().impact_map_velocities &&
+      started_ && had_tick_ && watch_impact &&
       (swing_toe_velocity - previous_swing_toe_velocity_).norm() > tracker_.settings().estimated_impact_jump_mps;
   t.touchdown = started_ && tracker_.detectTouchdown(t.estimated, t.q, phase, estimated, impact_seen);
   previous_swing_toe_velocity_ = swing_toe_velocity;
@@ -84,7 +90,7 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed, doubl
     if (estimator_.velocitiesFiltered() && estimator_.settings().impact_map_velocities)
       applyImpactToVelocities(t, q_pre, qd_pre);
     tracker_.toModel(t.estimated, t.q, t.qd);  // relabelled
-    previous_swing_toe_velocity_ = pointJacobian<double>(pinned::kSwingToe, LinkTrig<double>(t.q, t.qd)) * t.qd;
+    if (watch_impact) previous_swing_toe_velocity_ = swingToeVelocity(t);
     swing_was_closed_ = t.estimated.foot_contact[otherLeg(tracker_.stance())];
   }
   previous_q_ = t.q;

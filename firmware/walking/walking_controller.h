@@ -66,6 +66,8 @@ class WalkingController {
  private:
   // A touchdown: the estimate's joint velocities become the impact map's post-impact velocities.
   void applyImpactToVelocities(Tick& t, const Vec7<double>& q_pre, const Vec7<double>& qd_pre);
+  // The swing toe's velocity relative to the stance toe in the tick's model coordinates (m/s).
+  static Vec2<double> swingToeVelocity(const Tick& t);
 
   const GaitParameters* library_;
   int count_;

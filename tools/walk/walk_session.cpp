@@ -105,7 +105,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
     while (plant.stepsCompleted() < o.steps && !plant.failure().failed) {
       const SensedState raw = sensed();
       if (!armed) {
-        const Leg stance = raw.foot_contact[kRightLeg] && !raw.foot_contact[kLeftLeg] ? kRightLeg : kLeftLeg;
+        const Leg stance = armingStance(raw);
         armed = controller.estimator().hasPitchReference(raw, stance);
         if (!armed) {
           if (++waited > kMaxArmWaitTicks) throw std::runtime_error("runWalk: no absolute pitch reference to arm on (both switches open)");
