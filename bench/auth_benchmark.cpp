@@ -7,7 +7,7 @@
 
 #include <array>
 
-#include "common/message_auth.h"
+#include "transport/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 

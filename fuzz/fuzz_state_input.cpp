@@ -21,11 +21,11 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "app/firmware_core.h"
-#include "app/input_validator.h"
-#include "app/lcm_io.h"
-#include "app/state_mailbox.h"
-#include "common/message_auth.h"
+#include "commander/firmware_core.h"
+#include "commander/input_validator.h"
+#include "transport/lcm_io.h"
+#include "platform/state_mailbox.h"
+#include "transport/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "biped_lcm/robot_state_t.hpp"
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 #include "gait_library.h"
 
 namespace {

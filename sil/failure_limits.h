@@ -1,6 +1,6 @@
 // Where a plant says the walk has failed: one set of limits for every plant (the ODE plant's
 // OdePlantOptions and the reference plant's ReferencePlantOptions take their defaults from here).
-// The firmware's own trips (firmware/app/trips.h) are a separate, tighter set: they must fire
+// The firmware's own trips (firmware/commander/trips.h) are a separate, tighter set: they must fire
 // while the plant still walks (test_plant_disturbances checks the order).
 #pragma once
 

@@ -1,13 +1,13 @@
 // What every simulated plant offers the firmware-in-the-loop tools: sensors, held motor
 // commands, step events with their figures, and failure detection. Implemented by the reference
-// hybrid plant (tools/plant) and the ODE rigid-body plant (sil/ode).
+// hybrid plant (sil/reference) and the ODE rigid-body plant (sil/ode).
 #pragma once
 
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
 
 namespace biped::sim {

@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 #include "sensors/sample_delay.h"
 
 namespace biped::sim {

@@ -63,10 +63,10 @@ add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layeri
 set_tests_properties(layering PROPERTIES LABELS unit)
 
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
-project_gtest(test_harsh_plant unit sil/test_harsh_plant.cpp LIBS ode_plant sil_common gain_library)
-project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_common biped_control gain_library allocation_counter)
-project_gtest(test_startup_pitch sil estimation/test_startup_pitch.cpp LIBS ode_plant sil_common biped_control gain_library)
-project_gtest(test_touchdown_torque sil sil/test_touchdown_torque.cpp LIBS walk_session sil_common gain_library)
+project_gtest(test_harsh_plant unit sil/test_harsh_plant.cpp LIBS ode_plant sil_sensors gain_library)
+project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_sensors biped_control gain_library allocation_counter)
+project_gtest(test_startup_pitch sil estimation/test_startup_pitch.cpp LIBS ode_plant sil_sensors biped_control gain_library)
+project_gtest(test_touchdown_torque sil sil/test_touchdown_torque.cpp LIBS walk_session sil_sensors gain_library)
 project_gtest(test_ode_agreement sil sil/test_ode_agreement.cpp LIBS ode_plant reference_plant biped_control gain_library)
 project_gtest(test_plant_disturbances sil sil/test_plant_disturbances.cpp LIBS ode_plant biped_control gain_library)
 
@@ -148,9 +148,9 @@ if(BIPED_SANITIZE)
 endif()
 
 # The robot as it is: sensor models, robot profiles, finite-difference velocities.
-project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_common)
-project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_common)
-project_gtest(test_payload_schedule unit sil/test_payload_schedule.cpp LIBS sil_common)
+project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_sensors)
+project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_sensors)
+project_gtest(test_payload_schedule unit sil/test_payload_schedule.cpp LIBS sil_sensors)
 project_gtest(test_robot_walks sil sil/test_robot_walks.cpp LIBS walk_session gain_library)
 project_gtest(test_midstep_pickup sil sil/test_midstep_pickup.cpp LIBS walk_session gain_library)
 

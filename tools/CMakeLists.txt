@@ -12,9 +12,6 @@ target_link_libraries(export-urdf PRIVATE urdf_writer project_warnings)
 add_executable(model-eval model/model_eval_main.cpp)
 target_link_libraries(model-eval PRIVATE tools_common project_warnings)
 
-add_library(reference_plant STATIC plant/reference_plant.cpp)
-target_link_libraries(reference_plant PUBLIC tools_common biped_control sil_common PRIVATE project_warnings)
-
 add_library(hzd_design STATIC hzd/gait_design.cpp hzd/closed_loop_check.cpp hzd/gait_table.cpp)
 target_link_libraries(hzd_design PUBLIC tools_common reference_plant biped_control Ceres::ceres
                       PRIVATE nlohmann_json::nlohmann_json project_warnings)
@@ -26,7 +23,7 @@ add_executable(gain-library-header hzd/gain_library_header_main.cpp)
 target_link_libraries(gain-library-header PRIVATE hzd_design project_warnings)
 
 add_library(walk_session STATIC walk/walk_session.cpp)
-target_link_libraries(walk_session PUBLIC reference_plant ode_plant step_report biped_control robot_file PRIVATE project_warnings)
+target_link_libraries(walk_session PUBLIC tools_common reference_plant ode_plant sil_sensors step_report biped_control robot_file PRIVATE project_warnings)
 
 # commission: identifies a robot from walks with known loads and writes its robot file.
 add_library(commissioning STATIC commissioning/inertial_fit.cpp commissioning/commissioning.cpp)
@@ -56,3 +53,10 @@ target_include_directories(lcm-record PRIVATE ${CMAKE_SOURCE_DIR}/firmware)
 add_executable(replay log/replay_main.cpp log/replay_engine.cpp log/replay_log.cpp log/replay_compare.cpp
                       log/replay_report.cpp log/lcm_log_reader.cpp)
 target_link_libraries(replay PRIVATE tools_common firmware_app gain_library nlohmann_json::nlohmann_json project_warnings)
+
+# The operator's tools: arm/disarm a running firmware (signed), and make or rotate the key file.
+add_executable(firmware-arm operator/arm_main.cpp)
+target_link_libraries(firmware-arm PRIVATE lcmtypes_cpp message_auth project_warnings)
+
+add_executable(firmware-keygen operator/keygen_main.cpp)
+target_link_libraries(firmware-keygen PRIVATE message_auth project_warnings)

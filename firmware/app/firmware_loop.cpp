@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 
-#include "app/core_messages.h"
+#include "transport/core_messages.h"
 #include "biped_lcm/motor_command_t.hpp"
 #include "channels.h"
 
@@ -121,38 +121,7 @@ void FirmwareLoop::postTickInput(std::int64_t now_ns, bool fresh) {
 
 void FirmwareLoop::postStatus(std::int64_t now_ns) {
   last_status_ns_ = now_ns;
-  const Supervisor& sup = core_.walking().supervisor();
-  biped_lcm::supervisor_status_t s{};
-  s.seq = ++status_seq_;
-  s.utime = now_ns / 1000;
-  s.step = core_.walking().stepsCompleted();
-  s.mode = static_cast<std::int8_t>(sup.config().mode);
-  s.safe_mode = core_.mode() == FirmwareMode::kSafe;
-  s.window_closed = sup.windowClosed();
-  s.at_edge = sup.atEdge();
-  s.active_controller = static_cast<std::int8_t>(core_.walking().active());
-  s.next_controller = static_cast<std::int8_t>(sup.nextController());
-  s.p_hat_kg = sup.pHat();
-  s.restarts = sup.restarts();
-  const WindowReport& w = sup.lastWindow();
-  s.candidate_count = static_cast<std::int16_t>(w.count);
-  bool taken[kMaxCandidates] = {};
-  for (int slot = 0; slot < 9; ++slot) {
-    int best = -1;
-    for (int i = 0; i < w.count; ++i)
-      if (!taken[i] && (best < 0 || w.monitoring[i] < w.monitoring[best])) best = i;
-    s.best_candidates_kg[slot] = best >= 0 ? w.candidates_kg[best] : -1.0;
-    s.best_monitoring[slot] = best >= 0 ? w.monitoring[best] : -1.0;
-    if (best >= 0) taken[best] = true;
-  }
-  s.library_hash = static_cast<std::int64_t>(library_hash_);
-  s.robot_file_hash = core_.config().robot ? static_cast<std::int64_t>(core_.config().robot->file_hash) : 0;
-  s.robot_file_mismatch = core_.walking().robotMismatch();
-  s.firmware_mode = static_cast<std::int8_t>(core_.mode());
-  s.last_trip = static_cast<std::int8_t>(core_.lastTrip());
-  for (int t = 0; t < kNumTrips; ++t) s.trips[t] = core_.trips(static_cast<Trip>(t));
-  s.armings = core_.armings();
-  telemetry_.postStatus(s);
+  telemetry_.postStatus(statusMessage(core_, ++status_seq_, now_ns, library_hash_));
 }
 
 void FirmwareLoop::postTiming(std::int64_t now_ns) {

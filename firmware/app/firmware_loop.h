@@ -1,8 +1,8 @@
 // The firmware process's loop: a hard timed loop on absolute CLOCK_MONOTONIC deadlines (or one
 // tick per received state in lockstep), reading the newest valid state from the mailbox and the
 // arm requests, running FirmwareCore and publishing the command (or, with CommandSend::kThread,
-// handing it to the sender thread of app/command_sender.h). Status, timing and step decisions go
-// to the telemetry thread (app/telemetry.h), not onto the bus from here.
+// handing it to the sender thread of transport/command_sender.h). Status, timing and step decisions go
+// to the telemetry thread (transport/telemetry.h), not onto the bus from here.
 // After start() returns, a tick allocates nothing.
 #pragma once
 
@@ -10,12 +10,12 @@
 #include <cstdint>
 #include <string>
 
-#include "app/command_sender.h"
-#include "app/firmware_core.h"
-#include "app/lcm_io.h"
-#include "app/loop_timing.h"
-#include "app/telemetry.h"
-#include "app/tick_profile.h"
+#include "transport/command_sender.h"
+#include "commander/firmware_core.h"
+#include "transport/lcm_io.h"
+#include "platform/loop_timing.h"
+#include "transport/telemetry.h"
+#include "platform/tick_profile.h"
 
 namespace biped {
 

@@ -8,9 +8,9 @@
 
 #include "app/firmware_loop.h"
 #include "app/firmware_options.h"
-#include "app/realtime_setup.h"
-#include "app/robot_file.h"
-#include "app/stack_watermark.h"
+#include "platform/realtime_setup.h"
+#include "commander/robot_file.h"
+#include "platform/stack_watermark.h"
 #include "channels.h"
 #include "common/cli_args.h"
 #include "common/write_file.h"

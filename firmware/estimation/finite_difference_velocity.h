@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 
 namespace biped {
 

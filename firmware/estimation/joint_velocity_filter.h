@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-#include "estimation/second_order_lowpass.h"
+#include "common/second_order_lowpass.h"
 
 namespace biped {
 

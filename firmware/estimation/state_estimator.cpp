@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "estimation/toe_line_pitch.h"
-#include "control/stance_tracker.h"
+#include "estimation/stance_tracker.h"
 
 namespace biped {
 

@@ -9,7 +9,7 @@
 
 #include "estimation/joint_velocity_filter.h"
 #include "estimation/torso_pitch_filter.h"
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
 
 namespace biped {

@@ -1,5 +1,5 @@
 // What commissioning (tools/commission) found the firmware's own robot to be, as its robot file
-// says (firmware/app/robot_file.h reads it): the mass distribution in link-direction form about
+// says (firmware/commander/robot_file.h reads it): the mass distribution in link-direction form about
 // the stance toe, one per stance leg (the two physical legs differ, so the model's stance and
 // swing links are different bodies after each touchdown), and the IMU's mounting offset.
 // Nothing here is the plant's truth: it is identified from raw sensors and the firmware's own

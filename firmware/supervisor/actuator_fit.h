@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <array>
 
-#include "estimation/second_order_lowpass.h"
+#include "common/second_order_lowpass.h"
 #include "model/dynamics.h"
 #include "supervisor/candidates.h"
 

@@ -9,7 +9,7 @@
 
 #include <array>
 
-#include "estimation/second_order_lowpass.h"
+#include "common/second_order_lowpass.h"
 #include "model/payload_bank.h"
 #include "supervisor/candidates.h"
 #include "supervisor/actuator_fit.h"

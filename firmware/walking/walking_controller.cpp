@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "control/phase.h"
-#include "io/joint_map.h"
+#include "sensing/joint_map.h"
 #include "model/extended_dynamics.h"
 
 namespace biped {

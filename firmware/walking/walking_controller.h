@@ -8,7 +8,7 @@
 
 #include "control/gait.h"
 #include "control/hzd_control_law.h"
-#include "control/stance_tracker.h"
+#include "estimation/stance_tracker.h"
 #include "estimation/state_estimator.h"
 #include "model/robot_identity.h"
 #include "supervisor/supervisor.h"

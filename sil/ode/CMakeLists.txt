@@ -15,4 +15,4 @@ target_include_directories(ode_plant PUBLIC ${CMAKE_SOURCE_DIR}/sil ${CMAKE_SOUR
 if(ODE_INCLUDE_DIRS)
   target_include_directories(ode_plant SYSTEM PUBLIC ${ODE_INCLUDE_DIRS})
 endif()
-target_link_libraries(ode_plant PUBLIC biped_model biped_control PkgConfig::ODE PRIVATE project_warnings)
+target_link_libraries(ode_plant PUBLIC sil_interface biped_model biped_control PkgConfig::ODE PRIVATE project_warnings)

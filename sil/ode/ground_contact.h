@@ -25,7 +25,7 @@
 
 #include <ode/ode.h>
 
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
 #include "ode/ground_profile.h"
 #include "ode/ode_robot.h"

@@ -1,7 +1,7 @@
 // The ODE software-in-the-loop plant: the robot as rigid bodies in the Open Dynamics Engine,
 // toes in compliant (effectively rigid) frictional contact with the ground, the motor command
 // held for each call, steps and failures detected from the simulated bodies. Implements the same
-// interface and the same step/failure semantics as the reference hybrid plant (tools/plant), so
+// interface and the same step/failure semantics as the reference hybrid plant (sil/reference), so
 // the firmware and the tools can run on either. See sil/ode/README.md.
 #pragma once
 

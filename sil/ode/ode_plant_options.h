@@ -4,7 +4,7 @@
 #include <functional>
 
 #include "failure_limits.h"
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 
 namespace biped::sim {
 

@@ -13,7 +13,7 @@
 
 #include <array>
 
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 #include "model/body_points.h"
 #include "model/coordinates.h"
 #include "ode/ode_plant_options.h"

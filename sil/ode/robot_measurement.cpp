@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "io/joint_map.h"
+#include "sensing/joint_map.h"
 #include "model/actuators.h"
 #include "model/robot_parameters.h"
 

@@ -2,7 +2,7 @@
 // model-coordinate state for a given stance leg, the sensors, and the mechanical energy.
 #pragma once
 
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
 #include "ode/ode_robot.h"
 

@@ -1,7 +1,7 @@
 // What the plant knows at a sampling instant: the inputs of the sensor models.
 #pragma once
 
-#include "io/sensed_state.h"
+#include "sensing/sensed_state.h"
 
 namespace biped::sim {
 

@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "control/stance_tracker.h"
+#include "estimation/stance_tracker.h"
 #include "estimation/state_estimator.h"
 #include "estimation/toe_line_pitch.h"
 #include "gait_library.h"
-#include "io/joint_map.h"
+#include "sensing/joint_map.h"
 
 namespace biped {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "estimation/toe_line_pitch.h"
 #include "gait_library.h"
-#include "io/joint_map.h"
+#include "sensing/joint_map.h"
 
 namespace biped {
 namespace {

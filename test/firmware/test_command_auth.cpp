@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "common/message_auth.h"
-#include "app/lcm_io.h"
-#include "common/operator_key.h"
+#include "transport/message_auth.h"
+#include "transport/lcm_io.h"
+#include "transport/operator_key.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"

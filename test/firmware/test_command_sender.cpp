@@ -1,5 +1,5 @@
-// The command's hand-over to the sender thread (--command-send thread, app/command_sender.h), the
-// state subscription's queue and the lockstep loop's reception on the loop's thread (app/lcm_io.h),
+// The command's hand-over to the sender thread (--command-send thread, transport/command_sender.h), the
+// state subscription's queue and the lockstep loop's reception on the loop's thread (transport/lcm_io.h),
 // on the real LCM udpm transport inside a private network namespace (tools/netns-run).
 #include <gtest/gtest.h>
 #include <lcm/lcm.h>
@@ -10,8 +10,9 @@
 #include <thread>
 #include <vector>
 
-#include "app/command_sender.h"
-#include "app/lcm_io.h"
+#include "channels.h"
+#include "transport/command_sender.h"
+#include "transport/lcm_io.h"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"
 #include "support/allocation_counter.h"
@@ -19,7 +20,7 @@
 namespace biped {
 namespace {
 
-constexpr const char* kUrl = "udpm://239.255.76.67:7667?ttl=0";
+constexpr const char* kUrl = channels::kDefaultUrl;  // inside the test's private network namespace
 
 biped_lcm::motor_command_t command(std::int64_t seq) {
   biped_lcm::motor_command_t c{};

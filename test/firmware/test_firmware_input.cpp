@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "app/firmware_core.h"
-#include "app/lcm_io.h"
+#include "commander/firmware_core.h"
+#include "transport/lcm_io.h"
 #include "biped_lcm/motor_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "app/firmware_loop.h"
-#include "app/stack_watermark.h"
+#include "platform/stack_watermark.h"
 #include "biped_lcm/robot_state_t.hpp"
 #include "channels.h"
 #include "gait_library.h"
@@ -28,7 +28,7 @@
 namespace biped {
 namespace {
 
-constexpr const char* kUrl = "udpm://239.255.76.67:7667?ttl=0";
+constexpr const char* kUrl = channels::kDefaultUrl;  // inside the test's private network namespace
 constexpr double kPayloadKg = 0.25;
 
 // A closed-loop walk on the ODE plant with the same controller and supervisor, one state per ms.

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "app/firmware_core.h"
+#include "commander/firmware_core.h"
 #include "control/phase.h"
 #include "gait_library.h"
 

@@ -2,7 +2,7 @@
 // array must show up with at least that many bytes, and nothing before anything ran.
 #include <gtest/gtest.h>
 
-#include "app/stack_watermark.h"
+#include "platform/stack_watermark.h"
 
 namespace {
 

@@ -24,11 +24,11 @@
 #include <thread>
 #include <vector>
 
-#include "common/message_auth.h"
+#include "transport/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "channels.h"
 #include "common/cli_args.h"
-#include "lcm_bus.h"
+#include "transport/lcm_bus.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include "walking/walking_controller.h"
 #include "gait_library.h"
 #include "ode/ode_plant.h"
-#include "plant/reference_plant.h"
+#include "reference/reference_plant.h"
 
 namespace biped::sim {
 namespace {

@@ -12,7 +12,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "control/stance_tracker.h"
+#include "estimation/stance_tracker.h"
 #include "walking/walking_controller.h"
 #include "gait_library.h"
 #include "model/model.h"

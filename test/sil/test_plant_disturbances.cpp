@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-#include "app/trips.h"
+#include "commander/trips.h"
 #include "walking/walking_controller.h"
 #include "failure_limits.h"
 #include "gait_library.h"

@@ -2,7 +2,7 @@
 // bounds, and a nominal identity changes nothing in the walking controller's tick.
 #include <gtest/gtest.h>
 
-#include "app/robot_file.h"
+#include "commander/robot_file.h"
 #include "gait_library.h"
 #include "walking/walking_controller.h"
 

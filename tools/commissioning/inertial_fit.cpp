@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "io/joint_map.h"
+#include "sensing/joint_map.h"
 #include "model/dynamics.h"
 
 namespace biped::commission {

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "app/robot_file.h"
+#include "commander/robot_file.h"
 #include "commissioning/commissioning_data.h"
 
 namespace biped::commission {

@@ -9,7 +9,7 @@
 
 #include "control/gait.h"
 #include "hzd/gait_evaluation.h"
-#include "plant/reference_plant.h"
+#include "reference/reference_plant.h"
 
 namespace biped::hzd {
 

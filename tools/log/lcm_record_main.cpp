@@ -26,7 +26,7 @@
 #include <string_view>
 
 #include "common/cli_args.h"
-#include "lcm_bus.h"
+#include "transport/lcm_bus.h"
 
 namespace {
 

@@ -2,8 +2,8 @@
 
 #include <memory>
 
-#include "app/core_messages.h"
-#include "app/lcm_io.h"
+#include "transport/core_messages.h"
+#include "transport/lcm_io.h"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"
 

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/firmware_options.h"
-#include "app/robot_file.h"
+#include "commander/robot_file.h"
 #include "common/cli_args.h"
 #include "common/write_file.h"
 #include "gait_library.h"
@@ -19,7 +19,7 @@ namespace {
 constexpr int kExitDiverged = 1;
 
 const char* kHelp =
-    "Runs the firmware's core (firmware/app/firmware_core.*, the commander the loop drives) on the\n"
+    "Runs the firmware's core (firmware/commander/firmware_core.*, the commander the loop drives) on the\n"
     "inputs recorded in LOG (an LCM log from tools/sil's lcm-record, or any recorder of the bus), in\n"
     "one process with no bus: every STATE goes through the firmware's own reception (validation,\n"
     "finite-difference velocities), and each tick gets the state, clock, arm/disarm requests and fault\n"

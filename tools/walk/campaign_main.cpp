@@ -10,7 +10,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "app/robot_file.h"
+#include "commander/robot_file.h"
 #include "common/cli_args.h"
 #include "common/write_file.h"
 #include "common/json_writer.h"

@@ -2,7 +2,7 @@
 #include <fstream>
 #include <iostream>
 
-#include "app/robot_file.h"
+#include "commander/robot_file.h"
 #include "common/cli_args.h"
 #include "common/write_file.h"
 #include "gait_library.h"
@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
                   {"steps", true, "steps to walk (default 30)", "N"},
                   {"controller", true, "library controller index, 0 = lightest (default 0)", "R"},
                   {"rate-hz", true, "firmware control rate (default 1000)", "HZ"},
-                  {"plant-dt", true, "plant integration step (default: the plant's own, sil/ode/README.md and tools/plant)", "S"},
+                  {"plant-dt", true, "plant integration step (default: the plant's own, sil/ode/README.md and sil/reference)", "S"},
                   {"friction", true, "ground friction coefficient (default 0.8)", "MU"},
                   {"control-mode", true, "firmware (ticks at --rate-hz) or ideal (law at every RK4 stage)", "MODE"},
                   {"supervisor", true, "off (default), binary, bracket, bank9 or bank401", "MODE"},

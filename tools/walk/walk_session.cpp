@@ -12,10 +12,10 @@
 #include "walking/walking_controller.h"
 #include "ode/ode_plant.h"
 #include "ode/sensor_truth_source.h"
-#include "app/firmware_core.h"
+#include "commander/firmware_core.h"
 #include "estimation/finite_difference_velocity.h"
-#include "app/robot_file.h"
-#include "plant/reference_plant.h"
+#include "commander/robot_file.h"
+#include "reference/reference_plant.h"
 #include "sensors/robot_sensors.h"
 #include "step_report_json.h"
 
@@ -95,7 +95,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
       s.estimator_set_kg.assign(w.candidates_kg.begin(), w.candidates_kg.begin() + w.count);
       s.monitoring.assign(w.monitoring.begin(), w.monitoring.begin() + w.count);
     };
-    // Armed as the firmware core arms (app/firmware_core.cpp, --arm-at-start): not before the
+    // Armed as the firmware core arms (commander/firmware_core.cpp, --arm-at-start): not before the
     // estimate has an absolute pitch reference (harsh switches that lag read open at first); until
     // then the estimate only follows the robot and the core's safe output, damping, is applied.
     const double damping = FirmwareConfig{}.damping_Nms;
