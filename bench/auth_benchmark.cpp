@@ -7,9 +7,9 @@
 
 #include <array>
 
-#include "transport/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "transport/message_auth.h"
 
 namespace biped {
 namespace {

@@ -35,7 +35,8 @@ void BM_Bias(benchmark::State& state) {
   for (auto _ : state) {
     const LinkTrig<double> t(f.q, f.qd);
     const MassDistribution& d = pinnedMassDistribution();
-    benchmark::DoNotOptimize(distributionVelocityProduct<double>(d.K, t) + distributionGravity<double>(d.first_moment, t));
+    benchmark::DoNotOptimize(distributionVelocityProduct<double>(d.K, t) +
+                             distributionGravity<double>(d.first_moment, t));
     f.q[0] += 1e-9;
   }
 }
@@ -82,8 +83,8 @@ void BM_PayloadBank(benchmark::State& state) {
     benchmark::DoNotOptimize(out.data());
     f.q[0] += 1e-9;
   }
-  state.counters["per_candidate_ns"] =
-      benchmark::Counter(static_cast<double>(k), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_candidate_ns"] = benchmark::Counter(
+      static_cast<double>(k), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PayloadBank)->Arg(3)->Arg(9)->Arg(401);
 

@@ -21,14 +21,14 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "commander/firmware_core.h"
-#include "commander/input_validator.h"
-#include "transport/lcm_io.h"
-#include "platform/state_mailbox.h"
-#include "transport/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "commander/firmware_core.h"
+#include "commander/input_validator.h"
 #include "gait_library.h"
+#include "platform/state_mailbox.h"
+#include "transport/lcm_io.h"
+#include "transport/message_auth.h"
 
 namespace {
 
@@ -193,8 +193,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Layout: [0,3) mask over 16 doubles (bit set: take the double from the bytes), bit 16: take
   // seq/utime from the bytes, bit 17: no joint velocities (the firmware differentiates);
   // [3,131) the 16 doubles; [131,133) foot contacts; [133,149) seq, utime.
-  const unsigned mask = static_cast<unsigned>(data[0]) | (static_cast<unsigned>(data[1]) << 8u) |
-                        (static_cast<unsigned>(data[2]) << 16u);
+  const unsigned mask =
+      static_cast<unsigned>(data[0]) | (static_cast<unsigned>(data[1]) << 8u) | (static_cast<unsigned>(data[2]) << 16u);
   double* fields[16];
   for (int j = 0; j < 6; ++j) {
     fields[j] = &s.joint_position[j];

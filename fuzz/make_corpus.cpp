@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "biped_lcm/robot_state_t.hpp"
-#include "sensing/sensed_state.h"
 #include "gait_library.h"
+#include "sensing/sensed_state.h"
 
 namespace {
 

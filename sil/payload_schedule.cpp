@@ -14,7 +14,8 @@ bool parseWhen(const std::string& text, int& step, double& seconds) {
   double s = 0.0;
   seconds = 0.0;
   if (!cli::Args::parseNumber(text.substr(0, plus), s) || s < 0 || s > 1e6 || s != std::floor(s)) return false;
-  if (plus != std::string::npos && (!cli::Args::parseNumber(text.substr(plus + 1), seconds) || seconds < 0.0 || seconds > 60.0))
+  if (plus != std::string::npos &&
+      (!cli::Args::parseNumber(text.substr(plus + 1), seconds) || seconds < 0.0 || seconds > 60.0))
     return false;
   step = static_cast<int>(s);
   return true;
@@ -35,9 +36,9 @@ bool PayloadSchedule::parse(const std::string& spec, PayloadSchedule& out, std::
     const std::size_t colon = item.find(':');
     int step = 0;
     double seconds = 0.0, kg = 0.0;
-    const bool ok = colon == std::string::npos
-                        ? cli::Args::parseNumber(item, kg)
-                        : parseWhen(item.substr(0, colon), step, seconds) && cli::Args::parseNumber(item.substr(colon + 1), kg);
+    const bool ok = colon == std::string::npos ? cli::Args::parseNumber(item, kg)
+                                               : parseWhen(item.substr(0, colon), step, seconds) &&
+                                                     cli::Args::parseNumber(item.substr(colon + 1), kg);
     if (!ok) {
       error = "bad payload schedule entry '" + item + "' (expected KG, STEP:KG or STEP+SECONDS:KG)";
       return false;

@@ -7,21 +7,21 @@
 #include <string>
 #include <vector>
 
-#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
+#include "sensing/sensed_state.h"
 
 namespace biped::sim {
 
 inline constexpr double kTouchdownWindow_s = 0.03;
 
 struct StepRecord {
-  int k = 0;                  // 0-based step index
-  double payload_kg = 0.0;    // the plant's true payload at the step's end (it may change within it)
+  int k = 0;                // 0-based step index
+  double payload_kg = 0.0;  // the plant's true payload at the step's end (it may change within it)
   double start_time_s = 0.0;
   double duration_s = 0.0;
-  double length_m = 0.0;      // new stance toe x minus old stance toe x
-  double energy_J = 0.0;      // integral of sum |u_i qd_i| over the actuated joints
-  double u2 = 0.0;            // integral of |u|^2
+  double length_m = 0.0;  // new stance toe x minus old stance toe x
+  double energy_J = 0.0;  // integral of sum |u_i qd_i| over the actuated joints
+  double u2 = 0.0;        // integral of |u|^2
   double min_normal_force_N = 1e300;
   double max_friction_ratio = 0.0;
   double max_abs_torque_Nm = 0.0;
@@ -30,7 +30,7 @@ struct StepRecord {
   double touchdown_peak_torque_Nm = 0.0;
   double min_swing_clearance_m = 1e300;  // swing toe height while it passes the stance toe
   double impact_friction_ratio = 0.0;
-  Vec7<double> q_post = Vec7<double>::Zero();   // model coordinates right after touchdown
+  Vec7<double> q_post = Vec7<double>::Zero();  // model coordinates right after touchdown
   Vec7<double> qd_post = Vec7<double>::Zero();
 };
 

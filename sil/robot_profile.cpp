@@ -14,18 +14,32 @@ struct GroupName {
   const char* name;
   unsigned bit;
 };
-constexpr GroupName kGroups[] = {{"actuators", kGroupActuators}, {"bodies", kGroupBodies},     {"encoders", kGroupEncoders},
-                                 {"imu", kGroupImu},             {"imu-offset", kGroupImuOffset}, {"contacts", kGroupContacts},
-                                 {"latency", kGroupLatency},     {"ground", kGroupGround},
-                                 {"kinematics", kGroupKinematics}, {"payload-geometry", kGroupPayloadGeometry},
-                                 {"actuator-dynamics", kGroupActuatorDynamics}, {"imu-harsh", kGroupImuHarsh},
-                                 {"contacts-harsh", kGroupContactsHarsh}, {"soft-ground", kGroupSoftGround}};
+constexpr GroupName kGroups[] = {{"actuators", kGroupActuators},
+                                 {"bodies", kGroupBodies},
+                                 {"encoders", kGroupEncoders},
+                                 {"imu", kGroupImu},
+                                 {"imu-offset", kGroupImuOffset},
+                                 {"contacts", kGroupContacts},
+                                 {"latency", kGroupLatency},
+                                 {"ground", kGroupGround},
+                                 {"kinematics", kGroupKinematics},
+                                 {"payload-geometry", kGroupPayloadGeometry},
+                                 {"actuator-dynamics", kGroupActuatorDynamics},
+                                 {"imu-harsh", kGroupImuHarsh},
+                                 {"contacts-harsh", kGroupContactsHarsh},
+                                 {"soft-ground", kGroupSoftGround}};
 constexpr const char* kGroupList =
     "actuators, bodies, encoders, imu, imu-offset, contacts, latency, ground, kinematics, payload-geometry, "
     "actuator-dynamics, imu-harsh, contacts-harsh, soft-ground, or none";
 
 // Streams of the truth draws (the sensors use 0-5 of the sensor seed, robot_sensors.cpp).
-enum TruthStream : std::uint64_t { kFrictionStream = 100, kTorqueConstantStream, kMassStream, kInertiaStream, kComStream };
+enum TruthStream : std::uint64_t {
+  kFrictionStream = 100,
+  kTorqueConstantStream,
+  kMassStream,
+  kInertiaStream,
+  kComStream
+};
 // The harsh groups' streams: new ones, so realistic's draws stay exactly what they were.
 enum HarshStream : std::uint64_t {
   kLinkLengthStream = 200,
@@ -42,7 +56,9 @@ enum HarshStream : std::uint64_t {
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kRobotMass_kg = 35.5;  // the table's seven bodies, for the soft ground's damping
 
-double uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 
 void drawScales(double* out, int n, double error, std::uint64_t seed, std::uint64_t stream) {
   std::mt19937_64 rng(streamSeed(seed, stream));
@@ -75,63 +91,77 @@ void drawHarsh(const RobotProfileOptions& o, std::uint64_t seed, RobotProfile& p
 }  // namespace
 
 std::vector<cli::OptionSpec> robotProfileOptionSpecs() {
-  return {{"robot", true,
-           "robot profile: ideal (default: exact sensors, plant = model), realistic (every group in the model's forms) "
-           "or harsh (realistic's and the groups outside those forms)",
-           "NAME"},
-          {"robot-groups", true,
-           "instead of the profile's: actuators,bodies,encoders,imu,imu-offset,contacts,latency,ground,kinematics,"
-           "payload-geometry,actuator-dynamics,imu-harsh,contacts-harsh,soft-ground or none",
-           "LIST"},
-          {"robot-seed", true, "seed of every draw of the profile (default 1)", "N"},
-          {"friction-error", true, "actuators: true friction = nominal x U[1-e, 1+e] (default 0.3)", "E"},
-          {"torque-constant-error", true, "actuators: torque constant x U[1-e, 1+e] (default 0.05)", "E"},
-          {"body-error", true, "bodies: mass, inertia, COM distance x U[1-e, 1+e] (default 0.03)", "E"},
-          {"encoder-bits", true, "encoders: absolute encoder resolution, 2 pi / 2^bits (default 17)", "N"},
-          {"gyro-noise", true, "imu: gyro white noise, rad/s/sqrt(Hz) (default 1.7e-4)", "D"},
-          {"gyro-bias", true, "imu: gyro turn-on bias within +-this, rad/s (default 0.005)", "RAD/S"},
-          {"gyro-bias-walk", true, "imu: gyro bias random walk, rad/s/sqrt(s) (default 5e-5)", "W"},
-          {"accel-noise", true, "imu: accelerometer white noise, m/s^2/sqrt(Hz) (default 6e-4)", "D"},
-          {"accel-bias", true, "imu: accelerometer bias within +-this, m/s^2 (default 0.05)", "M/S2"},
-          {"imu-pitch-noise", true, "imu: noise of the IMU's pitch output, rad RMS (default 3.5e-3)", "RAD"},
-          {"imu-offset-max", true, "imu, imu-offset: mounting offset drawn within +-this, rad (default 0.02; 0.05 stress)", "RAD"},
-          {"imu-offset", true, "imu, imu-offset: this mounting offset exactly, rad (e.g. 0.05)", "RAD"},
-          {"contact-bounce-ms", true, "contacts: switch bounce after touchdown and lift-off, ms (default 2)", "MS"},
-          {"sensor-latency-ticks", true, "latency: ticks from sampling to publication, 0 or 1 (default 1)", "N"},
-          {"ground-slope-deg", true, "the ground's slope, degrees (+: uphill; any profile; default: flat, or the ground group's draw)", "DEG"},
-          {"ground-step-m", true, "height steps of +-this every --ground-step-every-m (any profile; ground group: 0.01)", "M"},
-          {"ground-slope-max-deg", true, "ground: slope drawn within +-this, degrees (default 2)", "DEG"},
-          {"ground-step-every-m", true, "ground, --ground-step-m: distance between height steps, m (default 1.2)", "M"},
-          {"link-length-error-m", true, "kinematics: femur and tibia lengths + U[-e, e], m (default 0.001)", "M"},
-          {"encoder-offset-max", true, "kinematics: encoder zero offsets within +-this, rad (default 0.002)", "RAD"},
-          {"grasp-along-max-m", true, "payload-geometry: grasp off the hand point along the forearm within +-this (default 0.03)", "M"},
-          {"grasp-across-max-m", true, "payload-geometry: and across it (default 0.01)", "M"},
-          {"payload-box-max-m", true, "payload-geometry: the payload a box of sides U[0.05, this] (default 0.15)", "M"},
-          {"breakaway-ratio-max", true, "actuator-dynamics: stiction = U[1.2, this] x Coulomb (default 1.6)", "R"},
-          {"backlash-max-deg", true, "actuator-dynamics: backlash U[this/3, this], degrees (default 0.3)", "DEG"},
-          {"gear-stiffness-scale", true, "actuator-dynamics: gear stiffness x this (default 1: legs U[1e4, 3e4], arm U[2e3, 6e3] N m/rad)", "F"},
-          {"gear-damping-scale", true, "actuator-dynamics: gear damping ratio x this (default 1: U[0.05, 0.1])", "F"},
-          {"rigid-gears", false, "actuator-dynamics: no gear compliance (and so no backlash)", ""},
-          {"no-load-speed", true, "actuator-dynamics: no-load joint speed x U[0.8, 1.2], rad/s (default 8)", "RAD/S"},
-          {"imu-noise-factor-max", true, "imu-harsh: IMU noise and bias walk x U[1.5, this] of the datasheet's (default 2)", "F"},
-          {"imu-vibration-gyro", true, "imu-harsh: touchdown vibration on the gyro, U[a/2, a] rad/s (default 0.3)", "RAD/S"},
-          {"imu-vibration-accel", true, "imu-harsh: touchdown vibration on the accelerometer, U[a/2, a] m/s^2 (default 8)", "M/S2"},
-          {"imu-misalignment-max", true, "imu-harsh: accelerometer axes turned within +-this, rad (default 0.01)", "RAD"},
-          {"imu-drift-gyro", true, "imu-harsh: gyro warm-up drift within +-this, rad/s (default 0.005)", "RAD/S"},
-          {"imu-drift-accel", true, "imu-harsh: accelerometer warm-up drift within +-this, m/s^2 (default 0.1)", "M/S2"},
-          {"contact-threshold-max-n", true, "contacts-harsh: switch threshold U[0.4 t, t], N (default 50)", "N"},
-          {"contact-lag-max-ms", true, "contacts-harsh: switch lag U[0.4 l, l], ms (default 5)", "MS"},
-          {"contact-miss-prob", true, "contacts-harsh: probability a touchdown is missed (default 0.02)", "P"},
-          {"soft-ground-stiffness", true, "soft-ground: contact stiffness log-uniform in [k, 10 k], N/m (default 2e5)", "N/M"}};
+  return {
+      {"robot", true,
+       "robot profile: ideal (default: exact sensors, plant = model), realistic (every group in the model's forms) "
+       "or harsh (realistic's and the groups outside those forms)",
+       "NAME"},
+      {"robot-groups", true,
+       "instead of the profile's: actuators,bodies,encoders,imu,imu-offset,contacts,latency,ground,kinematics,"
+       "payload-geometry,actuator-dynamics,imu-harsh,contacts-harsh,soft-ground or none",
+       "LIST"},
+      {"robot-seed", true, "seed of every draw of the profile (default 1)", "N"},
+      {"friction-error", true, "actuators: true friction = nominal x U[1-e, 1+e] (default 0.3)", "E"},
+      {"torque-constant-error", true, "actuators: torque constant x U[1-e, 1+e] (default 0.05)", "E"},
+      {"body-error", true, "bodies: mass, inertia, COM distance x U[1-e, 1+e] (default 0.03)", "E"},
+      {"encoder-bits", true, "encoders: absolute encoder resolution, 2 pi / 2^bits (default 17)", "N"},
+      {"gyro-noise", true, "imu: gyro white noise, rad/s/sqrt(Hz) (default 1.7e-4)", "D"},
+      {"gyro-bias", true, "imu: gyro turn-on bias within +-this, rad/s (default 0.005)", "RAD/S"},
+      {"gyro-bias-walk", true, "imu: gyro bias random walk, rad/s/sqrt(s) (default 5e-5)", "W"},
+      {"accel-noise", true, "imu: accelerometer white noise, m/s^2/sqrt(Hz) (default 6e-4)", "D"},
+      {"accel-bias", true, "imu: accelerometer bias within +-this, m/s^2 (default 0.05)", "M/S2"},
+      {"imu-pitch-noise", true, "imu: noise of the IMU's pitch output, rad RMS (default 3.5e-3)", "RAD"},
+      {"imu-offset-max", true, "imu, imu-offset: mounting offset drawn within +-this, rad (default 0.02; 0.05 stress)",
+       "RAD"},
+      {"imu-offset", true, "imu, imu-offset: this mounting offset exactly, rad (e.g. 0.05)", "RAD"},
+      {"contact-bounce-ms", true, "contacts: switch bounce after touchdown and lift-off, ms (default 2)", "MS"},
+      {"sensor-latency-ticks", true, "latency: ticks from sampling to publication, 0 or 1 (default 1)", "N"},
+      {"ground-slope-deg", true,
+       "the ground's slope, degrees (+: uphill; any profile; default: flat, or the ground group's draw)", "DEG"},
+      {"ground-step-m", true, "height steps of +-this every --ground-step-every-m (any profile; ground group: 0.01)",
+       "M"},
+      {"ground-slope-max-deg", true, "ground: slope drawn within +-this, degrees (default 2)", "DEG"},
+      {"ground-step-every-m", true, "ground, --ground-step-m: distance between height steps, m (default 1.2)", "M"},
+      {"link-length-error-m", true, "kinematics: femur and tibia lengths + U[-e, e], m (default 0.001)", "M"},
+      {"encoder-offset-max", true, "kinematics: encoder zero offsets within +-this, rad (default 0.002)", "RAD"},
+      {"grasp-along-max-m", true,
+       "payload-geometry: grasp off the hand point along the forearm within +-this (default 0.03)", "M"},
+      {"grasp-across-max-m", true, "payload-geometry: and across it (default 0.01)", "M"},
+      {"payload-box-max-m", true, "payload-geometry: the payload a box of sides U[0.05, this] (default 0.15)", "M"},
+      {"breakaway-ratio-max", true, "actuator-dynamics: stiction = U[1.2, this] x Coulomb (default 1.6)", "R"},
+      {"backlash-max-deg", true, "actuator-dynamics: backlash U[this/3, this], degrees (default 0.3)", "DEG"},
+      {"gear-stiffness-scale", true,
+       "actuator-dynamics: gear stiffness x this (default 1: legs U[1e4, 3e4], arm U[2e3, 6e3] N m/rad)", "F"},
+      {"gear-damping-scale", true, "actuator-dynamics: gear damping ratio x this (default 1: U[0.05, 0.1])", "F"},
+      {"rigid-gears", false, "actuator-dynamics: no gear compliance (and so no backlash)", ""},
+      {"no-load-speed", true, "actuator-dynamics: no-load joint speed x U[0.8, 1.2], rad/s (default 8)", "RAD/S"},
+      {"imu-noise-factor-max", true, "imu-harsh: IMU noise and bias walk x U[1.5, this] of the datasheet's (default 2)",
+       "F"},
+      {"imu-vibration-gyro", true, "imu-harsh: touchdown vibration on the gyro, U[a/2, a] rad/s (default 0.3)",
+       "RAD/S"},
+      {"imu-vibration-accel", true, "imu-harsh: touchdown vibration on the accelerometer, U[a/2, a] m/s^2 (default 8)",
+       "M/S2"},
+      {"imu-misalignment-max", true, "imu-harsh: accelerometer axes turned within +-this, rad (default 0.01)", "RAD"},
+      {"imu-drift-gyro", true, "imu-harsh: gyro warm-up drift within +-this, rad/s (default 0.005)", "RAD/S"},
+      {"imu-drift-accel", true, "imu-harsh: accelerometer warm-up drift within +-this, m/s^2 (default 0.1)", "M/S2"},
+      {"contact-threshold-max-n", true, "contacts-harsh: switch threshold U[0.4 t, t], N (default 50)", "N"},
+      {"contact-lag-max-ms", true, "contacts-harsh: switch lag U[0.4 l, l], ms (default 5)", "MS"},
+      {"contact-miss-prob", true, "contacts-harsh: probability a touchdown is missed (default 0.02)", "P"},
+      {"soft-ground-stiffness", true, "soft-ground: contact stiffness log-uniform in [k, 10 k], N/m (default 2e5)",
+       "N/M"}};
 }
 
 bool parseRobotProfileOptions(cli::Args& args, RobotProfileOptions& o, std::string& error) {
   o = RobotProfileOptions{};
   o.profile = args.string("robot", "ideal");
-  if (o.profile == "ideal") o.groups = 0;
-  else if (o.profile == "realistic") o.groups = kAllGroups;
-  else if (o.profile == "harsh") o.groups = kAllGroups | kHarshGroups;
-  else return (error = "--robot must be ideal, realistic or harsh (got '" + o.profile + "')"), false;
+  if (o.profile == "ideal")
+    o.groups = 0;
+  else if (o.profile == "realistic")
+    o.groups = kAllGroups;
+  else if (o.profile == "harsh")
+    o.groups = kAllGroups | kHarshGroups;
+  else
+    return (error = "--robot must be ideal, realistic or harsh (got '" + o.profile + "')"), false;
   if (args.has("robot-groups")) {
     if (!parseGroups(args.string("robot-groups"), o.groups, error)) return false;
     o.profile = "custom";  // the groups replace the profile's: say so in every report
@@ -186,59 +216,83 @@ bool parseRobotProfileOptions(cli::Args& args, RobotProfileOptions& o, std::stri
     return (error = "--ground-step-m must be in [0, 0.1] and --ground-step-every-m at least 0.1"), false;
   for (double v : {l.link_length_error_m, l.encoder_offset_max_rad, l.grasp_along_max_m, l.grasp_across_max_m,
                    l.backlash_max_deg, l.no_load_speed_radps, l.imu_vibration_gyro_radps, l.imu_vibration_accel_mps2,
-                   l.imu_misalignment_max_rad, l.imu_drift_gyro_radps, l.imu_drift_accel_mps2, l.contact_threshold_max_N,
-                   l.contact_lag_max_ms, l.soft_ground_stiffness_min_N_per_m})
+                   l.imu_misalignment_max_rad, l.imu_drift_gyro_radps, l.imu_drift_accel_mps2,
+                   l.contact_threshold_max_N, l.contact_lag_max_ms, l.soft_ground_stiffness_min_N_per_m})
     if (v < 0) return (error = "harsh levels must be >= 0"), false;
-  if (!(l.gear_stiffness_scale > 0) || l.gear_stiffness_scale > 1e3 || l.gear_damping_scale < 0 || l.gear_damping_scale > 100)
+  if (!(l.gear_stiffness_scale > 0) || l.gear_stiffness_scale > 1e3 || l.gear_damping_scale < 0 ||
+      l.gear_damping_scale > 100)
     return (error = "--gear-stiffness-scale must be in (0, 1000], --gear-damping-scale in [0, 100]"), false;
   if (l.link_length_error_m > 0.05 || l.grasp_along_max_m > 0.15 || l.grasp_across_max_m > 0.1 ||
-      l.payload_box_max_m < 0.05 || l.payload_box_max_m > 0.5 || l.breakaway_ratio_max < 1.2 || l.breakaway_ratio_max > 5 ||
-      l.backlash_max_deg > 5 || l.imu_noise_factor_max < 1.5 || l.imu_noise_factor_max > 10 || l.contact_lag_max_ms > 50 ||
-      l.contact_miss_prob < 0 || l.contact_miss_prob > 1 || l.encoder_offset_max_rad > 0.5 || l.imu_misalignment_max_rad > 0.5)
+      l.payload_box_max_m < 0.05 || l.payload_box_max_m > 0.5 || l.breakaway_ratio_max < 1.2 ||
+      l.breakaway_ratio_max > 5 || l.backlash_max_deg > 5 || l.imu_noise_factor_max < 1.5 ||
+      l.imu_noise_factor_max > 10 || l.contact_lag_max_ms > 50 || l.contact_miss_prob < 0 || l.contact_miss_prob > 1 ||
+      l.encoder_offset_max_rad > 0.5 || l.imu_misalignment_max_rad > 0.5)
     return (error = "a harsh level is out of its range (see --help and sil/ode/README.md)"), false;
   if (seed < 0 || seed != static_cast<double>(static_cast<std::int64_t>(seed)) || seed > 9e15)
     return (error = "--robot-seed must be a non-negative integer"), false;
   o.seed = static_cast<std::uint64_t>(seed);
   l.imu_offset_fixed = args.has("imu-offset");
-  if (bits != static_cast<int>(bits) || bits < 8 || bits > 30) return (error = "--encoder-bits must be an integer in [8, 30]"), false;
+  if (bits != static_cast<int>(bits) || bits < 8 || bits > 30)
+    return (error = "--encoder-bits must be an integer in [8, 30]"), false;
   if (latency != 0 && latency != 1) return (error = "--sensor-latency-ticks must be 0 or 1"), false;
   l.encoder_bits = static_cast<int>(bits);
   l.latency_ticks = static_cast<int>(latency);
   for (double e : {l.friction_error, l.torque_constant_error, l.body_error})
-    if (e < 0 || e >= 1) return (error = "--friction-error, --torque-constant-error and --body-error must be in [0, 1)"), false;
+    if (e < 0 || e >= 1)
+      return (error = "--friction-error, --torque-constant-error and --body-error must be in [0, 1)"), false;
   for (double v : {l.gyro_noise_density, l.gyro_bias_max, l.gyro_bias_walk, l.accel_noise_density, l.accel_bias_max,
                    l.imu_pitch_noise, l.imu_offset_max, l.contact_bounce_ms})
     if (v < 0) return (error = "sensor levels must be >= 0"), false;
-  if (std::abs(l.imu_offset_rad) > 0.5 || l.imu_offset_max > 0.5) return (error = "IMU offsets must be within 0.5 rad"), false;
+  if (std::abs(l.imu_offset_rad) > 0.5 || l.imu_offset_max > 0.5)
+    return (error = "IMU offsets must be within 0.5 rad"), false;
   if (l.contact_bounce_ms > 50) return (error = "--contact-bounce-ms must be within [0, 50]"), false;
   // A level for a group that is off would silently do nothing: refuse it.
   struct Needs {
     const char* option;
     unsigned groups;
   };
-  const Needs needs[] = {{"friction-error", kGroupActuators},     {"torque-constant-error", kGroupActuators},
-                         {"body-error", kGroupBodies},            {"encoder-bits", kGroupEncoders},
-                         {"gyro-noise", kGroupImu},               {"gyro-bias", kGroupImu},
-                         {"gyro-bias-walk", kGroupImu},           {"accel-noise", kGroupImu},
-                         {"accel-bias", kGroupImu},               {"imu-pitch-noise", kGroupImu},
-                         {"imu-offset-max", kGroupImu | kGroupImuOffset}, {"imu-offset", kGroupImu | kGroupImuOffset},
-                         {"contact-bounce-ms", kGroupContacts},   {"sensor-latency-ticks", kGroupLatency},
+  const Needs needs[] = {{"friction-error", kGroupActuators},
+                         {"torque-constant-error", kGroupActuators},
+                         {"body-error", kGroupBodies},
+                         {"encoder-bits", kGroupEncoders},
+                         {"gyro-noise", kGroupImu},
+                         {"gyro-bias", kGroupImu},
+                         {"gyro-bias-walk", kGroupImu},
+                         {"accel-noise", kGroupImu},
+                         {"accel-bias", kGroupImu},
+                         {"imu-pitch-noise", kGroupImu},
+                         {"imu-offset-max", kGroupImu | kGroupImuOffset},
+                         {"imu-offset", kGroupImu | kGroupImuOffset},
+                         {"contact-bounce-ms", kGroupContacts},
+                         {"sensor-latency-ticks", kGroupLatency},
                          {"ground-slope-max-deg", kGroupGround},
-                         {"ground-step-every-m", kGroupGround},   // or with --ground-step-m (below)
-                         {"link-length-error-m", kGroupKinematics}, {"encoder-offset-max", kGroupKinematics},
-                         {"grasp-along-max-m", kGroupPayloadGeometry}, {"grasp-across-max-m", kGroupPayloadGeometry},
-                         {"payload-box-max-m", kGroupPayloadGeometry}, {"breakaway-ratio-max", kGroupActuatorDynamics},
-                         {"backlash-max-deg", kGroupActuatorDynamics}, {"rigid-gears", kGroupActuatorDynamics},
-                         {"gear-stiffness-scale", kGroupActuatorDynamics}, {"gear-damping-scale", kGroupActuatorDynamics},
-                         {"no-load-speed", kGroupActuatorDynamics}, {"imu-noise-factor-max", kGroupImuHarsh},
-                         {"imu-vibration-gyro", kGroupImuHarsh}, {"imu-vibration-accel", kGroupImuHarsh},
-                         {"imu-misalignment-max", kGroupImuHarsh}, {"imu-drift-gyro", kGroupImuHarsh},
-                         {"imu-drift-accel", kGroupImuHarsh}, {"contact-threshold-max-n", kGroupContactsHarsh},
-                         {"contact-lag-max-ms", kGroupContactsHarsh}, {"contact-miss-prob", kGroupContactsHarsh},
+                         {"ground-step-every-m", kGroupGround},  // or with --ground-step-m (below)
+                         {"link-length-error-m", kGroupKinematics},
+                         {"encoder-offset-max", kGroupKinematics},
+                         {"grasp-along-max-m", kGroupPayloadGeometry},
+                         {"grasp-across-max-m", kGroupPayloadGeometry},
+                         {"payload-box-max-m", kGroupPayloadGeometry},
+                         {"breakaway-ratio-max", kGroupActuatorDynamics},
+                         {"backlash-max-deg", kGroupActuatorDynamics},
+                         {"rigid-gears", kGroupActuatorDynamics},
+                         {"gear-stiffness-scale", kGroupActuatorDynamics},
+                         {"gear-damping-scale", kGroupActuatorDynamics},
+                         {"no-load-speed", kGroupActuatorDynamics},
+                         {"imu-noise-factor-max", kGroupImuHarsh},
+                         {"imu-vibration-gyro", kGroupImuHarsh},
+                         {"imu-vibration-accel", kGroupImuHarsh},
+                         {"imu-misalignment-max", kGroupImuHarsh},
+                         {"imu-drift-gyro", kGroupImuHarsh},
+                         {"imu-drift-accel", kGroupImuHarsh},
+                         {"contact-threshold-max-n", kGroupContactsHarsh},
+                         {"contact-lag-max-ms", kGroupContactsHarsh},
+                         {"contact-miss-prob", kGroupContactsHarsh},
                          {"soft-ground-stiffness", kGroupSoftGround}};
   for (const Needs& n : needs)
-    if (args.has(n.option) && (o.groups & n.groups) == 0 && !(std::string(n.option) == "ground-step-every-m" && l.ground_step_given))
-      return (error = std::string("--") + n.option + " needs its group on (--robot realistic or --robot-groups)"), false;
+    if (args.has(n.option) && (o.groups & n.groups) == 0 &&
+        !(std::string(n.option) == "ground-step-every-m" && l.ground_step_given))
+      return (error = std::string("--") + n.option + " needs its group on (--robot realistic or --robot-groups)"),
+             false;
   return true;
 }
 
@@ -286,7 +340,8 @@ RobotProfile drawRobotProfile(const RobotProfileOptions& o, std::uint64_t seed) 
 }
 
 bool groundShaped(const RobotProfileOptions& o) {
-  return (o.groups & kGroupGround) || o.levels.ground_slope_fixed || (o.levels.ground_step_given && o.levels.ground_step_m > 0);
+  return (o.groups & kGroupGround) || o.levels.ground_slope_fixed ||
+         (o.levels.ground_step_given && o.levels.ground_step_m > 0);
 }
 
 namespace {
@@ -317,7 +372,8 @@ void drawHarsh(const RobotProfileOptions& o, std::uint64_t seed, RobotProfile& p
       t.tibia_length_delta_m[leg] = uniform(rng, -e, e);
     }
     std::mt19937_64 enc(streamSeed(seed, kEncoderOffsetStream));
-    for (double& offset : s.encoder_offset_rad) offset = uniform(enc, -l.encoder_offset_max_rad, l.encoder_offset_max_rad);
+    for (double& offset : s.encoder_offset_rad)
+      offset = uniform(enc, -l.encoder_offset_max_rad, l.encoder_offset_max_rad);
   }
   if (o.groups & kGroupPayloadGeometry) {
     std::mt19937_64 rng(streamSeed(seed, kPayloadGeometryStream));
@@ -356,7 +412,8 @@ void drawHarsh(const RobotProfileOptions& o, std::uint64_t seed, RobotProfile& p
     s.vibration_accel_mps2 = uniform(rng, 0.5, 1.0) * l.imu_vibration_accel_mps2;
     s.vibration_hz = uniform(rng, 60.0, 150.0);
     s.vibration_decay_s = uniform(rng, 0.005, 0.02);
-    for (double& m : s.accel_axis_misalignment_rad) m = uniform(rng, -l.imu_misalignment_max_rad, l.imu_misalignment_max_rad);
+    for (double& m : s.accel_axis_misalignment_rad)
+      m = uniform(rng, -l.imu_misalignment_max_rad, l.imu_misalignment_max_rad);
     s.gyro_drift_radps = uniform(rng, -l.imu_drift_gyro_radps, l.imu_drift_gyro_radps);
     for (double& d : s.accel_drift_mps2) d = uniform(rng, -l.imu_drift_accel_mps2, l.imu_drift_accel_mps2);
     s.drift_time_constant_s = uniform(rng, 30.0, 120.0);
@@ -387,35 +444,49 @@ std::string robotProfileJson(const RobotProfile& p) {
   const SensorSettings& s = p.sensors;
   auto arr = [](const double* v, int n) { return json::array(std::vector<double>(v, v + n)); };
   std::ostringstream o;
-  o << "{\"profile\": " << json::quoted(p.options.profile) << ", \"groups\": " << json::quoted(groupNames(p.options.groups))
-    << ", \"seed\": " << p.options.seed << ", \"friction_scale\": " << arr(p.truth.friction_scale, 6)
-    << ", \"torque_constant_scale\": " << arr(p.truth.torque_constant_scale, 6) << ", \"mass_scale\": " << arr(p.truth.mass_scale, 7)
-    << ", \"inertia_scale\": " << arr(p.truth.inertia_scale, 7) << ", \"com_scale\": " << arr(p.truth.com_scale, 7)
-    << ", \"encoder_bits\": " << s.encoder_bits << ", \"joint_velocity_on_bus\": " << (s.joint_velocity ? "true" : "false")
-    << ", \"gyro_noise_density\": " << json::number(s.gyro_noise_density) << ", \"gyro_bias_max\": " << json::number(s.gyro_bias_max)
-    << ", \"gyro_bias_walk\": " << json::number(s.gyro_bias_walk) << ", \"accel_noise_density\": " << json::number(s.accel_noise_density)
-    << ", \"accel_bias_max\": " << json::number(s.accel_bias_max) << ", \"imu_pitch_noise\": " << json::number(s.imu_pitch_noise)
-    << ", \"imu_offset_rad\": " << json::number(s.imu_offset_rad) << ", \"contact_bounce_s\": " << json::number(s.contact_bounce_s)
-    << ", \"latency_ticks\": " << s.latency_ticks;
+  o << "{\"profile\": " << json::quoted(p.options.profile)
+    << ", \"groups\": " << json::quoted(groupNames(p.options.groups)) << ", \"seed\": " << p.options.seed
+    << ", \"friction_scale\": " << arr(p.truth.friction_scale, 6)
+    << ", \"torque_constant_scale\": " << arr(p.truth.torque_constant_scale, 6)
+    << ", \"mass_scale\": " << arr(p.truth.mass_scale, 7) << ", \"inertia_scale\": " << arr(p.truth.inertia_scale, 7)
+    << ", \"com_scale\": " << arr(p.truth.com_scale, 7) << ", \"encoder_bits\": " << s.encoder_bits
+    << ", \"joint_velocity_on_bus\": " << (s.joint_velocity ? "true" : "false")
+    << ", \"gyro_noise_density\": " << json::number(s.gyro_noise_density)
+    << ", \"gyro_bias_max\": " << json::number(s.gyro_bias_max)
+    << ", \"gyro_bias_walk\": " << json::number(s.gyro_bias_walk)
+    << ", \"accel_noise_density\": " << json::number(s.accel_noise_density)
+    << ", \"accel_bias_max\": " << json::number(s.accel_bias_max)
+    << ", \"imu_pitch_noise\": " << json::number(s.imu_pitch_noise)
+    << ", \"imu_offset_rad\": " << json::number(s.imu_offset_rad)
+    << ", \"contact_bounce_s\": " << json::number(s.contact_bounce_s) << ", \"latency_ticks\": " << s.latency_ticks;
   // The harsh groups' draws, only when one is on (realistic's and ideal's JSON stay as they were).
   if ((p.options.groups & kHarshGroups) || groundShaped(p.options)) {
     const PlantTruthErrors& t = p.truth;
-    o << ", \"ground_slope_deg\": " << json::number(t.slope_rad / kDeg) << ", \"ground_step_every_m\": " << json::number(t.step_every_m)
+    o << ", \"ground_slope_deg\": " << json::number(t.slope_rad / kDeg)
+      << ", \"ground_step_every_m\": " << json::number(t.step_every_m)
       << ", \"ground_segment_height_m\": " << arr(t.segment_height_m, 12)
-      << ", \"femur_length_delta_m\": " << arr(t.femur_length_delta_m, 2) << ", \"tibia_length_delta_m\": " << arr(t.tibia_length_delta_m, 2)
-      << ", \"encoder_offset_rad\": " << arr(s.encoder_offset_rad, 6) << ", \"grasp_along_m\": " << json::number(t.grasp_along_m)
+      << ", \"femur_length_delta_m\": " << arr(t.femur_length_delta_m, 2)
+      << ", \"tibia_length_delta_m\": " << arr(t.tibia_length_delta_m, 2)
+      << ", \"encoder_offset_rad\": " << arr(s.encoder_offset_rad, 6)
+      << ", \"grasp_along_m\": " << json::number(t.grasp_along_m)
       << ", \"grasp_across_m\": " << json::number(t.grasp_across_m)
       << ", \"payload_inertia_per_kg_m2\": " << json::number(t.payload_inertia_per_kg_m2)
-      << ", \"breakaway_ratio\": " << arr(t.breakaway_ratio, 6) << ", \"stribeck_velocity_radps\": " << arr(t.stribeck_velocity_radps, 6)
-      << ", \"backlash_rad\": " << arr(t.backlash_rad, 6) << ", \"gear_stiffness_Nm_per_rad\": " << arr(t.gear_stiffness_Nm_per_rad, 6)
-      << ", \"gear_damping_Nms\": " << arr(t.gear_damping_Nms, 6) << ", \"no_load_speed_radps\": " << arr(t.no_load_speed_radps, 6)
+      << ", \"breakaway_ratio\": " << arr(t.breakaway_ratio, 6)
+      << ", \"stribeck_velocity_radps\": " << arr(t.stribeck_velocity_radps, 6)
+      << ", \"backlash_rad\": " << arr(t.backlash_rad, 6)
+      << ", \"gear_stiffness_Nm_per_rad\": " << arr(t.gear_stiffness_Nm_per_rad, 6)
+      << ", \"gear_damping_Nms\": " << arr(t.gear_damping_Nms, 6)
+      << ", \"no_load_speed_radps\": " << arr(t.no_load_speed_radps, 6)
       << ", \"vibration_gyro_radps\": " << json::number(s.vibration_gyro_radps)
-      << ", \"vibration_accel_mps2\": " << json::number(s.vibration_accel_mps2) << ", \"vibration_hz\": " << json::number(s.vibration_hz)
+      << ", \"vibration_accel_mps2\": " << json::number(s.vibration_accel_mps2)
+      << ", \"vibration_hz\": " << json::number(s.vibration_hz)
       << ", \"vibration_decay_s\": " << json::number(s.vibration_decay_s)
       << ", \"accel_axis_misalignment_rad\": " << arr(s.accel_axis_misalignment_rad, 2)
-      << ", \"gyro_drift_radps\": " << json::number(s.gyro_drift_radps) << ", \"accel_drift_mps2\": " << arr(s.accel_drift_mps2, 2)
+      << ", \"gyro_drift_radps\": " << json::number(s.gyro_drift_radps)
+      << ", \"accel_drift_mps2\": " << arr(s.accel_drift_mps2, 2)
       << ", \"drift_time_constant_s\": " << json::number(s.drift_time_constant_s)
-      << ", \"contact_threshold_N\": " << json::number(s.contact_threshold_N) << ", \"contact_lag_s\": " << json::number(s.contact_lag_s)
+      << ", \"contact_threshold_N\": " << json::number(s.contact_threshold_N)
+      << ", \"contact_lag_s\": " << json::number(s.contact_lag_s)
       << ", \"contact_miss_prob\": " << json::number(s.contact_miss_prob)
       << ", \"soft_ground_stiffness_N_per_m\": " << json::number(t.soft_ground_stiffness_N_per_m)
       << ", \"soft_ground_damping_Ns_per_m\": " << json::number(t.soft_ground_damping_Ns_per_m);

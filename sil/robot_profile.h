@@ -30,16 +30,18 @@ inline constexpr unsigned kAllGroups = kGroupActuators | kGroupBodies | kGroupEn
                                        kGroupContacts | kGroupLatency;  // realistic
 // The harsh profile's groups beyond realistic's: errors outside the firmware's model forms.
 enum HarshGroup : unsigned {
-  kGroupGround = 1u << 7,             // a slope and height steps
-  kGroupKinematics = 1u << 8,         // femur and tibia lengths, encoder zero offsets
-  kGroupPayloadGeometry = 1u << 9,    // the grasp off the hand point, the payload's own inertia
-  kGroupActuatorDynamics = 1u << 10,  // Stribeck friction with stiction, backlash and gear compliance, torque-speed line
-  kGroupImuHarsh = 1u << 11,          // noise above the datasheet, touchdown vibration, axis misalignment, bias drift
-  kGroupContactsHarsh = 1u << 12,     // force threshold, lag and missed touchdowns of the switches
-  kGroupSoftGround = 1u << 13,        // a compliant ground contact
+  kGroupGround = 1u << 7,           // a slope and height steps
+  kGroupKinematics = 1u << 8,       // femur and tibia lengths, encoder zero offsets
+  kGroupPayloadGeometry = 1u << 9,  // the grasp off the hand point, the payload's own inertia
+  kGroupActuatorDynamics =
+      1u << 10,                    // Stribeck friction with stiction, backlash and gear compliance, torque-speed line
+  kGroupImuHarsh = 1u << 11,       // noise above the datasheet, touchdown vibration, axis misalignment, bias drift
+  kGroupContactsHarsh = 1u << 12,  // force threshold, lag and missed touchdowns of the switches
+  kGroupSoftGround = 1u << 13,     // a compliant ground contact
 };
-inline constexpr unsigned kHarshGroups = kGroupGround | kGroupKinematics | kGroupPayloadGeometry | kGroupActuatorDynamics |
-                                         kGroupImuHarsh | kGroupContactsHarsh | kGroupSoftGround;
+inline constexpr unsigned kHarshGroups = kGroupGround | kGroupKinematics | kGroupPayloadGeometry |
+                                         kGroupActuatorDynamics | kGroupImuHarsh | kGroupContactsHarsh |
+                                         kGroupSoftGround;
 
 // Levels, defaulting to the numbers for this class of robot and IMU.
 struct RobotLevels {
@@ -47,14 +49,14 @@ struct RobotLevels {
   double torque_constant_error = 0.05;  // torque constant x U[1 - e, 1 + e], per joint
   double body_error = 0.03;             // mass, inertia, COM distance x U[1 - e, 1 + e], per body
   int encoder_bits = 17;
-  double gyro_noise_density = 1.7e-4;   // rad/s/sqrt(Hz)
-  double gyro_bias_max = 0.005;         // rad/s
-  double gyro_bias_walk = 5e-5;         // rad/s/sqrt(s)
-  double accel_noise_density = 6e-4;    // m/s^2/sqrt(Hz)
-  double accel_bias_max = 0.05;         // m/s^2
-  double imu_pitch_noise = 3.5e-3;      // rad RMS
-  double imu_offset_max = 0.02;         // rad (0.05: the stress level)
-  bool imu_offset_fixed = false;        // --imu-offset RAD
+  double gyro_noise_density = 1.7e-4;  // rad/s/sqrt(Hz)
+  double gyro_bias_max = 0.005;        // rad/s
+  double gyro_bias_walk = 5e-5;        // rad/s/sqrt(s)
+  double accel_noise_density = 6e-4;   // m/s^2/sqrt(Hz)
+  double accel_bias_max = 0.05;        // m/s^2
+  double imu_pitch_noise = 3.5e-3;     // rad RMS
+  double imu_offset_max = 0.02;        // rad (0.05: the stress level)
+  bool imu_offset_fixed = false;       // --imu-offset RAD
   double imu_offset_rad = 0.0;
   double contact_bounce_ms = 2.0;
   int latency_ticks = 1;
@@ -79,7 +81,7 @@ struct RobotLevels {
   bool gear_compliance = true;
   double gear_stiffness_scale = 1.0;  // x the drawn stiffness
   double gear_damping_scale = 1.0;    // x the drawn damping ratio
-  double no_load_speed_radps = 8.0;  // x U[0.8, 1.2] per joint
+  double no_load_speed_radps = 8.0;   // x U[0.8, 1.2] per joint
   // imu-harsh
   double imu_noise_factor_max = 2.0;  // the imu group's noise and bias walk x U[1.5, max]
   double imu_vibration_gyro_radps = 0.3;

@@ -50,7 +50,8 @@ class SensorFaults {
     for (int j = 0; j < kNumPhysicalJoints; ++j) {
       if (o_.angle_noise_rad > 0) s.joint_position[j] += o_.angle_noise_rad * n(rng_);
       if (o_.rate_noise_radps > 0) s.joint_velocity[j] += o_.rate_noise_radps * n(rng_);
-      if (o_.quantization_rad > 0) s.joint_position[j] = o_.quantization_rad * std::round(s.joint_position[j] / o_.quantization_rad);
+      if (o_.quantization_rad > 0)
+        s.joint_position[j] = o_.quantization_rad * std::round(s.joint_position[j] / o_.quantization_rad);
     }
     if (o_.angle_noise_rad > 0) s.torso_pitch += o_.angle_noise_rad * n(rng_);
     if (o_.rate_noise_radps > 0) s.torso_pitch_rate += o_.rate_noise_radps * n(rng_);
@@ -59,7 +60,8 @@ class SensorFaults {
       s.torso_pitch_rate += 10.0 * o_.imu_noise_rad * n(rng_);
       faulted = true;
     }
-    if (dropout_left_ == 0 && o_.nan_dropout_prob > 0 && u(rng_) < o_.nan_dropout_prob) dropout_left_ = o_.nan_dropout_ticks;
+    if (dropout_left_ == 0 && o_.nan_dropout_prob > 0 && u(rng_) < o_.nan_dropout_prob)
+      dropout_left_ = o_.nan_dropout_ticks;
     if (dropout_left_ > 0) {
       s.joint_velocity[kRightKneeJoint] = std::numeric_limits<double>::quiet_NaN();
       --dropout_left_;

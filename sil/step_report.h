@@ -18,7 +18,7 @@ struct StepReport {
   double energy_J = 0.0, duration_s = 0.0, length_m = 0.0;
   double min_normal_force_N = 0.0, max_friction_ratio = 0.0, max_abs_torque_Nm = 0.0, min_swing_clearance_m = 0.0;
   double touchdown_peak_torque_Nm = 0.0;  // StepRecord::touchdown_peak_torque_Nm
-  double fixed_point_distance = 0.0;  // |x+ - x*| / |x*| of the controller active in this step
+  double fixed_point_distance = 0.0;      // |x+ - x*| / |x*| of the controller active in this step
   // The supervisor's window in this step (p_hat_kg < 0: unknown, e.g. off and random).
   double p_hat_kg = -1.0;
   bool at_edge = false;

@@ -17,7 +17,8 @@ void writeStepJson(std::ostream& out, const StepReport& s) {
       << ", \"fixed_point_distance\": " << json::number(s.fixed_point_distance);
   if (s.p_hat_kg >= 0.0) {
     out << ", \"p_hat_kg\": " << json::number(s.p_hat_kg) << ", \"at_edge\": " << (s.at_edge ? "true" : "false")
-        << ", \"estimator_set_kg\": " << json::array(s.estimator_set_kg) << ", \"monitoring\": " << json::array(s.monitoring);
+        << ", \"estimator_set_kg\": " << json::array(s.estimator_set_kg)
+        << ", \"monitoring\": " << json::array(s.monitoring);
   }
   out << "}";
 }

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cerrno>
 
-#include "transport/core_messages.h"
 #include "biped_lcm/motor_command_t.hpp"
 #include "channels.h"
+#include "transport/core_messages.h"
 
 namespace biped {
 
@@ -17,7 +17,8 @@ FirmwareConfig coreConfig(const LoopConfig& c) {
   return f;
 }
 
-FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64_t library_hash, const LoopConfig& config)
+FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64_t library_hash,
+                           const LoopConfig& config)
     : config_(config),
       library_hash_(library_hash),
       validator_(static_cast<std::int64_t>(config.firmware.stale_ms * 1e6)),
@@ -32,8 +33,8 @@ FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64
 FirmwareLoop::~FirmwareLoop() { stop(); }
 
 bool FirmwareLoop::start(std::string& error) {
-  const bool command_ok = threadSend() ? sender_.start(config_.lcm_url, command_channel_, error)
-                                        : publisher_.open(config_.lcm_url, error);
+  const bool command_ok =
+      threadSend() ? sender_.start(config_.lcm_url, command_channel_, error) : publisher_.open(config_.lcm_url, error);
   return command_ok && telemetry_.start(config_.lcm_url, config_.channel_prefix, error) &&
          receiver_.start(config_.lcm_url, state_channel_, arm_channel_,
                          config_.clock == ClockMode::kLockstep ? LcmStateReceiver::ReceiveOn::kCaller
@@ -81,8 +82,10 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
   } else {
     const bool sent = publisher_.publish(command_channel_.c_str(), cmd);
     t_command = monotonicNs();
-    if (sent) ++commands_sent_;
-    else ++publish_failures_;
+    if (sent)
+      ++commands_sent_;
+    else
+      ++publish_failures_;
     // now_ns is the wake-up in the timed loop: the same latency the sender thread reports.
     command_timing_.add(now_ns, t_core, t_command);
   }
@@ -99,8 +102,10 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
 }
 
 void FirmwareLoop::postDecision(std::int64_t now_ns, const ReceivedState& s, int previous_controller) {
-  if (telemetry_.postDecision(decisionMessage(core_, ++decision_seq_, now_ns, s, previous_controller))) ++decisions_posted_;
-  else ++decisions_dropped_;
+  if (telemetry_.postDecision(decisionMessage(core_, ++decision_seq_, now_ns, s, previous_controller)))
+    ++decisions_posted_;
+  else
+    ++decisions_dropped_;
 }
 
 void FirmwareLoop::postTickInput(std::int64_t now_ns, bool fresh) {

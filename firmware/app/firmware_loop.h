@@ -10,12 +10,12 @@
 #include <cstdint>
 #include <string>
 
-#include "transport/command_sender.h"
 #include "commander/firmware_core.h"
-#include "transport/lcm_io.h"
 #include "platform/loop_timing.h"
-#include "transport/telemetry.h"
 #include "platform/tick_profile.h"
+#include "transport/command_sender.h"
+#include "transport/lcm_io.h"
+#include "transport/telemetry.h"
 
 namespace biped {
 
@@ -52,7 +52,7 @@ class FirmwareLoop {
 
   // Before start(): the options record published on FIRMWARE_CONFIG (app/firmware_options.h).
   void setConfigRecord(const biped_lcm::firmware_config_t& c) { telemetry_.setConfig(c); }
-  bool start(std::string& error);  // LCM set up, receive and telemetry threads running
+  bool start(std::string& error);                   // LCM set up, receive and telemetry threads running
   void run(const std::atomic<bool>& keep_running);  // returns at the end of duration or when asked
   void stop();
 
@@ -61,9 +61,7 @@ class FirmwareLoop {
   const InputValidator& validator() const { return validator_; }
   const FirmwareCore& core() const { return core_; }
   const TelemetryPublisher& telemetry() const { return telemetry_; }
-  std::int64_t publishFailures() const {
-    return publish_failures_ + telemetry_.publishFailures() + sender_.failures();
-  }
+  std::int64_t publishFailures() const { return publish_failures_ + telemetry_.publishFailures() + sender_.failures(); }
   // The command from the loop's wake-up to the end of its send, and the send itself (encode and
   // lcm_publish), whichever thread sends it; final after stop().
   const CommandTiming& commandTiming() const { return threadSend() ? sender_.timing() : command_timing_; }

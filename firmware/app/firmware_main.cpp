@@ -8,14 +8,14 @@
 
 #include "app/firmware_loop.h"
 #include "app/firmware_options.h"
-#include "platform/realtime_setup.h"
-#include "commander/robot_file.h"
-#include "platform/stack_watermark.h"
 #include "channels.h"
+#include "commander/robot_file.h"
 #include "common/cli_args.h"
 #include "common/write_file.h"
 #include "control/gait_hash.h"
 #include "gait_library.h"
+#include "platform/realtime_setup.h"
+#include "platform/stack_watermark.h"
 
 namespace {
 
@@ -49,8 +49,9 @@ int loadOperatorKeys(biped::cli::Args& args, biped::LoopConfig& cfg, bool quiet)
     return 1;
   }
   if (st == KeyFileStatus::kMissing && !quiet) {
-    std::cerr << "firmware: no operator key file (" << path
-              << "): every ARM/DISARM request will be rejected and states taken unsigned (make one with firmware-keygen)\n";
+    std::cerr
+        << "firmware: no operator key file (" << path
+        << "): every ARM/DISARM request will be rejected and states taken unsigned (make one with firmware-keygen)\n";
   } else if (!quiet) {
     std::cerr << "firmware: operator key file " << path << ": key id";
     for (int i = 0; i < cfg.operator_keys.count; ++i) std::cerr << (i ? ", " : " ") << cfg.operator_keys.keys[i].id;
@@ -65,9 +66,10 @@ void writeDecisions(std::ostream& o, const biped::FirmwareLoop& loop) {
   for (std::size_t i = 0; i < ds.size(); ++i) {
     const auto& d = ds[i];
     o << (i ? ",\n    " : "\n    ") << "{\"step\": " << d.step << ", \"sensor_time_s\": " << d.sensor_time_s
-      << ", \"window_closed\": " << (d.window_closed ? "true" : "false") << ", \"candidate_count\": " << d.candidate_count
-      << ", \"p_hat_kg\": " << d.p_hat_kg << ", \"previous_controller\": " << +d.previous_controller
-      << ", \"chosen_controller\": " << +d.chosen_controller << ", \"restarts\": " << d.restarts << ", \"candidates_kg\": [";
+      << ", \"window_closed\": " << (d.window_closed ? "true" : "false")
+      << ", \"candidate_count\": " << d.candidate_count << ", \"p_hat_kg\": " << d.p_hat_kg
+      << ", \"previous_controller\": " << +d.previous_controller << ", \"chosen_controller\": " << +d.chosen_controller
+      << ", \"restarts\": " << d.restarts << ", \"candidates_kg\": [";
     for (int k = 0; k < 9; ++k) o << (k ? ", " : "") << d.candidates_kg[k];
     o << "], \"monitoring\": [";
     for (int k = 0; k < 9; ++k) o << (k ? ", " : "") << d.monitoring[k];
@@ -85,12 +87,12 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
   char hash[20];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(gains::kLibraryHash));
   o.precision(10);
-  o << "{\n  \"rate_hz\": " << cfg.rate_hz << ",\n  \"clock\": \"" << (cfg.clock == ClockMode::kTimed ? "timed" : "lockstep")
-    << "\",\n  \"library_hash\": \"" << hash << "\",\n  \"library_revision\": \""
-    << gains::kLibrarySourceRevision << "\",\n";
+  o << "{\n  \"rate_hz\": " << cfg.rate_hz << ",\n  \"clock\": \""
+    << (cfg.clock == ClockMode::kTimed ? "timed" : "lockstep") << "\",\n  \"library_hash\": \"" << hash
+    << "\",\n  \"library_revision\": \"" << gains::kLibrarySourceRevision << "\",\n";
   if (cfg.firmware.robot)
-    o << "  \"robot_file_hash\": \"" << hexHash(cfg.firmware.robot->file_hash) << "\",\n  \"robot_file_mismatch\": "
-      << (core.walking().robotMismatch() ? "true" : "false") << ",\n";
+    o << "  \"robot_file_hash\": \"" << hexHash(cfg.firmware.robot->file_hash)
+      << "\",\n  \"robot_file_mismatch\": " << (core.walking().robotMismatch() ? "true" : "false") << ",\n";
   o << "  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks()
     << ",\n  \"missed_deadlines\": " << t.missed() << ",\n  \"overruns\": " << t.overruns()
     << ",\n  \"clock_errors\": " << loop.clockErrors() << ",\n  \"receive_errors\": " << loop.receiveErrors()
@@ -108,48 +110,55 @@ void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::L
       << ", \"max\": " << prof.stat(ph).max << "}";
   }
   auto stat = [&o](const char* name, const LoopTiming::Stat& st, const Histogram& h) {
-    o << ",\n  \"" << name << "\": {\"avg\": " << st.avg() << ", \"p50\": " << h.percentile(50) << ", \"p99\": "
-      << h.percentile(99) << ", \"max\": " << st.max << ", \"n\": " << st.n << "}";
+    o << ",\n  \"" << name << "\": {\"avg\": " << st.avg() << ", \"p50\": " << h.percentile(50)
+      << ", \"p99\": " << h.percentile(99) << ", \"max\": " << st.max << ", \"n\": " << st.n << "}";
   };
   o << "},\n  \"command_send\": \"" << commandSendName(cfg.command_send) << "\"";
   // Wake-up to the end of the command's send, and the send (encode + lcm_publish), either thread.
   const CommandTiming& command = loop.commandTiming();
   stat("command_latency_us", command.latency, command.latency_hist);
   stat("command_send_us", command.send, command.send_hist);
-  o << ",\n  \"commands_sent\": " << loop.commandsSent() << ",\n  \"commands_superseded\": " << loop.commandsSuperseded();
+  o << ",\n  \"commands_sent\": " << loop.commandsSent()
+    << ",\n  \"commands_superseded\": " << loop.commandsSuperseded();
   o << ",\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
-    << ",\n  \"ticks_with_new_state\": " << loop.ticksWithNewState() << ",\n  \"ticks_without_new_state\": "
-    << loop.ticks() - loop.ticksWithNewState() << ",\n  \"states_superseded\": " << loop.statesSuperseded()
-    << ",\n  \"resyncs\": " << loop.validator().resyncs()
+    << ",\n  \"ticks_with_new_state\": " << loop.ticksWithNewState()
+    << ",\n  \"ticks_without_new_state\": " << loop.ticks() - loop.ticksWithNewState()
+    << ",\n  \"states_superseded\": " << loop.statesSuperseded() << ",\n  \"resyncs\": " << loop.validator().resyncs()
     << ",\n  \"loop_stack_high_water_bytes\": " << stack.highWaterBytes() << ",\n  \"drops\": {";
   for (int r = 0; r < kNumDropReasons; ++r)
-    o << (r ? ", " : "") << "\"" << dropReasonName(static_cast<DropReason>(r)) << "\": " << loop.validator().drops(static_cast<DropReason>(r));
+    o << (r ? ", " : "") << "\"" << dropReasonName(static_cast<DropReason>(r))
+      << "\": " << loop.validator().drops(static_cast<DropReason>(r));
   o << "},\n  \"trips\": {";
   for (int r = 1; r < kNumTrips; ++r)
     o << (r > 1 ? ", " : "") << "\"" << tripName(static_cast<Trip>(r)) << "\": " << core.trips(static_cast<Trip>(r));
-  o << "},\n  \"last_trip\": \"" << tripName(core.lastTrip()) << "\",\n  \"first_trip\": \"" << tripName(core.firstTrip())
-    << "\",\n  \"first_trip_sensor_time_s\": " << core.firstTripSensorTime()
+  o << "},\n  \"last_trip\": \"" << tripName(core.lastTrip()) << "\",\n  \"first_trip\": \""
+    << tripName(core.firstTrip()) << "\",\n  \"first_trip_sensor_time_s\": " << core.firstTripSensorTime()
     << ",\n  \"last_trip_sensor_time_s\": " << core.lastTripSensorTime() << ",\n  \"armings\": " << core.armings()
     << ",\n  \"arm_requests\": " << loop.armRequests() << ",\n  \"arms_expired\": " << core.armsExpired()
     << ",\n  \"arms_without_pitch_reference\": " << core.armsWithoutPitchReference()
     << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"operator_commands\": {";
   for (int a = 0; a < kNumAuthOutcomes; ++a)
-    o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a)) << "\": "
-      << loop.operatorCommands().count(static_cast<AuthOutcome>(a));
+    o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a))
+      << "\": " << loop.operatorCommands().count(static_cast<AuthOutcome>(a));
   o << "},\n  \"states_signed\": " << (loop.stateAuth().keyCount() > 0 ? "true" : "false") << ",\n  \"state_auth\": {";
   for (int a = 0; a < kNumAuthOutcomes; ++a)
-    o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a)) << "\": "
-      << loop.stateAuth().count(static_cast<AuthOutcome>(a));
-  o << "},\n  \"trip_margins\": {\"max_torso_pitch_rad\": "
-    << m.max_torso_pitch_rad << ", \"min_hip_height_m\": " << m.min_hip_height_m << ", \"max_phase\": " << m.max_phase
-    << ", \"max_step_time_factor\": " << m.max_step_time_factor << ", \"max_joint_excess_rad\": " << m.max_joint_excess_rad
+    o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a))
+      << "\": " << loop.stateAuth().count(static_cast<AuthOutcome>(a));
+  o << "},\n  \"trip_margins\": {\"max_torso_pitch_rad\": " << m.max_torso_pitch_rad
+    << ", \"min_hip_height_m\": " << m.min_hip_height_m << ", \"max_phase\": " << m.max_phase
+    << ", \"max_step_time_factor\": " << m.max_step_time_factor
+    << ", \"max_joint_excess_rad\": " << m.max_joint_excess_rad
     << ", \"max_joint_rate_rad_s\": " << m.max_joint_rate_rad_s << ", \"max_saturated_ms\": " << m.max_saturated_ms
-    << "},\n  \"safe_mode_entries\": " << core.safeModeEntries() << ",\n  \"safe_mode_entry_after_ms\": {\"last\": "
-    << core.lastSafeEntryAfterMs() << ", \"max\": " << core.maxSafeEntryAfterMs() << "},\n  \"final_mode\": "
-    << static_cast<int>(core.mode()) << ",\n  \"final_mode_name\": \"" << firmwareModeName(core.mode())
-    << "\",\n  \"steps\": " << core.walking().stepsCompleted() << ",\n  \"p_hat_kg\": " << core.walking().supervisor().pHat()
-    << ",\n  \"publish_failures\": " << loop.publishFailures() << ",\n  \"telemetry_published\": " << loop.telemetry().published()
-    << ",\n  \"decisions_posted\": " << loop.decisionsPosted() << ",\n  \"decisions_dropped\": " << loop.decisionsDropped()
+    << "},\n  \"safe_mode_entries\": " << core.safeModeEntries()
+    << ",\n  \"safe_mode_entry_after_ms\": {\"last\": " << core.lastSafeEntryAfterMs()
+    << ", \"max\": " << core.maxSafeEntryAfterMs() << "},\n  \"final_mode\": " << static_cast<int>(core.mode())
+    << ",\n  \"final_mode_name\": \"" << firmwareModeName(core.mode())
+    << "\",\n  \"steps\": " << core.walking().stepsCompleted()
+    << ",\n  \"p_hat_kg\": " << core.walking().supervisor().pHat()
+    << ",\n  \"publish_failures\": " << loop.publishFailures()
+    << ",\n  \"telemetry_published\": " << loop.telemetry().published()
+    << ",\n  \"decisions_posted\": " << loop.decisionsPosted()
+    << ",\n  \"decisions_dropped\": " << loop.decisionsDropped()
     << ",\n  \"decisions_not_kept\": " << loop.telemetry().decisionsNotKept() << ",\n  \"decisions\": ";
   writeDecisions(o, loop);
   o << "\n}\n";
@@ -162,14 +171,15 @@ int main(int argc, char** argv) {
   cli::Args args(firmwareOptionSpecs());
   if (!args.parse(argc, argv)) return usageError(args.error());
   if (args.has("help")) {
-    std::cout << args.usage("firmware",
-                            "Runs the HZD controller library and the adaptive supervisor in a hard timed loop,\n"
-                            "reading STATE and ARM and publishing COMMAND (loop thread), SUPERVISOR_STATUS,\n"
-                            "LOOP_TIMING and STEP_DECISION (telemetry thread) over LCM. Walking starts only when\n"
-                            "armed (--arm-at-start, or build/bin/firmware-arm); after any trip (docs/safety.md) it\n"
-                            "waits in safe mode to be armed again.\n"
-                            "Exit codes: 0 clean stop, 1 set-up failure or --stats-json not written, 2 usage, 4 gain library\n"
-                            "integrity failure, 5 robot file refused (another model, out of bounds, unreadable).");
+    std::cout << args.usage(
+        "firmware",
+        "Runs the HZD controller library and the adaptive supervisor in a hard timed loop,\n"
+        "reading STATE and ARM and publishing COMMAND (loop thread), SUPERVISOR_STATUS,\n"
+        "LOOP_TIMING and STEP_DECISION (telemetry thread) over LCM. Walking starts only when\n"
+        "armed (--arm-at-start, or build/bin/firmware-arm); after any trip (docs/safety.md) it\n"
+        "waits in safe mode to be armed again.\n"
+        "Exit codes: 0 clean stop, 1 set-up failure or --stats-json not written, 2 usage, 4 gain library\n"
+        "integrity failure, 5 robot file refused (another model, out of bounds, unreadable).");
     return 0;
   }
   const bool quiet = args.has("quiet");
@@ -201,8 +211,9 @@ int main(int argc, char** argv) {
   }
   if (!quiet && have_robot_file)
     std::fprintf(stderr, "firmware: robot file %s ('%s', hash %s): IMU offset %+.4f rad, estimate bias %+.1f g\n",
-                 args.string("robot-file").c_str(), robot_file.name.c_str(), hexHash(robot_file.identity.file_hash).c_str(),
-                 robot_file.identity.imu_offset_rad, 1e3 * robot_file.identity.payload_bias_kg);
+                 args.string("robot-file").c_str(), robot_file.name.c_str(),
+                 hexHash(robot_file.identity.file_hash).c_str(), robot_file.identity.imu_offset_rad,
+                 1e3 * robot_file.identity.payload_bias_kg);
   if (!quiet)
     std::fprintf(stderr, "firmware: gain library %d controllers, hash %016llx (revision %s) OK\n", gains::kGaitCount,
                  static_cast<unsigned long long>(hash), gains::kLibrarySourceRevision);
@@ -218,8 +229,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   RealtimeReport rt = setupRealtime(args.has("rt"), static_cast<int>(cpu));
-  rt.text += "; " + (loop.receiver().hasOwnThread() ? setupReceiveThread(loop.receiveThread(), args.has("rt"), static_cast<int>(cpu))
-                                                    : std::string("states received on the loop thread (lockstep)"));
+  rt.text += "; " + (loop.receiver().hasOwnThread()
+                         ? setupReceiveThread(loop.receiveThread(), args.has("rt"), static_cast<int>(cpu))
+                         : std::string("states received on the loop thread (lockstep)"));
   rt.text += "; " + setupTelemetryThread(loop.telemetryThread(), static_cast<int>(cpu));
   if (cfg.command_send == CommandSend::kThread)
     rt.text += "; " + setupCommandThread(loop.commandThread(), args.has("rt"), static_cast<int>(cpu));

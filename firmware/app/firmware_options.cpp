@@ -16,39 +16,63 @@ bool fail(std::string& error, const std::string& message) {
 }  // namespace
 
 std::vector<cli::OptionSpec> firmwareOptionSpecs() {
-  return {{"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
-                  {"channel-prefix", true, "prefix of every channel name (keeps runs apart)", "P"},
-                  {"rate-hz", true, "control rate, 500-5000 (default 1000)", "HZ"},
-                  {"clock", true, "timed (hard timed loop, default) or lockstep (one tick per state)", "MODE"},
-                  {"command-send", true, "who sends the motor command: loop (the loop thread, default) or thread (a sender thread at the loop's priority, fed through a lock-free slot; docs/timing.md)", "WHO"},
-                  {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
-                  {"cpu", true, "pin the loop to this CPU", "N"},
-                  {"stale-ms", true, "no valid state this long trips safe mode, and after it a new consistent stream (a restarted publisher) is accepted (default 20; 500 with --clock lockstep)", "MS"},
-                  {"safe-mode", true, "damping (default: u = -2 qd while states are fresh, zero torque once stale) or zero", "ACTION"},
-                  {"arm-at-start", false, "arm on the first valid state (the SIL harness; otherwise wait for an ARM request)", ""},
-                  {"ramp-ms", true, "torque ramp-in after arming, sensor time (default 50; 0: none)", "MS"},
-                  {"key-file", true, "the robot's key file (firmware-keygen; mode 0600): ARM/DISARM requests and states must be signed with a key in it (default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key; none there: every request is rejected, states are taken unsigned)", "FILE"},
-                  {"command-window-ms", true, "a signed command's or state's timestamp may be this far behind or ahead of the firmware's clock (default 1000)", "MS"},
-                  {"arm-valid-ms", true, "an arm request not accepted within this expires (default 500)", "MS"},
-                  {"trip-torso-pitch", true, "fall trip: |torso pitch| above this (default 0.7 rad)", "RAD"},
-                  {"trip-hip-height", true, "fall trip: hip height above the stance toe below this (default 0.55 m)", "M"},
-                  {"trip-phase", true, "missed-touchdown trip: phase s above this (default 1.5)", "S"},
-                  {"trip-step-factor", true, "missed-touchdown trip: step time above this x the gait's (default 2)", "X"},
-                  {"trip-joint-margin", true, "joint-position trip: this far beyond a joint limit (default 0.2 rad)", "RAD"},
-                  {"trip-joint-rate", true, "joint-rate trip: |joint rate| above this (default 40 rad/s)", "RAD_S"},
-                  {"trip-saturation-ms", true, "torque-saturation trip: saturated this long (default 100 ms)", "MS"},
-                  {"trip-overruns", true, "overrun trip: this many consecutive loop overruns (default 5)", "N"},
-                  {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
-                  {"sensor-latency-ticks", true, "ticks from a sensor sample to the tick that uses it, when estimating (default 1)", "N"},
-                  {"touchdown-velocity", true, "joint velocities at a touchdown when filtering them: impact-map (default: the model's impact map of the pre-impact estimate) or filter (the filter follows the jump alone, a torque spike)", "HOW"},
-                  {"estimation", true, "state estimate: auto (default: estimated when the state carries no joint velocities), measured (trust the IMU's pitch) or estimated (docs/estimation.md)", "MODE"},
-                  {"robot-file", true, "the robot file from tools/commission: this robot's IMU offset, estimate bias and (if identified) bodies (default: the nominal robot)", "FILE"},
-                  {"controller", true, "initial library controller (default 0)", "R"},
-                  {"dwell-steps", true, "supervisor dwell time in steps (default 1)", "N"},
-                  {"duration", true, "stop after this many seconds (default: run until SIGINT/SIGTERM)", "S"},
-                  {"stats-json", true, "write the final statistics here", "FILE"},
-                  {"quiet", false, "only errors and the final statistics", ""},
-                  {"help", false, "show this help", ""}};
+  return {
+      {"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
+      {"channel-prefix", true, "prefix of every channel name (keeps runs apart)", "P"},
+      {"rate-hz", true, "control rate, 500-5000 (default 1000)", "HZ"},
+      {"clock", true, "timed (hard timed loop, default) or lockstep (one tick per state)", "MODE"},
+      {"command-send", true,
+       "who sends the motor command: loop (the loop thread, default) or thread (a sender thread at the loop's "
+       "priority, fed through a lock-free slot; docs/timing.md)",
+       "WHO"},
+      {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
+      {"cpu", true, "pin the loop to this CPU", "N"},
+      {"stale-ms", true,
+       "no valid state this long trips safe mode, and after it a new consistent stream (a restarted publisher) is "
+       "accepted (default 20; 500 with --clock lockstep)",
+       "MS"},
+      {"safe-mode", true, "damping (default: u = -2 qd while states are fresh, zero torque once stale) or zero",
+       "ACTION"},
+      {"arm-at-start", false, "arm on the first valid state (the SIL harness; otherwise wait for an ARM request)", ""},
+      {"ramp-ms", true, "torque ramp-in after arming, sensor time (default 50; 0: none)", "MS"},
+      {"key-file", true,
+       "the robot's key file (firmware-keygen; mode 0600): ARM/DISARM requests and states must be signed with a key in "
+       "it (default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key; none there: every request is rejected, "
+       "states are taken unsigned)",
+       "FILE"},
+      {"command-window-ms", true,
+       "a signed command's or state's timestamp may be this far behind or ahead of the firmware's clock (default 1000)",
+       "MS"},
+      {"arm-valid-ms", true, "an arm request not accepted within this expires (default 500)", "MS"},
+      {"trip-torso-pitch", true, "fall trip: |torso pitch| above this (default 0.7 rad)", "RAD"},
+      {"trip-hip-height", true, "fall trip: hip height above the stance toe below this (default 0.55 m)", "M"},
+      {"trip-phase", true, "missed-touchdown trip: phase s above this (default 1.5)", "S"},
+      {"trip-step-factor", true, "missed-touchdown trip: step time above this x the gait's (default 2)", "X"},
+      {"trip-joint-margin", true, "joint-position trip: this far beyond a joint limit (default 0.2 rad)", "RAD"},
+      {"trip-joint-rate", true, "joint-rate trip: |joint rate| above this (default 40 rad/s)", "RAD_S"},
+      {"trip-saturation-ms", true, "torque-saturation trip: saturated this long (default 100 ms)", "MS"},
+      {"trip-overruns", true, "overrun trip: this many consecutive loop overruns (default 5)", "N"},
+      {"supervisor", true, "off, binary, bracket (default), bank9 or bank401", "MODE"},
+      {"sensor-latency-ticks", true, "ticks from a sensor sample to the tick that uses it, when estimating (default 1)",
+       "N"},
+      {"touchdown-velocity", true,
+       "joint velocities at a touchdown when filtering them: impact-map (default: the model's impact map of the "
+       "pre-impact estimate) or filter (the filter follows the jump alone, a torque spike)",
+       "HOW"},
+      {"estimation", true,
+       "state estimate: auto (default: estimated when the state carries no joint velocities), measured (trust the "
+       "IMU's pitch) or estimated (docs/estimation.md)",
+       "MODE"},
+      {"robot-file", true,
+       "the robot file from tools/commission: this robot's IMU offset, estimate bias and (if identified) bodies "
+       "(default: the nominal robot)",
+       "FILE"},
+      {"controller", true, "initial library controller (default 0)", "R"},
+      {"dwell-steps", true, "supervisor dwell time in steps (default 1)", "N"},
+      {"duration", true, "stop after this many seconds (default: run until SIGINT/SIGTERM)", "S"},
+      {"stats-json", true, "write the final statistics here", "FILE"},
+      {"quiet", false, "only errors and the final statistics", ""},
+      {"help", false, "show this help", ""}};
 }
 
 bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, std::string& error) {
@@ -58,18 +82,20 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
   if (!args.number("rate-hz", 1000, cfg.rate_hz) || !args.number("cpu", -1, cpu) ||
       !args.number("stale-ms", args.string("clock", "timed") == "lockstep" ? kLockstepStaleMs : kTimedStaleMs,
                    cfg.firmware.stale_ms) ||
-      !args.number("controller", 0, controller) ||
-      !args.number("dwell-steps", 1, dwell) || !args.number("duration", 0, cfg.duration_s))
+      !args.number("controller", 0, controller) || !args.number("dwell-steps", 1, dwell) ||
+      !args.number("duration", 0, cfg.duration_s))
     return fail(error, args.error());
   if (cfg.rate_hz < 500 || cfg.rate_hz > 5000) return fail(error, "--rate-hz must be within [500, 5000]");
-  if (cfg.firmware.stale_ms <= 0 || cfg.firmware.stale_ms > 10000) return fail(error, "--stale-ms must be in (0, 10000]");
+  if (cfg.firmware.stale_ms <= 0 || cfg.firmware.stale_ms > 10000)
+    return fail(error, "--stale-ms must be in (0, 10000]");
   if (controller < 0 || controller >= gait_count || controller != static_cast<int>(controller))
     return fail(error, "--controller must be an integer in [0, " + std::to_string(gait_count - 1) + "]");
   if (dwell < 1 || dwell != static_cast<int>(dwell)) return fail(error, "--dwell-steps must be a positive integer");
   if (cfg.duration_s < 0) return fail(error, "--duration must be >= 0");
   TripLimits& tl = cfg.firmware.trips;
   double overruns = tl.overrun_ticks;
-  if (!args.number("ramp-ms", 50, cfg.firmware.ramp_ms) || !args.number("arm-valid-ms", 500, cfg.firmware.arm_valid_ms) ||
+  if (!args.number("ramp-ms", 50, cfg.firmware.ramp_ms) ||
+      !args.number("arm-valid-ms", 500, cfg.firmware.arm_valid_ms) ||
       !args.number("trip-torso-pitch", tl.max_torso_pitch_rad, tl.max_torso_pitch_rad) ||
       !args.number("trip-hip-height", tl.min_hip_height_m, tl.min_hip_height_m) ||
       !args.number("trip-phase", tl.max_phase, tl.max_phase) ||
@@ -81,30 +107,41 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
     return fail(error, args.error());
   if (cfg.firmware.ramp_ms < 0 || cfg.firmware.ramp_ms > 5000) return fail(error, "--ramp-ms must be in [0, 5000]");
   if (cfg.firmware.arm_valid_ms <= 0) return fail(error, "--arm-valid-ms must be > 0");
-  if (tl.max_torso_pitch_rad <= 0 || tl.max_phase <= 1 || tl.max_step_time_factor <= 1 || tl.max_joint_rate_rad_s <= 0 ||
-      tl.saturation_ms <= 0)
-    return fail(error, "trip limits: --trip-torso-pitch, --trip-joint-rate, --trip-saturation-ms > 0; --trip-phase, --trip-step-factor > 1");
-  if (overruns < 1 || overruns != static_cast<int>(overruns)) return fail(error, "--trip-overruns must be a positive integer");
+  if (tl.max_torso_pitch_rad <= 0 || tl.max_phase <= 1 || tl.max_step_time_factor <= 1 ||
+      tl.max_joint_rate_rad_s <= 0 || tl.saturation_ms <= 0)
+    return fail(error,
+                "trip limits: --trip-torso-pitch, --trip-joint-rate, --trip-saturation-ms > 0; --trip-phase, "
+                "--trip-step-factor > 1");
+  if (overruns < 1 || overruns != static_cast<int>(overruns))
+    return fail(error, "--trip-overruns must be a positive integer");
   tl.overrun_ticks = static_cast<int>(overruns);
   cfg.firmware.arm_at_start = args.has("arm-at-start");
   const std::string clock = args.string("clock", "timed");
-  if (clock == "lockstep") cfg.clock = ClockMode::kLockstep;
-  else if (clock != "timed") return fail(error, "--clock must be timed or lockstep");
+  if (clock == "lockstep")
+    cfg.clock = ClockMode::kLockstep;
+  else if (clock != "timed")
+    return fail(error, "--clock must be timed or lockstep");
   const std::string command_send = args.string("command-send", "loop");
-  if (command_send == "thread") cfg.command_send = CommandSend::kThread;
-  else if (command_send != "loop") return fail(error, "--command-send must be loop or thread");
+  if (command_send == "thread")
+    cfg.command_send = CommandSend::kThread;
+  else if (command_send != "loop")
+    return fail(error, "--command-send must be loop or thread");
   const std::string safe = args.string("safe-mode", "damping");
-  if (safe == "zero") cfg.firmware.safe_action = SafeAction::kZeroTorque;
-  else if (safe != "damping") return fail(error, "--safe-mode must be damping or zero");
+  if (safe == "zero")
+    cfg.firmware.safe_action = SafeAction::kZeroTorque;
+  else if (safe != "damping")
+    return fail(error, "--safe-mode must be damping or zero");
   if (!parseSupervisorMode(args.string("supervisor", "bracket").c_str(), cfg.firmware.supervisor.mode) ||
       cfg.firmware.supervisor.mode == SupervisorMode::kRandom)
     return fail(error, "--supervisor must be off, binary, bracket, bank9 or bank401");
   if (!parseEstimationMode(args.string("estimation", "auto").c_str(), cfg.firmware.estimation.mode))
     return fail(error, "--estimation must be auto, measured or estimated");
-  if (!parseTouchdownVelocity(args.string("touchdown-velocity", "impact-map"), cfg.firmware.estimation.impact_map_velocities))
+  if (!parseTouchdownVelocity(args.string("touchdown-velocity", "impact-map"),
+                              cfg.firmware.estimation.impact_map_velocities))
     return fail(error, "--touchdown-velocity must be impact-map or filter");
   double latency = cfg.firmware.estimation.sensor_latency_ticks;
-  if (!args.number("sensor-latency-ticks", latency, latency) || latency < 0 || latency > 3 || latency != static_cast<int>(latency))
+  if (!args.number("sensor-latency-ticks", latency, latency) || latency < 0 || latency > 3 ||
+      latency != static_cast<int>(latency))
     return fail(error, "--sensor-latency-ticks must be an integer in [0, 3]");
   cfg.firmware.estimation.sensor_latency_ticks = static_cast<int>(latency);
   cfg.firmware.initial_controller = static_cast<int>(controller);

@@ -21,7 +21,8 @@ const char* firmwareModeName(FirmwareMode m) {
 
 FirmwareCore::FirmwareCore(const GaitParameters* library, int count, const FirmwareConfig& config)
     : config_(config),
-      walking_(library, count, config.supervisor, config.initial_controller, kLeftLeg, TouchdownSettings{}, config.estimation),
+      walking_(library, count, config.supervisor, config.initial_controller, kLeftLeg, TouchdownSettings{},
+               config.estimation),
       monitor_(config.trips),
       arm_pending_(config.arm_at_start),
       arm_standing_(config.arm_at_start) {
@@ -119,7 +120,8 @@ FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t
   }
   // Disarmed, the estimate keeps following the robot (velocities, pitch, the gyro bias and the
   // IMU offset), so an arming continues it instead of starting from rest.
-  if (mode_ != FirmwareMode::kWalking && mode_ != FirmwareMode::kRampIn && fresh != nullptr) walking_.observe(fresh->state);
+  if (mode_ != FirmwareMode::kWalking && mode_ != FirmwareMode::kRampIn && fresh != nullptr)
+    walking_.observe(fresh->state);
   pending_fault_ = Trip::kNone;
   disarm_requested_ = false;
 
@@ -127,7 +129,8 @@ FirmwareCore::Output FirmwareCore::tick(const ReceivedState* fresh, std::int64_t
     // The ramp-in scales the torque before the supervisor sees it: its estimators predict with
     // the torque the motors really apply.
     double scale = 1.0;
-    if (mode_ == FirmwareMode::kRampIn) scale = std::clamp((fresh->state.time_s - ramp_start_s_) / (config_.ramp_ms * 1e-3), 0.0, 1.0);
+    if (mode_ == FirmwareMode::kRampIn)
+      scale = std::clamp((fresh->state.time_s - ramp_start_s_) / (config_.ramp_ms * 1e-3), 0.0, 1.0);
     const WalkingController::Tick t = walking_.tick(fresh->state, scale);
     const Trip tr = monitor_.checkTick(t.estimated, t, walking_.gait(t.active_index));
     out.touchdown = t.touchdown;

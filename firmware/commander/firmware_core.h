@@ -79,7 +79,7 @@ class FirmwareCore {
   // Events from the loop and the bus, taken into account at the next tick.
   void requestArm(std::int64_t now_ns);
   void requestDisarm() { disarm_requested_ = true; }
-  void reportFault(Trip t) { pending_fault_ = t; }  // overruns, clock and receive errors
+  void reportFault(Trip t) { pending_fault_ = t; }      // overruns, clock and receive errors
   Trip pendingFault() const { return pending_fault_; }  // what the next tick will take (recorded for replay)
 
   FirmwareMode mode() const { return mode_; }

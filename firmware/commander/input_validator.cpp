@@ -7,9 +7,9 @@
 namespace biped {
 
 const char* dropReasonName(DropReason r) {
-  static const char* names[kNumDropReasons] = {"decode",     "not_finite", "out_of_range", "stale_time",
-                                               "repeated_seq", "old_seq",  "wrong_size",   "other",
-                                               "seq_jump",   "utime_jump", "resyncing", "unauthenticated"};
+  static const char* names[kNumDropReasons] = {"decode",       "not_finite", "out_of_range", "stale_time",
+                                               "repeated_seq", "old_seq",    "wrong_size",   "other",
+                                               "seq_jump",     "utime_jump", "resyncing",    "unauthenticated"};
   return names[static_cast<int>(r)];
 }
 
@@ -25,8 +25,10 @@ constexpr std::int64_t kMaxUtime = 1'000'000'000'000'000;  // 31 years of sensor
 
 bool inRange(const SensedState& s) {
   using namespace params;
-  const double lo[kNumPhysicalJoints] = {kHipMin_rad, kKneeMin_rad, kHipMin_rad, kKneeMin_rad, kShoulderMin_rad, kElbowMin_rad};
-  const double hi[kNumPhysicalJoints] = {kHipMax_rad, kKneeMax_rad, kHipMax_rad, kKneeMax_rad, kShoulderMax_rad, kElbowMax_rad};
+  const double lo[kNumPhysicalJoints] = {kHipMin_rad,  kKneeMin_rad,     kHipMin_rad,
+                                         kKneeMin_rad, kShoulderMin_rad, kElbowMin_rad};
+  const double hi[kNumPhysicalJoints] = {kHipMax_rad,  kKneeMax_rad,     kHipMax_rad,
+                                         kKneeMax_rad, kShoulderMax_rad, kElbowMax_rad};
   for (int j = 0; j < kNumPhysicalJoints; ++j) {
     if (s.joint_position[j] < lo[j] - kMargin || s.joint_position[j] > hi[j] + kMargin) return false;
     if (std::abs(s.joint_velocity[j]) > kMaxJointRate) return false;

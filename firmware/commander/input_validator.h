@@ -1,6 +1,7 @@
 // Validates every state the firmware receives: it must decode, be finite, lie in the joints'
-// physical range (angles, rates, the gyro's and accelerometer's full scale), and be newer (sequence and time) than the last accepted one by a plausible
-// amount. Each rejection is counted by reason; nothing invalid reaches the control loop.
+// physical range (angles, rates, the gyro's and accelerometer's full scale), and be newer (sequence and time) than the
+// last accepted one by a plausible amount. Each rejection is counted by reason; nothing invalid reaches the control
+// loop.
 //
 // Plausibility: a sequence number may advance by at most kSeqSlack plus one per kMinPeriodNs of
 // wall time since the last accepted state (no publisher runs faster than 10 kHz), and sensor time

@@ -39,7 +39,8 @@ std::string number(double v) {
   return buf;
 }
 
-template <typename It> std::string list(It begin, It end) {
+template <typename It>
+std::string list(It begin, It end) {
   std::string out = "[";
   for (It it = begin; it != end; ++it) out += (it == begin ? "" : ", ") + number(*it);
   return out + "]";
@@ -67,7 +68,7 @@ bool parseNumbers(const std::string& s, std::vector<double>& out) {
     body = body.substr(1, body.size() - 2);
   }
   if (body.find_first_not_of(" \t") == std::string::npos) return bracketed;  // "[]"
-  if (body.back() == ',') return false;                                         // "[1,]"
+  if (body.back() == ',') return false;                                      // "[1,]"
   std::stringstream in(body);
   std::string item;
   while (std::getline(in, item, ',')) {
@@ -108,11 +109,13 @@ bool readTable(const std::string& text, std::map<std::string, Value>& table, std
     if (eq == std::string::npos) return (error = "line " + std::to_string(n) + ": expected key = value"), false;
     std::string key = line.substr(0, eq), value = line.substr(eq + 1);
     key.resize(key.find_last_not_of(" \t") + 1);
-    value = value.substr(value.find_first_not_of(" \t") == std::string::npos ? value.size() : value.find_first_not_of(" \t"));
+    value = value.substr(value.find_first_not_of(" \t") == std::string::npos ? value.size()
+                                                                             : value.find_first_not_of(" \t"));
     Value v;
     v.line = n;
     if (!value.empty() && value.front() == '"') {
-      if (value.size() < 2 || value.back() != '"') return (error = "line " + std::to_string(n) + ": unterminated string"), false;
+      if (value.size() < 2 || value.back() != '"')
+        return (error = "line " + std::to_string(n) + ": unterminated string"), false;
       v.is_string = true;
       v.text = value.substr(1, value.size() - 2);
     } else if (!parseNumbers(value, v.numbers)) {
@@ -167,8 +170,8 @@ class Reader {
 
 bool readDistribution(Reader& r, const std::string& section, MassDistribution& d, MassDistribution& sigma) {
   return r.numbers(section + ".K", d.K.data(), 49) && r.numbers(section + ".first_moment", d.first_moment.data(), 7) &&
-         r.numbers(section + ".link_inertia", d.link_inertia.data(), 7) && r.numbers(section + ".mass_kg", &d.mass_kg, 1) &&
-         r.numbers(section + ".K_sigma", sigma.K.data(), 49) &&
+         r.numbers(section + ".link_inertia", d.link_inertia.data(), 7) &&
+         r.numbers(section + ".mass_kg", &d.mass_kg, 1) && r.numbers(section + ".K_sigma", sigma.K.data(), 49) &&
          r.numbers(section + ".first_moment_sigma", sigma.first_moment.data(), 7) &&
          r.numbers(section + ".link_inertia_sigma", sigma.link_inertia.data(), 7) &&
          r.numbers(section + ".mass_sigma_kg", &sigma.mass_kg, 1);
@@ -253,11 +256,13 @@ bool checkPhysicalBounds(const RobotFileContents& c, std::string& error) {
     const std::string where = std::string("[") + kStanceSection[s] + "] ";
     if (!d.K.allFinite() || !d.first_moment.allFinite() || !d.link_inertia.allFinite() || !std::isfinite(d.mass_kg))
       return (error = where + "has a value that is not finite"), false;
-    if ((d.K - d.K.transpose()).cwiseAbs().maxCoeff() > 1e-9 * k_scale) return (error = where + "K is not symmetric"), false;
+    if ((d.K - d.K.transpose()).cwiseAbs().maxCoeff() > 1e-9 * k_scale)
+      return (error = where + "K is not symmetric"), false;
     for (int i = 0; i < 49; ++i)
       if (!withinTolerance(d.K.data()[i], nominal.K.data()[i], k_scale))
-        return (error = where + "K[" + std::to_string(i / 7) + "][" + std::to_string(i % 7) + "] = " + number(d.K.data()[i]) +
-                        " is outside the build tolerance of the nominal " + number(nominal.K.data()[i])),
+        return (error = where + "K[" + std::to_string(i / 7) + "][" + std::to_string(i % 7) +
+                        "] = " + number(d.K.data()[i]) + " is outside the build tolerance of the nominal " +
+                        number(nominal.K.data()[i])),
                false;
     for (int l = 0; l < 7; ++l) {
       if (!withinTolerance(d.first_moment[l], nominal.first_moment[l], m_scale))
@@ -266,7 +271,8 @@ bool checkPhysicalBounds(const RobotFileContents& c, std::string& error) {
                false;
       if (!(d.link_inertia[l] >= 0.0)) return (error = where + "a link inertia is negative"), false;
     }
-    if (!withinTolerance(d.mass_kg, nominal.mass_kg, 0.0)) return (error = where + "mass_kg is outside the build tolerance"), false;
+    if (!withinTolerance(d.mass_kg, nominal.mass_kg, 0.0))
+      return (error = where + "mass_kg is outside the build tolerance"), false;
     Eigen::Matrix<double, 7, 7> link_space = d.K;
     link_space.diagonal() += d.link_inertia;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 7, 7>> eig(link_space, Eigen::EigenvaluesOnly);
@@ -278,12 +284,14 @@ bool checkPhysicalBounds(const RobotFileContents& c, std::string& error) {
     return (error = "[imu] offset_rad must be within 0.2 rad"), false;
   if (!(r.imu_offset_sigma_rad >= 0.0 && r.imu_offset_sigma_rad <= kMaxImuOffset_rad))
     return (error = "[imu] offset_sigma_rad must be within [0, 0.2] rad"), false;
-  if (!(std::abs(r.payload_bias_kg) <= kMaxPayloadBias_kg) || !(r.payload_bias_sigma_kg >= 0.0 && r.payload_bias_sigma_kg <= kMaxPayloadBias_kg))
+  if (!(std::abs(r.payload_bias_kg) <= kMaxPayloadBias_kg) ||
+      !(r.payload_bias_sigma_kg >= 0.0 && r.payload_bias_sigma_kg <= kMaxPayloadBias_kg))
     return (error = "[supervisor] payload_bias_kg and its sigma must be within 0.1 kg (the sigma >= 0)"), false;
-  if (!(c.residual_rms_Nm >= 0.0 && std::isfinite(c.residual_rms_Nm))) return (error = "residual_rms_Nm must be finite and >= 0"), false;
+  if (!(c.residual_rms_Nm >= 0.0 && std::isfinite(c.residual_rms_Nm)))
+    return (error = "residual_rms_Nm must be finite and >= 0"), false;
   for (int j = 0; j < 6; ++j)
-    if (!(c.torque_constant_sigma[j] >= 0.0 && std::isfinite(c.torque_constant_sigma[j]) && c.friction_sigma[j] >= 0.0 &&
-          std::isfinite(c.friction_sigma[j])))
+    if (!(c.torque_constant_sigma[j] >= 0.0 && std::isfinite(c.torque_constant_sigma[j]) &&
+          c.friction_sigma[j] >= 0.0 && std::isfinite(c.friction_sigma[j])))
       return (error = "[actuators] sigmas must be finite and >= 0"), false;
   for (int s = 0; s < 2; ++s) {
     const MassDistribution& e = c.sigma[s];
@@ -294,7 +302,8 @@ bool checkPhysicalBounds(const RobotFileContents& c, std::string& error) {
   for (int j = 0; j < 6; ++j)
     if (!(c.torque_constant_scale[j] > 0.5 && c.torque_constant_scale[j] < 1.5 && c.friction_scale[j] >= 0.0 &&
           c.friction_scale[j] < 5.0))
-      return (error = "[actuators] a torque constant scale is outside (0.5, 1.5) or a friction scale outside [0, 5)"), false;
+      return (error = "[actuators] a torque constant scale is outside (0.5, 1.5) or a friction scale outside [0, 5)"),
+             false;
   return true;
 }
 
@@ -307,7 +316,8 @@ bool parseRobotFile(const std::string& text, RobotFileContents& c, std::string& 
   c = RobotFileContents{};
   const bool ok = r.string("format", format) && r.string("name", c.name) && r.string("model_hash", hash) &&
                   r.string("procedure", c.procedure) && r.numbers("samples", &samples, 1) &&
-                  r.numbers("residual_rms_Nm", &c.residual_rms_Nm, 1) && r.numbers("imu.offset_known", &offset_known, 1) &&
+                  r.numbers("residual_rms_Nm", &c.residual_rms_Nm, 1) &&
+                  r.numbers("imu.offset_known", &offset_known, 1) &&
                   r.numbers("imu.offset_rad", &c.identity.imu_offset_rad, 1) &&
                   r.numbers("imu.offset_sigma_rad", &c.identity.imu_offset_sigma_rad, 1) &&
                   r.numbers("supervisor.payload_bias_kg", &c.identity.payload_bias_kg, 1) &&
@@ -327,7 +337,8 @@ bool parseRobotFile(const std::string& text, RobotFileContents& c, std::string& 
                     "): the file was identified against another model; commission the robot again"),
            false;
   if (offset_known != 0 && offset_known != 1) return (error = "[imu] offset_known must be 0 or 1"), false;
-  if (!(samples >= 0 && samples <= 2e9 && samples == std::floor(samples))) return (error = "samples must be a whole number >= 0"), false;
+  if (!(samples >= 0 && samples <= 2e9 && samples == std::floor(samples)))
+    return (error = "samples must be a whole number >= 0"), false;
   c.identity.imu_offset_known = offset_known == 1;
   c.samples = static_cast<int>(samples);
   c.identity.file_hash = fnv1a(text);
@@ -344,7 +355,9 @@ bool loadRobotFile(const std::string& path, RobotFileContents& out, std::string&
 }
 
 cli::OptionSpec robotFileOptionSpec() {
-  return {"robot-file", true, "the robot file from tools/commission: this robot's IMU offset, estimate bias and (if identified) bodies (default: the nominal robot)",
+  return {"robot-file", true,
+          "the robot file from tools/commission: this robot's IMU offset, estimate bias and (if identified) bodies "
+          "(default: the nominal robot)",
           "FILE"};
 }
 

@@ -17,9 +17,9 @@ namespace biped {
 
 // The identified values with their 1-sigma uncertainties and how they were obtained.
 struct RobotFileContents {
-  std::string name;              // e.g. "sil realistic seed 5001" or the robot's serial
-  std::string procedure;         // what commissioning ran (walks, steps, calibration mass)
-  RobotIdentity identity;        // file_hash is filled in by the reader
+  std::string name;                       // e.g. "sil realistic seed 5001" or the robot's serial
+  std::string procedure;                  // what commissioning ran (walks, steps, calibration mass)
+  RobotIdentity identity;                 // file_hash is filled in by the reader
   std::array<MassDistribution, 2> sigma;  // 1-sigma of each entry of identity.pinned (same layout)
   std::array<double, 6> torque_constant_scale{1, 1, 1, 1, 1, 1};  // identified, physical joints
   std::array<double, 6> torque_constant_sigma{};

@@ -19,10 +19,18 @@ inline std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -37,7 +45,8 @@ inline std::string quoted(const std::string& s) {
 }
 
 // Writes "[a, b, ...]" from anything indexable with size().
-template <typename Vec> std::string array(const Vec& v) {
+template <typename Vec>
+std::string array(const Vec& v) {
   std::string out = "[";
   for (long i = 0; i < static_cast<long>(v.size()); ++i) {
     if (i) out += ", ";

@@ -24,7 +24,8 @@ inline LowPass2Coefficients designLowPass2(double rate_hz, double cutoff_hz, dou
 }
 
 // The filter's state for one signal of type T (a double, or a fixed-size Eigen vector).
-template <typename T> struct LowPass2State {
+template <typename T>
+struct LowPass2State {
   T x1, x2, y1, y2;
   void settle(const T& v) { x1 = x2 = y1 = y2 = v; }  // at rest at v (unit DC gain)
   T step(const LowPass2Coefficients& c, const T& x) {

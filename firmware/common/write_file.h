@@ -30,7 +30,8 @@ inline bool openForWriting(std::ofstream& out, const std::string& path, std::str
   errno = 0;
   out.open(path, std::ios::out | std::ios::trunc);
   if (!out) {
-    error = "cannot open " + path + " for writing" + (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string());
+    error = "cannot open " + path + " for writing" +
+            (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string());
     return false;
   }
   return true;

@@ -6,13 +6,15 @@ namespace biped {
 
 inline constexpr int kMaxBezierDegree = 8;
 
-template <typename S> struct BezierValue {
+template <typename S>
+struct BezierValue {
   S value, d1, d2;  // b(s), db/ds, d2b/ds2
 };
 
 // alpha: degree + 1 coefficients. Evaluated by de Casteljau-like Bernstein sums (stable on [0,1];
 // outside it the polynomial extends smoothly, which the controller relies on near impact).
-template <typename S, typename A> BezierValue<S> bezier(const A* alpha, int degree, const S& s) {
+template <typename S, typename A>
+BezierValue<S> bezier(const A* alpha, int degree, const S& s) {
   // Bernstein basis of degree m at s, for m = degree, degree-1, degree-2.
   S basis[kMaxBezierDegree + 1];
   const S one_minus = S(1.0) - s;

@@ -9,17 +9,18 @@ namespace biped {
 
 struct GaitParameters {
   double nominal_payload_kg;
-  int degree;                                          // Bezier degree M
-  double alpha[kNumActuated][kMaxBezierDegree + 1];    // hd_i(s) = sum_k alpha[i][k] B_k,M(s)
-  double theta_plus;                                   // phase at the start of a step (rad)
-  double theta_minus;                                  // phase at touchdown (rad)
-  double kp;                                           // output PD: v = -kp y - kd ydot
+  int degree;                                        // Bezier degree M
+  double alpha[kNumActuated][kMaxBezierDegree + 1];  // hd_i(s) = sum_k alpha[i][k] B_k,M(s)
+  double theta_plus;                                 // phase at the start of a step (rad)
+  double theta_minus;                                // phase at touchdown (rad)
+  double kp;                                         // output PD: v = -kp y - kd ydot
   double kd;
-  double step_duration_s;                              // nominal, on the periodic orbit
-  double fixed_point[2 * kNumCoords];                  // post-impact (q, qd) on the periodic orbit
+  double step_duration_s;              // nominal, on the periodic orbit
+  double fixed_point[2 * kNumCoords];  // post-impact (q, qd) on the periodic orbit
 };
 
-template <typename S> S normalizedPhase(const GaitParameters& g, const S& theta) {
+template <typename S>
+S normalizedPhase(const GaitParameters& g, const S& theta) {
   return (theta - g.theta_plus) / (g.theta_minus - g.theta_plus);
 }
 

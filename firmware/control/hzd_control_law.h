@@ -12,13 +12,13 @@
 namespace biped {
 
 struct ControlOutput {
-  Vec6<double> u;           // saturated motor torques, model order (stance hip, stance knee, ...)
+  Vec6<double> u;  // saturated motor torques, model order (stance hip, stance knee, ...)
   Vec6<double> u_unsaturated;
-  Vec6<double> friction;    // the nominal friction compensated at these rates (u - friction drives the joints)
-  Vec6<double> y, dy;       // outputs and their rates
-  double s;                 // normalized phase
+  Vec6<double> friction;  // the nominal friction compensated at these rates (u - friction drives the joints)
+  Vec6<double> y, dy;     // outputs and their rates
+  double s;               // normalized phase
   bool saturated;
-  bool valid;               // false when the decoupling matrix is singular (u is then zero)
+  bool valid;  // false when the decoupling matrix is singular (u is then zero)
 };
 
 ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd);

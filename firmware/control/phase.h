@@ -14,10 +14,14 @@ static_assert(params::kFemurBody.length_m == params::kTibiaBody.length_m,
 // theta = c^T q
 inline constexpr double kThetaCoefficients[kNumCoords] = {1.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0};
 
-template <typename S> S stanceLegAngle(const Vec7<S>& v) { return v[kTorsoPitch] + v[kStanceHip] + S(0.5) * v[kStanceKnee]; }
+template <typename S>
+S stanceLegAngle(const Vec7<S>& v) {
+  return v[kTorsoPitch] + v[kStanceHip] + S(0.5) * v[kStanceKnee];
+}
 
 // The torso pitch that puts the stance leg at angle theta, given the actuated joints.
-template <typename S> S torsoPitchForTheta(const S& theta, const S& stance_hip, const S& stance_knee) {
+template <typename S>
+S torsoPitchForTheta(const S& theta, const S& stance_hip, const S& stance_knee) {
   return theta - stance_hip - S(0.5) * stance_knee;
 }
 

@@ -15,13 +15,14 @@
 namespace biped {
 
 struct VelocityFilterSettings {
-  double rate_hz = 1000.0;   // the tick rate the coefficients are designed for
+  double rate_hz = 1000.0;  // the tick rate the coefficients are designed for
   double cutoff_hz = 200.0;
   double damping = 0.70710678118654752;
   LowPass2Coefficients lowPass() const { return designLowPass2(rate_hz, cutoff_hz, damping); }
 };
 
-template <int N> class JointVelocityFilter {
+template <int N>
+class JointVelocityFilter {
  public:
   explicit JointVelocityFilter(const VelocityFilterSettings& s = VelocityFilterSettings{}) { design(s); }
 

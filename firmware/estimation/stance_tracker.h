@@ -2,16 +2,16 @@
 // the model's stance/swing coordinates, and touchdown detection from the state.
 #pragma once
 
+#include "model/coordinates.h"
 #include "sensing/joint_map.h"
 #include "sensing/sensed_state.h"
-#include "model/coordinates.h"
 
 namespace biped {
 
 struct TouchdownSettings {
-  double min_phase = 0.5;          // touchdown is only accepted in the second half of a step
+  double min_phase = 0.5;           // touchdown is only accepted in the second half of a step
   double height_threshold_m = 0.0;  // swing toe at or below the ground counts as touchdown
-  bool use_contact_switch = true;  // a closed switch on the swing foot also counts
+  bool use_contact_switch = true;   // a closed switch on the swing foot also counts
   // With estimated sensors (noisy, offset IMU; bouncing switches) the toe height is only known to
   // a few mm: the switch must read closed this many states in a row, with the toe computed no
   // higher than switch_max_height_m; without the switch, the toe computed this far below the
@@ -32,7 +32,8 @@ struct TouchdownSettings {
 
 class StanceTracker {
  public:
-  explicit StanceTracker(Leg stance = kLeftLeg, TouchdownSettings settings = {}) : stance_(stance), settings_(settings) {}
+  explicit StanceTracker(Leg stance = kLeftLeg, TouchdownSettings settings = {})
+      : stance_(stance), settings_(settings) {}
 
   Leg stance() const { return stance_; }
   void setStance(Leg l) {

@@ -3,16 +3,19 @@
 #include <cmath>
 #include <cstring>
 
-#include "estimation/toe_line_pitch.h"
 #include "estimation/stance_tracker.h"
+#include "estimation/toe_line_pitch.h"
 
 namespace biped {
 
 const char* estimationModeName(EstimationMode m) {
   switch (m) {
-    case EstimationMode::kAuto: return "auto";
-    case EstimationMode::kMeasured: return "measured";
-    case EstimationMode::kEstimated: return "estimated";
+    case EstimationMode::kAuto:
+      return "auto";
+    case EstimationMode::kMeasured:
+      return "measured";
+    case EstimationMode::kEstimated:
+      return "estimated";
   }
   return "?";
 }
@@ -36,7 +39,8 @@ StateEstimator::StateEstimator(const EstimationSettings& s)
     : settings_(s), velocity_(s.velocity), pitch_(s.pitch), low_pass_(s.velocity.lowPass()) {}
 
 bool StateEstimator::estimatesPitchFor(const SensedState& raw) const {
-  return settings_.mode == EstimationMode::kEstimated || (settings_.mode == EstimationMode::kAuto && !raw.has_joint_velocity);
+  return settings_.mode == EstimationMode::kEstimated ||
+         (settings_.mode == EstimationMode::kAuto && !raw.has_joint_velocity);
 }
 
 bool StateEstimator::warmFor(const SensedState& raw) const {
@@ -129,7 +133,8 @@ void StateEstimator::updateVelocities(const SensedState& raw, double dt) {
   double sample[kNumPhysicalJoints];
   for (long k = 1; k < n; ++k) {
     const double a = static_cast<double>(k) / static_cast<double>(n);
-    for (int j = 0; j < kNumPhysicalJoints; ++j) sample[j] = last_position_[j] + a * (raw.joint_position[j] - last_position_[j]);
+    for (int j = 0; j < kNumPhysicalJoints; ++j)
+      sample[j] = last_position_[j] + a * (raw.joint_position[j] - last_position_[j]);
     velocity_.update(sample, velocity_out_);
   }
   velocity_.update(raw.joint_position, velocity_out_);

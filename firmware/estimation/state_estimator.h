@@ -9,8 +9,8 @@
 
 #include "estimation/joint_velocity_filter.h"
 #include "estimation/torso_pitch_filter.h"
-#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
+#include "sensing/sensed_state.h"
 
 namespace biped {
 
@@ -28,7 +28,7 @@ struct EstimationSettings {
   EstimationMode mode = EstimationMode::kAuto;
   VelocityFilterSettings velocity;
   PitchFilterSettings pitch;
-  int max_gap_periods = 5;          // longer gaps between states restart the velocity filter
+  int max_gap_periods = 5;  // longer gaps between states restart the velocity filter
   // Ticks from a sensor sample to the tick that uses it (sampling, bus): the supervisor pairs each
   // state with the torque applied from its instant on. Applies when estimating (the ideal SIL's
   // exact state has none); the realistic profile's is 1 (--sensor-latency-ticks). At most 3.

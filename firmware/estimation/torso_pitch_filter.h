@@ -16,13 +16,13 @@
 namespace biped {
 
 struct PitchFilterSettings {
-  double gyro_noise_density = 1.7e-4;   // rad/s/sqrt(Hz): angle random walk
-  double gyro_bias_walk = 5e-5;         // rad/s/sqrt(s)
-  double imu_pitch_noise = 3.5e-3;      // rad RMS per sample of the IMU's own pitch output
-  double toe_line_noise = 2e-4;         // rad: encoders plus the toes' height at the fix
-  double initial_pitch_sigma = 0.05;    // rad
-  double initial_bias_sigma = 0.005;    // rad/s (the turn-on bias range)
-  double initial_offset_sigma = 0.05;   // rad (the mounting offset's stress range)
+  double gyro_noise_density = 1.7e-4;  // rad/s/sqrt(Hz): angle random walk
+  double gyro_bias_walk = 5e-5;        // rad/s/sqrt(s)
+  double imu_pitch_noise = 3.5e-3;     // rad RMS per sample of the IMU's own pitch output
+  double toe_line_noise = 2e-4;        // rad: encoders plus the toes' height at the fix
+  double initial_pitch_sigma = 0.05;   // rad
+  double initial_bias_sigma = 0.005;   // rad/s (the turn-on bias range)
+  double initial_offset_sigma = 0.05;  // rad (the mounting offset's stress range)
   // A commissioned robot (its robot file) knows its mounting offset: each reset starts from it,
   // with its own uncertainty, instead of zero with the full range.
   bool offset_known = false;

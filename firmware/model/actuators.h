@@ -34,13 +34,15 @@ inline Vec6<double> torqueLimits() {
 }
 
 // Friction torque of one joint, scaled (1 = nominal; plants use the true scale).
-template <typename S> S jointFriction(const ActuatorParameters& a, const S& rate, double scale = 1.0) {
+template <typename S>
+S jointFriction(const ActuatorParameters& a, const S& rate, double scale = 1.0) {
   using std::tanh;
   return S(scale) * (S(a.coulomb_Nm) * tanh(rate / S(params::kFrictionSmoothing_radps)) + S(a.viscous_Nms) * rate);
 }
 
 // Nominal friction of the six actuated coordinates at rates qd (the first six of a Vec7 work too).
-template <typename Derived> Vec6<typename Derived::Scalar> nominalJointFriction(const Eigen::MatrixBase<Derived>& qd) {
+template <typename Derived>
+Vec6<typename Derived::Scalar> nominalJointFriction(const Eigen::MatrixBase<Derived>& qd) {
   using S = typename Derived::Scalar;
   Vec6<S> f;
   for (int c = 0; c < kNumActuated; ++c) f[c] = jointFriction<S>(actuatorOf(c), qd[c]);

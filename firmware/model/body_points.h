@@ -66,7 +66,8 @@ inline constexpr PointCoefficients kSwingToe = kSwingKneeJoint.plus(alongLink(kS
 inline constexpr PointCoefficients kUpperArmCom =
     kShoulderJoint.plus(alongLink(kUpperArm, -kUpperArmBody.com_from_proximal_m));
 inline constexpr PointCoefficients kElbowJoint = kShoulderJoint.plus(alongLink(kUpperArm, -kUpperArmBody.length_m));
-inline constexpr PointCoefficients kForearmCom = kElbowJoint.plus(alongLink(kForearm, -kForearmBody.com_from_proximal_m));
+inline constexpr PointCoefficients kForearmCom =
+    kElbowJoint.plus(alongLink(kForearm, -kForearmBody.com_from_proximal_m));
 inline constexpr PointCoefficients kHand = kElbowJoint.plus(alongLink(kForearm, -kForearmBody.length_m));
 }  // namespace hip_relative
 

@@ -42,16 +42,26 @@ enum LinkId : int {
   kForearm = 6,
 };
 
-template <typename S> using Vec2 = Eigen::Matrix<S, 2, 1>;
-template <typename S> using Vec6 = Eigen::Matrix<S, 6, 1>;
-template <typename S> using Vec7 = Eigen::Matrix<S, 7, 1>;
-template <typename S> using Vec9 = Eigen::Matrix<S, 9, 1>;
-template <typename S> using Mat2 = Eigen::Matrix<S, 2, 2>;
-template <typename S> using Mat7 = Eigen::Matrix<S, 7, 7>;
-template <typename S> using Mat9 = Eigen::Matrix<S, 9, 9>;
-template <typename S> using Mat27 = Eigen::Matrix<S, 2, 7>;
-template <typename S> using Mat29 = Eigen::Matrix<S, 2, 9>;
-template <typename S> using Mat72 = Eigen::Matrix<S, 7, 2>;
+template <typename S>
+using Vec2 = Eigen::Matrix<S, 2, 1>;
+template <typename S>
+using Vec6 = Eigen::Matrix<S, 6, 1>;
+template <typename S>
+using Vec7 = Eigen::Matrix<S, 7, 1>;
+template <typename S>
+using Vec9 = Eigen::Matrix<S, 9, 1>;
+template <typename S>
+using Mat2 = Eigen::Matrix<S, 2, 2>;
+template <typename S>
+using Mat7 = Eigen::Matrix<S, 7, 7>;
+template <typename S>
+using Mat9 = Eigen::Matrix<S, 9, 9>;
+template <typename S>
+using Mat27 = Eigen::Matrix<S, 2, 7>;
+template <typename S>
+using Mat29 = Eigen::Matrix<S, 2, 9>;
+template <typename S>
+using Mat72 = Eigen::Matrix<S, 7, 2>;
 
 // kLinkAngle[link][coord]: absolute link angle = sum over coords of this times q.
 inline constexpr int kLinkAngle[kNumLinks][kNumCoords] = {
@@ -65,7 +75,8 @@ inline constexpr int kLinkAngle[kNumLinks][kNumCoords] = {
 };
 
 // Absolute link angles (or rates) from coordinates (or rates).
-template <typename S> Vec7<S> linkAngles(const Vec7<S>& q) {
+template <typename S>
+Vec7<S> linkAngles(const Vec7<S>& q) {
   Vec7<S> phi;
   phi[kTorso] = q[kTorsoPitch];
   phi[kStanceFemur] = q[kTorsoPitch] + q[kStanceHip];
@@ -78,7 +89,8 @@ template <typename S> Vec7<S> linkAngles(const Vec7<S>& q) {
 }
 
 // Maps a link-space generalized force (one entry per link angle) to coordinates: A^T x.
-template <typename S> Vec7<S> linkToCoordForce(const Vec7<S>& x) {
+template <typename S>
+Vec7<S> linkToCoordForce(const Vec7<S>& x) {
   Vec7<S> f;
   f[kStanceHip] = x[kStanceFemur] + x[kStanceTibia];
   f[kStanceKnee] = x[kStanceTibia];
@@ -91,7 +103,8 @@ template <typename S> Vec7<S> linkToCoordForce(const Vec7<S>& x) {
 }
 
 // A^T X A for a link-space matrix X.
-template <typename S> Mat7<S> linkToCoordMatrix(const Mat7<S>& x) {
+template <typename S>
+Mat7<S> linkToCoordMatrix(const Mat7<S>& x) {
   Mat7<S> half;  // A^T X
   for (int c = 0; c < kNumLinks; ++c) half.col(c) = linkToCoordForce<S>(x.col(c));
   Mat7<S> out;  // (A^T (A^T X)^T)^T = A^T X A

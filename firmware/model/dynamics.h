@@ -14,7 +14,8 @@
 
 namespace biped {
 
-template <typename S> struct DynamicsTerms {
+template <typename S>
+struct DynamicsTerms {
   Mat7<S> M0, M1;
   Vec7<S> h0, h1;  // bias h = C qd + G
   Vec7<S> G0, G1;
@@ -27,7 +28,8 @@ template <typename S> struct DynamicsTerms {
 
 // Adds the reflected rotor inertia to the actuated coordinates' diagonal. rotor_scale is 1 for the
 // robot; the gait design's continuation (hzd-design --rotor-scale) walks it up from 0.
-template <typename Matrix> void addRotorInertia(Matrix& M, double rotor_scale) {
+template <typename Matrix>
+void addRotorInertia(Matrix& M, double rotor_scale) {
   using S = typename Matrix::Scalar;
   const Vec6<double> j = reflectedRotorInertia();
   for (int c = 0; c < kNumActuated; ++c) M(c, c) += S(rotor_scale * j[c]);
@@ -49,7 +51,8 @@ DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t, const MassDistributi
   return out;
 }
 
-template <typename S> DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t, double rotor_scale = 1.0) {
+template <typename S>
+DynamicsTerms<S> computeDynamicsTerms(const LinkTrig<S>& t, double rotor_scale = 1.0) {
   return computeDynamicsTerms<S>(t, pinnedMassDistribution(), rotor_scale);
 }
 
@@ -59,7 +62,8 @@ DynamicsTerms<S> computeDynamicsTerms(const Vec7<S>& q, const Vec7<S>& qd, doubl
 }
 
 // B: the six actuated coordinates come first, the torso pitch is unactuated.
-template <typename S> Vec7<S> inputForce(const Vec6<S>& u) {
+template <typename S>
+Vec7<S> inputForce(const Vec6<S>& u) {
   Vec7<S> f;
   f.template head<kNumActuated>() = u;
   f[kTorsoPitch] = S(0.0);
@@ -71,13 +75,15 @@ inline Eigen::Matrix<double, kNumCoords, kNumActuated> inputMatrix() {
   return b;
 }
 
-template <typename S> S kineticEnergy(const Vec7<S>& q, const Vec7<S>& qd, double p) {
+template <typename S>
+S kineticEnergy(const Vec7<S>& q, const Vec7<S>& qd, double p) {
   const DynamicsTerms<S> d = computeDynamicsTerms<S>(q, qd);
   return S(0.5) * qd.dot(d.M(p) * qd);
 }
 
 // Relative to the stance toe's height (the ground).
-template <typename S> S potentialEnergy(const Vec7<S>& q, double p) {
+template <typename S>
+S potentialEnergy(const Vec7<S>& q, double p) {
   const LinkTrig<S> t(q, Vec7<S>::Zero());
   return distributionPotential<S>(pinnedMassDistribution().first_moment, t) +
          p * params::kGravity * pointPosition<S>(pinned::kHand, t)[1];
@@ -92,12 +98,14 @@ inline PointCoefficients centerOfMassCoefficients(double p) {
 }
 
 // Accelerations only (no reaction), for integrators. u: joint torques (friction already taken off).
-template <typename S> Vec7<S> forwardDynamics(const Vec7<S>& q, const Vec7<S>& qd, const Vec6<S>& u, double p) {
+template <typename S>
+Vec7<S> forwardDynamics(const Vec7<S>& q, const Vec7<S>& qd, const Vec6<S>& u, double p) {
   const DynamicsTerms<S> d = computeDynamicsTerms<S>(q, qd);
   return d.M(p).llt().solve(inputForce<S>(u) - d.h(p));
 }
 
-template <typename S> struct StanceSolution {
+template <typename S>
+struct StanceSolution {
   Vec7<S> qdd;
   Vec2<S> ground_reaction;  // force of the ground on the stance toe (x, z), N
 };

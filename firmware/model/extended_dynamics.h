@@ -13,7 +13,8 @@ namespace biped {
 inline constexpr int kHipX = 7;
 inline constexpr int kHipZ = 8;
 
-template <typename S> struct ExtendedTerms {
+template <typename S>
+struct ExtendedTerms {
   Mat9<S> M;
   Vec9<S> h;  // velocity product and gravity
 };
@@ -28,7 +29,8 @@ inline MassDistribution hipMassDistributionWithPayload(double p) {
   return d;
 }
 
-template <typename S> ExtendedTerms<S> computeExtendedTerms(const LinkTrig<S>& t, double p, double rotor_scale = 1.0) {
+template <typename S>
+ExtendedTerms<S> computeExtendedTerms(const LinkTrig<S>& t, double p, double rotor_scale = 1.0) {
   const MassDistribution d = hipMassDistributionWithPayload(p);
   ExtendedTerms<S> e;
   e.M.template topLeftCorner<7, 7>() = distributionMassMatrix<S>(d.K, d.link_inertia, t);
@@ -57,7 +59,8 @@ template <typename S> ExtendedTerms<S> computeExtendedTerms(const LinkTrig<S>& t
 }
 
 // Jacobian (2x9) of a hip-relative point in extended coordinates.
-template <typename S> Mat29<S> extendedPointJacobian(const PointCoefficients& from_hip, const LinkTrig<S>& t) {
+template <typename S>
+Mat29<S> extendedPointJacobian(const PointCoefficients& from_hip, const LinkTrig<S>& t) {
   Mat29<S> j;
   j.template leftCols<7>() = pointJacobian<S>(from_hip, t);
   j.template rightCols<2>().setIdentity();
@@ -65,20 +68,22 @@ template <typename S> Mat29<S> extendedPointJacobian(const PointCoefficients& fr
 }
 
 // Extended velocity of a pinned-model state: the hip moves as the stance leg dictates.
-template <typename S> Vec9<S> extendedVelocity(const LinkTrig<S>& t, const Vec7<S>& qd) {
+template <typename S>
+Vec9<S> extendedVelocity(const LinkTrig<S>& t, const Vec7<S>& qd) {
   Vec9<S> v;
   v.template head<7>() = qd;
   v.template tail<2>() = pointJacobian<S>(pinned::kHip, t) * qd;
   return v;
 }
 
-template <typename S> struct ImpactResult {
-  Vec7<S> q_post;   // relabelled: the old swing leg is the new stance leg
-  Vec7<S> qd_post;  // relabelled
-  Vec2<S> impulse;  // ground impulse on the new stance toe (x, z), N s
-  S friction_ratio;  // |impulse_x| / impulse_z, negative when the normal impulse would pull
+template <typename S>
+struct ImpactResult {
+  Vec7<S> q_post;                   // relabelled: the old swing leg is the new stance leg
+  Vec7<S> qd_post;                  // relabelled
+  Vec2<S> impulse;                  // ground impulse on the new stance toe (x, z), N s
+  S friction_ratio;                 // |impulse_x| / impulse_z, negative when the normal impulse would pull
   Vec2<S> old_stance_toe_velocity;  // right after impact, world frame (positive z: lifting off)
-  Vec9<S> qd_extended_post;  // before relabelling, for checks
+  Vec9<S> qd_extended_post;         // before relabelling, for checks
 };
 
 // Rigid, perfectly inelastic impact of the swing toe; the old stance toe is released.

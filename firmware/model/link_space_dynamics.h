@@ -40,14 +40,16 @@ Vec7<S> distributionVelocityProduct(const Eigen::Matrix<double, 7, 7>& K, const 
 }
 
 // dV/dq for V = g * sum_b m_b z_b:  A^T (-g mc o sin(phi))
-template <typename S> Vec7<S> distributionGravity(const Eigen::Matrix<double, 7, 1>& first_moment, const LinkTrig<S>& t) {
+template <typename S>
+Vec7<S> distributionGravity(const Eigen::Matrix<double, 7, 1>& first_moment, const LinkTrig<S>& t) {
   Vec7<S> x;
   for (int j = 0; j < kNumLinks; ++j) x[j] = -params::kGravity * first_moment[j] * t.sin_phi[j];
   return linkToCoordForce<S>(x);
 }
 
 // V = g * sum_b m_b z_b relative to the origin's height.
-template <typename S> S distributionPotential(const Eigen::Matrix<double, 7, 1>& first_moment, const LinkTrig<S>& t) {
+template <typename S>
+S distributionPotential(const Eigen::Matrix<double, 7, 1>& first_moment, const LinkTrig<S>& t) {
   S v(0.0);
   for (int j = 0; j < kNumLinks; ++j) v += params::kGravity * first_moment[j] * t.cos_phi[j];
   return v;

@@ -28,7 +28,10 @@ class PayloadBankSolver {
 
   bool ok() const { return llt_.info() == Eigen::Success; }
   // M0^-1 rhs with the factorization prepare() made (for others that need the same solve).
-  template <typename Rhs> auto solveM0(const Eigen::MatrixBase<Rhs>& rhs) const { return llt_.solve(rhs); }
+  template <typename Rhs>
+  auto solveM0(const Eigen::MatrixBase<Rhs>& rhs) const {
+    return llt_.solve(rhs);
+  }
 
   Vec7<double> accelerations(double p) const {
     const Vec7<double> x = a0_ - p * a1_;
@@ -38,7 +41,8 @@ class PayloadBankSolver {
   }
 
   // Fills out[i] for every candidate; count must not exceed the output's capacity.
-  template <typename OutIt> void accelerations(const double* payloads, int count, OutIt out) const {
+  template <typename OutIt>
+  void accelerations(const double* payloads, int count, OutIt out) const {
     for (int i = 0; i < count; ++i) out[i] = accelerations(payloads[i]);
   }
 

@@ -9,7 +9,8 @@
 namespace biped {
 
 // Sines and cosines of the absolute link angles, and the link rates, computed once per state.
-template <typename S> struct LinkTrig {
+template <typename S>
+struct LinkTrig {
   Vec7<S> sin_phi;
   Vec7<S> cos_phi;
   Vec7<S> omega;  // absolute link angular rates
@@ -27,7 +28,8 @@ template <typename S> struct LinkTrig {
 };
 
 // Position relative to the base of the coefficients (hip or stance toe).
-template <typename S> Vec2<S> pointPosition(const PointCoefficients& p, const LinkTrig<S>& t) {
+template <typename S>
+Vec2<S> pointPosition(const PointCoefficients& p, const LinkTrig<S>& t) {
   Vec2<S> r = Vec2<S>::Zero();
   for (int l = 0; l < kNumLinks; ++l) {
     if (p.c[l] == 0.0) continue;
@@ -38,7 +40,8 @@ template <typename S> Vec2<S> pointPosition(const PointCoefficients& p, const Li
 }
 
 // d(position)/dq (2x7), the base held fixed.
-template <typename S> Mat27<S> pointJacobian(const PointCoefficients& p, const LinkTrig<S>& t) {
+template <typename S>
+Mat27<S> pointJacobian(const PointCoefficients& p, const LinkTrig<S>& t) {
   Vec7<S> dx_dphi, dz_dphi;
   for (int l = 0; l < kNumLinks; ++l) {
     dx_dphi[l] = p.c[l] * t.cos_phi[l];
@@ -51,7 +54,8 @@ template <typename S> Mat27<S> pointJacobian(const PointCoefficients& p, const L
 }
 
 // J-dot times q-dot: the point's acceleration when q-ddot is zero.
-template <typename S> Vec2<S> pointBiasAcceleration(const PointCoefficients& p, const LinkTrig<S>& t) {
+template <typename S>
+Vec2<S> pointBiasAcceleration(const PointCoefficients& p, const LinkTrig<S>& t) {
   Vec2<S> a = Vec2<S>::Zero();
   for (int l = 0; l < kNumLinks; ++l) {
     if (p.c[l] == 0.0) continue;
@@ -62,7 +66,8 @@ template <typename S> Vec2<S> pointBiasAcceleration(const PointCoefficients& p, 
   return a;
 }
 
-template <typename S> Vec2<S> pointVelocity(const PointCoefficients& p, const LinkTrig<S>& t) {
+template <typename S>
+Vec2<S> pointVelocity(const PointCoefficients& p, const LinkTrig<S>& t) {
   Vec2<S> v = Vec2<S>::Zero();
   for (int l = 0; l < kNumLinks; ++l) {
     if (p.c[l] == 0.0) continue;

@@ -6,7 +6,8 @@
 
 namespace biped {
 
-template <typename S> Vec7<S> relabelLegs(const Vec7<S>& x) {
+template <typename S>
+Vec7<S> relabelLegs(const Vec7<S>& x) {
   Vec7<S> r = x;
   r[kStanceHip] = x[kSwingHip];
   r[kStanceKnee] = x[kSwingKnee];

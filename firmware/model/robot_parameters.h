@@ -23,7 +23,7 @@ struct ActuatorParameters {
 struct LinkParameters {
   double mass_kg;
   double length_m;
-  double inertia_kgm2;  // about the link's center of mass, sagittal axis
+  double inertia_kgm2;         // about the link's center of mass, sagittal axis
   double com_from_proximal_m;  // distance from the proximal joint along the link
 };
 
@@ -31,9 +31,9 @@ namespace params {
 
 inline constexpr double kGravity = 9.81;  // m/s^2
 
-inline constexpr LinkParameters kTorsoBody{12.0, 0.625, 1.33, 0.24};  // proximal joint: hip
-inline constexpr LinkParameters kFemurBody{6.8, 0.40, 0.47, 0.11};    // proximal joint: hip
-inline constexpr LinkParameters kTibiaBody{3.2, 0.40, 0.20, 0.24};    // proximal joint: knee
+inline constexpr LinkParameters kTorsoBody{12.0, 0.625, 1.33, 0.24};     // proximal joint: hip
+inline constexpr LinkParameters kFemurBody{6.8, 0.40, 0.47, 0.11};       // proximal joint: hip
+inline constexpr LinkParameters kTibiaBody{3.2, 0.40, 0.20, 0.24};       // proximal joint: knee
 inline constexpr LinkParameters kUpperArmBody{2.0, 0.30, 0.015, 0.15};   // proximal joint: shoulder
 inline constexpr LinkParameters kForearmBody{1.5, 0.30, 0.01125, 0.15};  // proximal joint: elbow
 

@@ -63,7 +63,7 @@ class LoopTiming {
  private:
   Stat latency_, exec_;
   Histogram latency_hist_, exec_hist_;
-  std::int64_t missed_ = 0;  // periods skipped
+  std::int64_t missed_ = 0;    // periods skipped
   std::int64_t overruns_ = 0;  // ticks whose execution ran past the next deadline
   std::int64_t ticks_ = 0;
 };

@@ -31,7 +31,8 @@ RealtimeReport setupRealtime(bool request, int cpu, int priority) {
   if (cpu >= 0) {
     const cpu_set_t set = onlyCpu(cpu);
     r.pinned = sched_setaffinity(0, sizeof set, &set) == 0;
-    r.text += r.pinned ? "pinned to CPU " + std::to_string(cpu) : "CPU " + std::to_string(cpu) + " affinity refused (" + std::strerror(errno) + ")";
+    r.text += r.pinned ? "pinned to CPU " + std::to_string(cpu)
+                       : "CPU " + std::to_string(cpu) + " affinity refused (" + std::strerror(errno) + ")";
   } else {
     r.text += "not pinned";
   }
@@ -39,7 +40,8 @@ RealtimeReport setupRealtime(bool request, int cpu, int priority) {
     sched_param p{};
     p.sched_priority = priority;
     r.fifo = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p) == 0;
-    r.text += r.fifo ? ", SCHED_FIFO priority " + std::to_string(priority) : ", SCHED_FIFO refused (needs CAP_SYS_NICE or root)";
+    r.text += r.fifo ? ", SCHED_FIFO priority " + std::to_string(priority)
+                     : ", SCHED_FIFO refused (needs CAP_SYS_NICE or root)";
     r.locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
     r.text += r.locked ? ", memory locked" : std::string(", mlockall refused (") + std::strerror(errno) + ")";
   } else {
@@ -55,19 +57,22 @@ constexpr const char* kCommandThreadName = "fw-command";
 namespace {
 
 // Pins a named thread to cpu and, with request_fifo, gives it SCHED_FIFO priority; says what it got.
-std::string placeThread(pthread_t thread, const char* name, const char* label, bool request_fifo, int cpu, int priority) {
+std::string placeThread(pthread_t thread, const char* name, const char* label, bool request_fifo, int cpu,
+                        int priority) {
   pthread_setname_np(thread, name);
   std::string text = label;
   if (cpu >= 0) {
     const cpu_set_t set = onlyCpu(cpu);
     const int rc = pthread_setaffinity_np(thread, sizeof set, &set);
-    text += rc == 0 ? " on CPU " + std::to_string(cpu) : " CPU affinity refused (" + std::string(std::strerror(rc)) + ")";
+    text +=
+        rc == 0 ? " on CPU " + std::to_string(cpu) : " CPU affinity refused (" + std::string(std::strerror(rc)) + ")";
   }
   if (request_fifo) {
     sched_param p{};
     p.sched_priority = priority;
     const int rc = pthread_setschedparam(thread, SCHED_FIFO, &p);
-    text += rc == 0 ? " SCHED_FIFO priority " + std::to_string(priority) : " SCHED_FIFO refused (" + std::string(std::strerror(rc)) + ")";
+    text += rc == 0 ? " SCHED_FIFO priority " + std::to_string(priority)
+                    : " SCHED_FIFO refused (" + std::string(std::strerror(rc)) + ")";
   } else {
     text += " default scheduling";
   }

@@ -34,8 +34,8 @@ std::string setupCommandThread(pthread_t thread, bool request_fifo, int cpu, int
 // created inside lcm_subscribe with ordinary scheduling, and the receive thread only sees what
 // that thread has read. Under load it was starved: a soak at load 7-8 lost 286 states to UDP
 // receive-buffer overflows. Every thread of the process other than the main (loop) thread and
-// the named receive, telemetry and command threads (the setup functions above name them) gets the receive thread's CPU and, with request_fifo, its SCHED_FIFO priority. Call it
-// after those. Returns what it did.
+// the named receive, telemetry and command threads (the setup functions above name them) gets the receive thread's CPU
+// and, with request_fifo, its SCHED_FIFO priority. Call it after those. Returns what it did.
 std::string setupLibraryThreads(bool request_fifo, int cpu, int loop_priority = 80);
 
 }  // namespace biped

@@ -11,7 +11,8 @@
 
 namespace biped {
 
-template <typename T> class StateMailbox {
+template <typename T>
+class StateMailbox {
   static_assert(std::is_trivially_copyable_v<T>, "the mailbox copies raw words");
   static constexpr std::size_t kWords = (sizeof(T) + 7) / 8;
 

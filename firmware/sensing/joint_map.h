@@ -2,20 +2,26 @@
 // encoder a model coordinate is, for a given stance leg. Shared by the firmware and the plants.
 #pragma once
 
-#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
+#include "sensing/sensed_state.h"
 
 namespace biped {
 
 inline int physicalIndex(int model_coord, Leg stance) {
   const bool left_stance = stance == kLeftLeg;
   switch (model_coord) {
-    case kStanceHip: return left_stance ? kLeftHipJoint : kRightHipJoint;
-    case kStanceKnee: return left_stance ? kLeftKneeJoint : kRightKneeJoint;
-    case kSwingHip: return left_stance ? kRightHipJoint : kLeftHipJoint;
-    case kSwingKnee: return left_stance ? kRightKneeJoint : kLeftKneeJoint;
-    case kShoulder: return kShoulderJoint;
-    default: return kElbowJoint;
+    case kStanceHip:
+      return left_stance ? kLeftHipJoint : kRightHipJoint;
+    case kStanceKnee:
+      return left_stance ? kLeftKneeJoint : kRightKneeJoint;
+    case kSwingHip:
+      return left_stance ? kRightHipJoint : kLeftHipJoint;
+    case kSwingKnee:
+      return left_stance ? kRightKneeJoint : kLeftKneeJoint;
+    case kShoulder:
+      return kShoulderJoint;
+    default:
+      return kElbowJoint;
   }
 }
 

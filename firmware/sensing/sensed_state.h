@@ -27,10 +27,10 @@ struct SensedState {
   // joint_velocity itself (estimation/finite_difference_velocity.h) before the controller runs.
   bool has_joint_velocity = true;
   double joint_velocity[kNumPhysicalJoints] = {};  // rad/s
-  double torso_pitch = 0.0;                         // rad, from vertical: the IMU's own pitch output
-  double torso_pitch_rate = 0.0;                    // rad/s: the gyro
-  double accel[2] = {0.0, 0.0};                     // m/s^2, specific force along the IMU's x, z
-  bool foot_contact[2] = {false, false};            // left, right contact switches
+  double torso_pitch = 0.0;                        // rad, from vertical: the IMU's own pitch output
+  double torso_pitch_rate = 0.0;                   // rad/s: the gyro
+  double accel[2] = {0.0, 0.0};                    // m/s^2, specific force along the IMU's x, z
+  bool foot_contact[2] = {false, false};           // left, right contact switches
 };
 
 struct MotorCommand {

@@ -21,8 +21,9 @@ void ActuatorFit::reset(int count) {
   settled_ = have_data_ = solved_ = false;
 }
 
-void ActuatorFit::update(const Eigen::Matrix<double, 7, kNumActuated>& response, const Vec7<double>& qd, const Vec6<double>& u_joint, double decay, double gain,
-                         const LowPass2Coefficients* filter, bool in_window, double dt) {
+void ActuatorFit::update(const Eigen::Matrix<double, 7, kNumActuated>& response, const Vec7<double>& qd,
+                         const Vec6<double>& u_joint, double decay, double gain, const LowPass2Coefficients* filter,
+                         bool in_window, double dt) {
   ActuatorRegressor phi;
   const Vec6<double> motor = u_joint + nominalJointFriction(qd);
   for (int c = 0; c < kNumActuated; ++c) {
@@ -59,6 +60,8 @@ double ActuatorFit::corrected(int i, double monitoring) const {
   return solved_ ? monitoring - g_[i].dot(inverse_ * g_[i]) : monitoring;
 }
 
-ActuatorVec ActuatorFit::coefficients(int i) const { return solved_ ? ActuatorVec(inverse_ * g_[i]) : ActuatorVec::Zero(); }
+ActuatorVec ActuatorFit::coefficients(int i) const {
+  return solved_ ? ActuatorVec(inverse_ * g_[i]) : ActuatorVec::Zero();
+}
 
 }  // namespace biped

@@ -32,10 +32,13 @@ class ActuatorFit {
   // response: M0^-1 B (the payload-free mass matrix's answer to a unit torque on each actuated
   // joint, from the bank's own factorization); u_joint: the joint torque applied during the tick
   // that ended (motor torque less nominal friction).
-  void update(const Eigen::Matrix<double, 7, kNumActuated>& response, const Vec7<double>& qd, const Vec6<double>& u_joint, double decay, double gain,
-              const LowPass2Coefficients* filter, bool in_window, double dt);
+  void update(const Eigen::Matrix<double, 7, kNumActuated>& response, const Vec7<double>& qd,
+              const Vec6<double>& u_joint, double decay, double gain, const LowPass2Coefficients* filter,
+              bool in_window, double dt);
   // Candidate i's filtered error this tick (in the window only).
-  void accumulate(int i, const Vec7<double>& error, double dt) { g_[i].noalias() += filtered_.transpose() * error * dt; }
+  void accumulate(int i, const Vec7<double>& error, double dt) {
+    g_[i].noalias() += filtered_.transpose() * error * dt;
+  }
   // Zeroes the filtered regressors with the estimators' errors (the window's start).
   void clearFiltered() { filtered_.setZero(); }
   // The window's end: solves for the correction (once).

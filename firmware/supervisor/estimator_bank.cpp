@@ -48,7 +48,8 @@ void EstimatorBank::update(const DynamicsTerms<double>& terms, const Vec7<double
       if (fit_on_) {
         Eigen::Matrix<double, 7, kNumActuated> unit = Eigen::Matrix<double, 7, kNumActuated>::Zero();
         unit.topRows<kNumActuated>().setIdentity();
-        fit_.update(solver_.solveM0(unit), qd, previous_u_, decay, gain, filter_on_ ? &filter_ : nullptr, in_window, dt);
+        fit_.update(solver_.solveM0(unit), qd, previous_u_, decay, gain, filter_on_ ? &filter_ : nullptr, in_window,
+                    dt);
       }
       for (int i = 0; i < count_; ++i) {
         Vec7<double> predicted = 0.5 * (qdd_start_[i] + qdd_scratch_[i]);

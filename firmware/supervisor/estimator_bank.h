@@ -11,8 +11,8 @@
 
 #include "common/second_order_lowpass.h"
 #include "model/payload_bank.h"
-#include "supervisor/candidates.h"
 #include "supervisor/actuator_fit.h"
+#include "supervisor/candidates.h"
 
 namespace biped {
 

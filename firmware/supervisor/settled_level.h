@@ -14,7 +14,10 @@ class SettledLevel {
  public:
   static constexpr int kWindows = 5;
 
-  void reset() { count_ = 0; next_ = 0; }
+  void reset() {
+    count_ = 0;
+    next_ = 0;
+  }
   void add(double level) {
     levels_[next_] = level;
     next_ = (next_ + 1) % kWindows;

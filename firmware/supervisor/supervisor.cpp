@@ -10,19 +10,25 @@ namespace biped {
 
 const char* supervisorModeName(SupervisorMode m) {
   switch (m) {
-    case SupervisorMode::kOff: return "off";
-    case SupervisorMode::kBinary: return "binary";
-    case SupervisorMode::kBracket: return "bracket";
-    case SupervisorMode::kBank9: return "bank9";
-    case SupervisorMode::kBank401: return "bank401";
-    case SupervisorMode::kRandom: return "random";
+    case SupervisorMode::kOff:
+      return "off";
+    case SupervisorMode::kBinary:
+      return "binary";
+    case SupervisorMode::kBracket:
+      return "bracket";
+    case SupervisorMode::kBank9:
+      return "bank9";
+    case SupervisorMode::kBank401:
+      return "bank401";
+    case SupervisorMode::kRandom:
+      return "random";
   }
   return "?";
 }
 
 bool parseSupervisorMode(const char* text, SupervisorMode& out) {
-  for (SupervisorMode m : {SupervisorMode::kOff, SupervisorMode::kBinary, SupervisorMode::kBracket, SupervisorMode::kBank9,
-                           SupervisorMode::kBank401, SupervisorMode::kRandom}) {
+  for (SupervisorMode m : {SupervisorMode::kOff, SupervisorMode::kBinary, SupervisorMode::kBracket,
+                           SupervisorMode::kBank9, SupervisorMode::kBank401, SupervisorMode::kRandom}) {
     if (std::strcmp(text, supervisorModeName(m)) == 0) {
       out = m;
       return true;
@@ -82,12 +88,18 @@ void Supervisor::reset(int active_controller) {
 
 SearchStrategy& Supervisor::strategy() {
   switch (config_.mode) {
-    case SupervisorMode::kOff: return fixed_search_;
-    case SupervisorMode::kRandom: return random_search_;
-    case SupervisorMode::kBinary: return binary_search_;
-    case SupervisorMode::kBracket: return bracket_search_;
-    case SupervisorMode::kBank9: return library_bank_;
-    case SupervisorMode::kBank401: return gram_bank_;
+    case SupervisorMode::kOff:
+      return fixed_search_;
+    case SupervisorMode::kRandom:
+      return random_search_;
+    case SupervisorMode::kBinary:
+      return binary_search_;
+    case SupervisorMode::kBracket:
+      return bracket_search_;
+    case SupervisorMode::kBank9:
+      return library_bank_;
+    case SupervisorMode::kBank401:
+      return gram_bank_;
   }
   return fixed_search_;
 }
@@ -118,7 +130,8 @@ int Supervisor::onStepStart() {
   if (step_ >= 0 && window_open_step_ && !window_closed_) closeWindow();  // step shorter than T_h
   ++step_;
   // Apply the decision, at most one switch per dwell period.
-  if (strategy().switchesRandomly()) next_ = static_cast<int>(nextRandom(rng_) % static_cast<std::uint64_t>(library_count_));
+  if (strategy().switchesRandomly())
+    next_ = static_cast<int>(nextRandom(rng_) % static_cast<std::uint64_t>(library_count_));
   if (step_ > 0 && next_ != active_ && steps_with_active_ >= config_.dwell_steps) {
     active_ = next_;
     steps_with_active_ = 0;
@@ -138,7 +151,8 @@ int Supervisor::onStepStart() {
   return active_;
 }
 
-void Supervisor::update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u_applied, double dt) {
+void Supervisor::update(const DynamicsTerms<double>& terms, const Vec7<double>& qd, const Vec6<double>& u_applied,
+                        double dt) {
   if (bank_.count() == 0) return;
   const double settle = filtered_ ? config_.filtered_settle_s : 0.0;
   const bool settled = time_in_step_ >= settle;
@@ -196,14 +210,15 @@ void Supervisor::closeWindow() {
   p_hat_ = bank_.candidate(best);
   SearchStrategy& search = strategy();
   if (search.refinesEstimate()) p_hat_ = refineEstimate(best);
-  if (estimate_bias_kg_ != 0.0) p_hat_ = std::clamp(p_hat_ - estimate_bias_kg_, params::kPayloadMin_kg, params::kPayloadMax_kg);
+  if (estimate_bias_kg_ != 0.0)
+    p_hat_ = std::clamp(p_hat_ - estimate_bias_kg_, params::kPayloadMin_kg, params::kPayloadMax_kg);
   at_edge_ = sameMass(p_hat_, params::kPayloadMin_kg) || sameMass(p_hat_, params::kPayloadMax_kg);
   next_ = nearestController(p_hat_);
   // Hysteresis: a new controller must be closer to p_hat than the active one by a margin, so an
   // estimate hovering at the midpoint between two library masses does not flip between them.
-  if (next_ != active_ && std::abs(p_hat_ - library_[active_].nominal_payload_kg) -
-                                  std::abs(p_hat_ - library_[next_].nominal_payload_kg) <
-                              config_.switch_hysteresis_kg)
+  if (next_ != active_ &&
+      std::abs(p_hat_ - library_[active_].nominal_payload_kg) - std::abs(p_hat_ - library_[next_].nominal_payload_kg) <
+          config_.switch_hysteresis_kg)
     next_ = active_;
   const double winner_level = bank_.monitoring(best);
 

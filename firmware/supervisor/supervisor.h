@@ -108,8 +108,8 @@ class Supervisor {
   LibraryBank library_bank_;
   GramBank gram_bank_;
   bool settled_ = false;
-  double settled_level_ = 0.0;     // exact velocities: the largest settled winner's level
-  SettledLevel settled_levels_;    // estimating: the noise level of recent settled windows
+  double settled_level_ = 0.0;   // exact velocities: the largest settled winner's level
+  SettledLevel settled_levels_;  // estimating: the noise level of recent settled windows
   bool restart_pending_ = false;
   int restarts_ = 0;
   std::uint64_t rng_ = 1;

@@ -20,12 +20,12 @@ bool parseSupervisorMode(const char* text, SupervisorMode& out);
 
 struct SupervisorConfig {
   SupervisorMode mode = SupervisorMode::kBracket;
-  double lambda = 10.0;            // A_p = -lambda I, 1/s
-  double window_fraction = 0.8;    // T_h as a fraction of the active gait's nominal step duration
-  int dwell_steps = 1;             // N_d: steps a controller stays in the loop at least
+  double lambda = 10.0;                 // A_p = -lambda I, 1/s
+  double window_fraction = 0.8;         // T_h as a fraction of the active gait's nominal step duration
+  int dwell_steps = 1;                  // N_d: steps a controller stays in the loop at least
   double switch_hysteresis_kg = 0.002;  // a new controller must be this much closer to p_hat
-  int fixed_controller = 0;        // for kOff
-  std::uint64_t random_seed = 1;   // for kRandom
+  int fixed_controller = 0;             // for kOff
+  std::uint64_t random_seed = 1;        // for kRandom
   double bracket_start_spacing_kg = 0.2;
   double bracket_min_spacing_kg = 0.05;
   // Re-adaptation: after the search has settled, the winner's monitoring signal exceeding

@@ -21,10 +21,10 @@
 #include <string>
 #include <thread>
 
-#include "transport/lcm_io.h"
+#include "biped_lcm/motor_command_t.hpp"
 #include "platform/loop_timing.h"
 #include "platform/state_mailbox.h"
-#include "biped_lcm/motor_command_t.hpp"
+#include "transport/lcm_io.h"
 
 namespace biped {
 
@@ -83,7 +83,7 @@ class CommandSender {
   void sendNewest();
 
   StateMailbox<PendingCommand> slot_;
-  PendingCommand copy_{};     // sender thread only
+  PendingCommand copy_{};      // sender thread only
   std::uint64_t version_ = 0;  // sender thread only
   sem_t wake_;
   LcmPublisher publisher_;  // sender thread only after start()

@@ -5,10 +5,10 @@
 
 #include <cstdint>
 
-#include "commander/firmware_core.h"
 #include "biped_lcm/motor_command_t.hpp"
 #include "biped_lcm/step_decision_t.hpp"
 #include "biped_lcm/supervisor_status_t.hpp"
+#include "commander/firmware_core.h"
 
 namespace biped {
 

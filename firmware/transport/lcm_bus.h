@@ -22,7 +22,8 @@ inline lcm_t* openLcmBus(const char* url) {
     const int fd = lcm_get_fileno(lcm);  // tcpq: the TCP socket itself (udpm would make its receive side)
     const int one = 1;
     if (fd < 0 || setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one) != 0)
-      std::fprintf(stderr, "LCM %s: not connected to the hub yet, or TCP_NODELAY refused: messages may wait 40 ms each\n", url);
+      std::fprintf(stderr,
+                   "LCM %s: not connected to the hub yet, or TCP_NODELAY refused: messages may wait 40 ms each\n", url);
   }
   return lcm;
 }

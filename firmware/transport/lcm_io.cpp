@@ -2,9 +2,8 @@
 
 #include <time.h>
 
-#include <cerrno>
-
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 
 #include "biped_lcm/arm_command_t.hpp"
@@ -19,7 +18,8 @@ std::int64_t monotonicNs() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
 }
 
-lcm_subscription_t* subscribeQueued(lcm_t* lcm, const char* channel, lcm_msg_handler_t handler, void* user, int capacity) {
+lcm_subscription_t* subscribeQueued(lcm_t* lcm, const char* channel, lcm_msg_handler_t handler, void* user,
+                                    int capacity) {
   lcm_subscription_t* sub = lcm_subscribe(lcm, channel, handler, user);
   if (sub != nullptr && lcm_subscription_set_queue_capacity(sub, capacity) != 0) {
     lcm_unsubscribe(lcm, sub);
@@ -35,7 +35,8 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
     error = "cannot open LCM at '" + url + "' (for udpm, a multicast route is needed: see README)";
     return false;
   }
-  if (subscribeQueued(lcm_, state_channel.c_str(), &LcmStateReceiver::onMessage, this, kStateQueueCapacity) == nullptr) {
+  if (subscribeQueued(lcm_, state_channel.c_str(), &LcmStateReceiver::onMessage, this, kStateQueueCapacity) ==
+      nullptr) {
     error = "cannot subscribe to " + state_channel;
     lcm_destroy(lcm_);
     lcm_ = nullptr;
@@ -62,7 +63,8 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
   }
   thread_ = std::thread([this] {
     while (running_.load(std::memory_order_relaxed)) {
-      if (handleOnce(50) == Handled::kFailed) std::this_thread::sleep_for(std::chrono::milliseconds(10));  // never spin on a broken socket
+      if (handleOnce(50) == Handled::kFailed)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));  // never spin on a broken socket
     }
   });
   return true;

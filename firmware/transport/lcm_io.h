@@ -18,10 +18,10 @@
 #include <string>
 #include <thread>
 
-#include "transport/message_auth.h"
 #include "commander/input_validator.h"
-#include "platform/state_mailbox.h"
 #include "estimation/finite_difference_velocity.h"
+#include "platform/state_mailbox.h"
+#include "transport/message_auth.h"
 
 namespace biped {
 
@@ -29,7 +29,8 @@ std::int64_t monotonicNs();
 
 // lcm_subscribe, then the subscription's queue capacity: how many messages LCM's own reading
 // thread keeps for lcm_handle before it drops the rest (uncounted). nullptr on failure.
-lcm_subscription_t* subscribeQueued(lcm_t* lcm, const char* channel, lcm_msg_handler_t handler, void* user, int capacity);
+lcm_subscription_t* subscribeQueued(lcm_t* lcm, const char* channel, lcm_msg_handler_t handler, void* user,
+                                    int capacity);
 
 class LcmStateReceiver {
  public:
@@ -40,7 +41,8 @@ class LcmStateReceiver {
   // states (1 s at 1 kHz, 10x the SIL's stale limit; ~0.4 kB each) fit LCM's ring (200 kB, grown by half when full).
   static constexpr int kStateQueueCapacity = 1000;
 
-  LcmStateReceiver(StateMailbox<ReceivedState>& mailbox, InputValidator& validator) : mailbox_(mailbox), validator_(validator) {
+  LcmStateReceiver(StateMailbox<ReceivedState>& mailbox, InputValidator& validator)
+      : mailbox_(mailbox), validator_(validator) {
     sem_init(&arrivals_, 0, 0);
   }
   ~LcmStateReceiver() {
@@ -97,7 +99,7 @@ class LcmStateReceiver {
 
   StateMailbox<ReceivedState>& mailbox_;
   InputValidator& validator_;
-  FiniteDifferenceVelocity velocity_;  // receive thread only
+  FiniteDifferenceVelocity velocity_;      // receive thread only
   std::atomic<std::int64_t> received_{0};  // every message on the state channel
   lcm_t* lcm_ = nullptr;
   std::thread thread_;
@@ -114,7 +116,8 @@ class LcmPublisher {
   ~LcmPublisher();
   bool open(const std::string& url, std::string& error);
   // Encodes msg into the fixed buffer and publishes it; false on failure (counted by the caller).
-  template <typename Message> bool publish(const char* channel, const Message& msg) {
+  template <typename Message>
+  bool publish(const char* channel, const Message& msg) {
     const int size = msg.encode(buffer_.data(), 0, static_cast<int>(buffer_.size()));
     if (size < 0 || lcm_ == nullptr) return false;
     return lcm_publish(lcm_, channel, buffer_.data(), static_cast<unsigned int>(size)) == 0;

@@ -11,15 +11,24 @@ static_assert(alignof(crypto_auth_hmacsha512256_state) <= 16, "HMAC state alignm
 
 const char* authOutcomeName(AuthOutcome a) {
   switch (a) {
-    case AuthOutcome::kAccepted: return "accepted";
-    case AuthOutcome::kMalformed: return "malformed";
-    case AuthOutcome::kUnknownKey: return "unknown_key";
-    case AuthOutcome::kBadSignature: return "bad_signature";
-    case AuthOutcome::kReplay: return "replay";
-    case AuthOutcome::kTooOld: return "too_old";
-    case AuthOutcome::kTooFarAhead: return "too_far_ahead";
-    case AuthOutcome::kSenderTableFull: return "sender_table_full";
-    case AuthOutcome::kBadAction: return "bad_action";
+    case AuthOutcome::kAccepted:
+      return "accepted";
+    case AuthOutcome::kMalformed:
+      return "malformed";
+    case AuthOutcome::kUnknownKey:
+      return "unknown_key";
+    case AuthOutcome::kBadSignature:
+      return "bad_signature";
+    case AuthOutcome::kReplay:
+      return "replay";
+    case AuthOutcome::kTooOld:
+      return "too_old";
+    case AuthOutcome::kTooFarAhead:
+      return "too_far_ahead";
+    case AuthOutcome::kSenderTableFull:
+      return "sender_table_full";
+    case AuthOutcome::kBadAction:
+      return "bad_action";
   }
   return "?";
 }

@@ -61,7 +61,7 @@ KeyFileStatus readOperatorKeys(const std::string& path, OperatorKeyRing& ring, s
     error = "cannot open operator key file " + path + ": " + std::strerror(e);
     return e == ENOENT ? KeyFileStatus::kMissing : KeyFileStatus::kError;
   }
-  struct stat st{};
+  struct stat st {};
   if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
     ::close(fd);
     error = "operator key file " + path + " is not a regular file";

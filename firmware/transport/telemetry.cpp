@@ -38,7 +38,8 @@ void TelemetryPublisher::publishConfig() {
   last_config_ns_ = now;
   ++config_.seq;
   config_.utime = now / 1000;
-  (publisher_.publish(config_channel_.c_str(), config_) ? published_ : failures_).fetch_add(1, std::memory_order_relaxed);
+  (publisher_.publish(config_channel_.c_str(), config_) ? published_ : failures_)
+      .fetch_add(1, std::memory_order_relaxed);
 }
 
 void TelemetryPublisher::drain() {
@@ -62,8 +63,10 @@ void TelemetryPublisher::drain() {
   biped_lcm::step_decision_t d;
   while (decisions_.pop(d)) {
     count(publisher_.publish(decision_channel_.c_str(), d));
-    if (kept_.size() < kDecisionsKept) kept_.push_back(d);
-    else ++not_kept_;
+    if (kept_.size() < kDecisionsKept)
+      kept_.push_back(d);
+    else
+      ++not_kept_;
   }
   if (const std::uint64_t v = status_.readIfNewer(status_version_, status_copy_); v != 0) {
     status_version_ = v;

@@ -11,14 +11,14 @@
 #include <thread>
 #include <vector>
 
-#include "transport/lcm_io.h"
-#include "platform/spsc_queue.h"
-#include "platform/state_mailbox.h"
 #include "biped_lcm/firmware_config_t.hpp"
 #include "biped_lcm/loop_timing_t.hpp"
 #include "biped_lcm/step_decision_t.hpp"
 #include "biped_lcm/supervisor_status_t.hpp"
 #include "biped_lcm/tick_inputs_t.hpp"
+#include "platform/spsc_queue.h"
+#include "platform/state_mailbox.h"
+#include "transport/lcm_io.h"
 
 namespace biped {
 
@@ -77,7 +77,7 @@ class TelemetryPublisher {
   biped_lcm::supervisor_status_t status_copy_{};
   biped_lcm::loop_timing_t timing_copy_{};
   std::vector<biped_lcm::step_decision_t> kept_;  // telemetry thread only, reserved in start()
-  std::int64_t not_kept_ = 0;                      // telemetry thread only (read after stop())
+  std::int64_t not_kept_ = 0;                     // telemetry thread only (read after stop())
   std::atomic<bool> running_{false};
   std::atomic<std::int64_t> published_{0}, failures_{0};
   std::thread thread_;

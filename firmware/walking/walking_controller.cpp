@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "control/phase.h"
-#include "sensing/joint_map.h"
 #include "model/extended_dynamics.h"
+#include "sensing/joint_map.h"
 
 namespace biped {
 

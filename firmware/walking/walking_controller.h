@@ -17,8 +17,8 @@ namespace biped {
 
 class WalkingController {
  public:
-  WalkingController(const GaitParameters* library, int count, const SupervisorConfig& supervisor,
-                    int initial_index, Leg initial_stance = kLeftLeg, TouchdownSettings touchdown = {},
+  WalkingController(const GaitParameters* library, int count, const SupervisorConfig& supervisor, int initial_index,
+                    Leg initial_stance = kLeftLeg, TouchdownSettings touchdown = {},
                     const EstimationSettings& estimation = EstimationSettings{});
 
   struct Tick {

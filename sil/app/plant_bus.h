@@ -28,7 +28,7 @@ struct Inbox {
   bool have_command = false;
   std::int64_t commands = 0, bad_commands = 0;
   std::map<int, StepWindow> window_by_step;  // 1-based step index
-  int keep_steps = 0;  // record windows only for the first this many steps (0: all)
+  int keep_steps = 0;                        // record windows only for the first this many steps (0: all)
 
   // A command that answers state `seq`.
   bool answered(std::int64_t seq) const { return have_command && command.state_seq == seq; }

@@ -22,7 +22,8 @@ std::vector<cli::OptionSpec> optionSpecs() {
       {"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
       {"channel-prefix", true, "prefix of every channel name", "P"},
       {"payload-kg", true, "fixed true payload (default 0)", "KG"},
-      {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25+0.4:0 (STEP:KG at a step's start, STEP+SECONDS:KG within it)", "SPEC"},
+      {"payload-schedule", true,
+       "payload changes, e.g. 0:0,10:0.3,25+0.4:0 (STEP:KG at a step's start, STEP+SECONDS:KG within it)", "SPEC"},
       {"mode", true, "lockstep (default) or realtime", "MODE"},
       {"dt", true, "ODE time step (default: OdePlantOptions, sil/ode/README.md)", "S"},
       {"control-dt", true, "one tick (default 1e-3 s)", "S"},
@@ -31,7 +32,10 @@ std::vector<cli::OptionSpec> optionSpecs() {
       {"duration", true, "or after this much simulated time", "S"},
       {"controller", true, "start on this library controller's limit cycle (default 0)", "R"},
       {"command-timeout", true, "lockstep: give up when a command takes longer (default 2 s)", "S"},
-      {"command-stale-ms", true, "real time: zero torque once the newest command answers a state older than this, simulated (the motor drivers' watchdog; default 10)", "MS"},
+      {"command-stale-ms", true,
+       "real time: zero torque once the newest command answers a state older than this, simulated (the motor drivers' "
+       "watchdog; default 10)",
+       "MS"},
       {"angle-noise", true, "sensor noise on angles, rad (default 0)", "RAD"},
       {"rate-noise", true, "sensor noise on rates, rad/s (default 0)", "RAD/S"},
       {"quantization", true, "encoder resolution, rad (default 0)", "RAD"},
@@ -53,12 +57,18 @@ std::vector<cli::OptionSpec> optionSpecs() {
       {"push-ms", true, "the push's duration (default 100 ms)", "MS"},
       {"hole-at-m", true, "a hole in the ground from this world x (the start toe is at 0)", "M"},
       {"hole-width-m", true, "the hole's width (default 0: no hole)", "M"},
-      {"falls-only", false, "end the walk only when the robot is down (hip low, torso beyond its limit) or stalls: a scuff is a contact, stance slip is not limited (with a push or a hole, so the firmware's trips can fire)", ""},
+      {"falls-only", false,
+       "end the walk only when the robot is down (hip low, torso beyond its limit) or stalls: a scuff is a contact, "
+       "stance slip is not limited (with a push or a hole, so the firmware's trips can fire)",
+       ""},
       {"keep-steps", true, "per-step records kept for the report: the first N (default 0: all)", "N"},
       {"republish-ms", true, "lockstep: send the waiting state again this often (default 100)", "MS"},
       {"json", true, "write the walk report here (walk's format)", "FILE"},
       {"quiet", false, "no per-step output", ""},
-      {"key-file", true, "sign every state with this key file's newest key (firmware-keygen; the firmware, given the same file, then takes signed states only)", "FILE"},
+      {"key-file", true,
+       "sign every state with this key file's newest key (firmware-keygen; the firmware, given the same file, then "
+       "takes signed states only)",
+       "FILE"},
       {"no-truth", false, "do not publish PLANT_TRUTH (when nothing on the bus records or reads it: speed runs)", ""},
       {"help", false, "show this help", ""}};
   for (const cli::OptionSpec& o : robotProfileOptionSpecs()) specs.push_back(o);
@@ -84,7 +94,8 @@ int parseRun(cli::Args& args, SilPlantOptions& o) {
   if (o.control_dt_s < 1e-4 || o.control_dt_s > 0.01) return usageError("--control-dt must be within [1e-4, 0.01]");
   if (p.friction_mu <= 0) return usageError("--friction must be positive");
   if (steps < 1 || !isCount(steps)) return usageError("--steps must be a positive integer");
-  if (o.duration_s < 0 || o.command_timeout_s <= 0) return usageError("--duration must be >= 0 and --command-timeout > 0");
+  if (o.duration_s < 0 || o.command_timeout_s <= 0)
+    return usageError("--duration must be >= 0 and --command-timeout > 0");
   if (controller < 0 || controller >= gains::kGaitCount || !isCount(controller))
     return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
   if (o.unanswered_ms <= 0 || o.republish_ms <= 0) return usageError("--unanswered-ms and --republish-ms must be > 0");
@@ -171,8 +182,9 @@ int parseSilPlantOptions(int argc, char** argv, SilPlantOptions& o) {
   cli::Args args(optionSpecs());
   if (!args.parse(argc, argv)) return usageError(args.error());
   if (args.has("help")) {
-    std::cout << args.usage("sil-plant", "The ODE plant of the robot on LCM.\n"
-                                         "Exit codes: 0 all steps walked, 3 fall, 5 firmware stopped answering, 1 set-up, 2 usage.");
+    std::cout << args.usage("sil-plant",
+                            "The ODE plant of the robot on LCM.\n"
+                            "Exit codes: 0 all steps walked, 3 fall, 5 firmware stopped answering, 1 set-up, 2 usage.");
     return 0;
   }
   RobotProfileOptions robot_options;

@@ -3,24 +3,24 @@
 
 #include <string>
 
-#include "transport/operator_key.h"
 #include "ode/ode_plant_options.h"
 #include "payload_schedule.h"
 #include "robot_profile.h"
 #include "sensor_faults.h"
+#include "transport/operator_key.h"
 
 namespace biped::sim {
 
 struct SilPlantOptions {
   std::string lcm_url;
   std::string channel_prefix;
-  RobotProfile robot;         // the robot as it is (--robot and its options)
-  OdePlantOptions plant;      // time step, friction, truth errors, disturbances, step records kept
+  RobotProfile robot;     // the robot as it is (--robot and its options)
+  OdePlantOptions plant;  // time step, friction, truth errors, disturbances, step records kept
   plant::PayloadSchedule payload{0.0};
-  bool realtime = false;      // --mode realtime (else lockstep)
+  bool realtime = false;  // --mode realtime (else lockstep)
   int steps = 30;
-  double duration_s = 0.0;    // 0: until the steps are walked
-  int controller = 0;         // start on this library controller's limit cycle
+  double duration_s = 0.0;  // 0: until the steps are walked
+  int controller = 0;       // start on this library controller's limit cycle
   double command_timeout_s = 2.0;
   double command_stale_ms = 10.0;  // real time: zero torque on a command answering an older state
   double control_dt_s = 1e-3;
@@ -28,8 +28,8 @@ struct SilPlantOptions {
   TransportFaultOptions transport_faults;
   double unanswered_ms = 2.0;
   double republish_ms = 100.0;
-  int keep_steps = 0;         // per-step records kept (0: all)
-  std::string json_path;      // empty: no JSON report
+  int keep_steps = 0;     // per-step records kept (0: all)
+  std::string json_path;  // empty: no JSON report
   bool quiet = false;
   // PLANT_TRUTH each tick. Only a log or a harness reads it (the firmware never does), so a run
   // without one skips it: one send and a delivery to every socket on the bus fewer a tick.

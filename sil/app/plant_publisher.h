@@ -7,17 +7,17 @@
 #include <string>
 #include <vector>
 
-#include "transport/message_auth.h"
 #include "ode/ode_plant.h"
 #include "plant_bus.h"
 #include "plant_cli.h"
 #include "sensor_faults.h"
 #include "sensors/robot_sensors.h"
+#include "transport/message_auth.h"
 
 namespace biped::sim {
 
 struct PublishCounts {
-  std::int64_t states_sent = 0;  // every state message put on the bus (copies and re-sends too)
+  std::int64_t states_sent = 0;             // every state message put on the bus (copies and re-sends too)
   std::int64_t state_publish_failures = 0;  // of those, the ones LCM failed to send
   std::int64_t truth_publish_failures = 0;
   std::int64_t faulted_ticks = 0, lost = 0, duplicated = 0, reordered = 0, delayed = 0;
@@ -48,10 +48,10 @@ class PlantPublisher {
   TransportFaults transport_faults_;
   std::vector<std::uint8_t> buf_ = std::vector<std::uint8_t>(4096);
   std::vector<std::uint8_t> truth_buf_ = std::vector<std::uint8_t>(4096);
-  int state_len_ = 0;  // the last state as published (in buf_), for a re-send
+  int state_len_ = 0;                       // the last state as published (in buf_), for a re-send
   std::vector<std::uint8_t> held_message_;  // a state held back to be sent after the next one
   PublishCounts counts_;
-  bool sign_ = false;      // --key-file: every state signed (common/message_auth.h)
+  bool sign_ = false;  // --key-file: every state signed (common/message_auth.h)
   PreparedKey key_;
   std::string state_channel_;
   std::int64_t last_auth_us_ = 0;

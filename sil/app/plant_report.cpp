@@ -31,12 +31,14 @@ void printSummary(const PlantRun& run) {
     }
   const std::string fall = plant.failure().failed ? "FELL: " + plant.failure().reason : "no fall";
   const std::string lost = run.loop.firmware_lost ? ", FIRMWARE LOST: " + run.loop.lost_reason : "";
-  std::printf("sil-plant: %d/%d steps on ODE (%s), payload %s kg, %s, %.1f s simulated in %.1f s wall (%.1fx real time)%s\n",
-              plant.stepsCompleted(), o.steps, o.realtime ? "realtime" : "lockstep", o.payload.describe().c_str(),
-              fall.c_str(), plant.time(), run.loop.wall_s, plant.time() / run.loop.wall_s, lost.c_str());
+  std::printf(
+      "sil-plant: %d/%d steps on ODE (%s), payload %s kg, %s, %.1f s simulated in %.1f s wall (%.1fx real time)%s\n",
+      plant.stepsCompleted(), o.steps, o.realtime ? "realtime" : "lockstep", o.payload.describe().c_str(), fall.c_str(),
+      plant.time(), run.loop.wall_s, plant.time() / run.loop.wall_s, lost.c_str());
   if (run.loop.republished > 0)
-    std::printf("sil-plant: waited up to %.2f s for a command; re-sent the waiting state %lld time(s) (firmware restarted?)\n",
-                static_cast<double>(run.loop.longest_wait_ns) * 1e-9, static_cast<long long>(run.loop.republished));
+    std::printf(
+        "sil-plant: waited up to %.2f s for a command; re-sent the waiting state %lld time(s) (firmware restarted?)\n",
+        static_cast<double>(run.loop.longest_wait_ns) * 1e-9, static_cast<long long>(run.loop.republished));
 }
 
 void writePlantJson(std::ostream& o, const PlantRun& run) {
@@ -49,25 +51,32 @@ void writePlantJson(std::ostream& o, const PlantRun& run) {
     << ",\n  \"mode\": " << json::quoted(opt.realtime ? "realtime" : "lockstep")
     << ",\n  \"plant_dt_s\": " << json::number(opt.plant.dt_s)
     << ",\n  \"payload_kg\": " << json::number(opt.payload.massAtStep(0))
-    << ",\n  \"payload_schedule\": " << json::quoted(opt.payload.describe()) << ",\n  \"steps_requested\": " << opt.steps
-    << ",\n  \"steps_completed\": " << plant.stepsCompleted() << ",\n  \"fell\": " << (plant.failure().failed ? "true" : "false")
+    << ",\n  \"payload_schedule\": " << json::quoted(opt.payload.describe())
+    << ",\n  \"steps_requested\": " << opt.steps << ",\n  \"steps_completed\": " << plant.stepsCompleted()
+    << ",\n  \"fell\": " << (plant.failure().failed ? "true" : "false")
     << ",\n  \"fall_reason\": " << (plant.failure().failed ? json::quoted(plant.failure().reason) : "null")
     << ",\n  \"fall_time_s\": " << (plant.failure().failed ? json::number(plant.failure().time_s) : "null")
     << ",\n  \"firmware_lost\": " << (l.firmware_lost ? json::quoted(l.lost_reason) : "null")
     << ",\n  \"commands_received\": " << run.inbox.commands << ",\n  \"bad_commands\": " << run.inbox.bad_commands
     << ",\n  \"stale_command_ticks\": " << l.stale_command_ticks << ",\n  \"plant_stalls\": " << l.stalls
-    << ",\n  \"ticks_skipped\": " << l.ticks_skipped << ",\n  \"max_wakeup_late_s\": " << json::number(static_cast<double>(l.max_late_ns) * 1e-9) << ",\n  \"states_republished\": " << l.republished
+    << ",\n  \"ticks_skipped\": " << l.ticks_skipped
+    << ",\n  \"max_wakeup_late_s\": " << json::number(static_cast<double>(l.max_late_ns) * 1e-9)
+    << ",\n  \"states_republished\": " << l.republished
     << ",\n  \"longest_command_wait_s\": " << json::number(static_cast<double>(l.longest_wait_ns) * 1e-9)
     << ",\n  \"step_records_kept\": " << run.steps.size() << ",\n  \"states_sent\": " << p.states_sent
     << ",\n  \"state_publish_failures\": " << p.state_publish_failures
     << ",\n  \"truth_published\": " << (opt.publish_truth ? "true" : "false")
-    << ",\n  \"truth_publish_failures\": " << p.truth_publish_failures << ",\n  \"command_stale_ms\": " << json::number(opt.command_stale_ms)
-    << ",\n  \"faults\": {\"faulted_ticks\": " << p.faulted_ticks << ", \"lost\": " << p.lost << ", \"duplicated\": " << p.duplicated
-    << ", \"reordered\": " << p.reordered << ", \"delayed\": " << p.delayed << ", \"unanswered\": " << l.unanswered << "}"
+    << ",\n  \"truth_publish_failures\": " << p.truth_publish_failures
+    << ",\n  \"command_stale_ms\": " << json::number(opt.command_stale_ms)
+    << ",\n  \"faults\": {\"faulted_ticks\": " << p.faulted_ticks << ", \"lost\": " << p.lost
+    << ", \"duplicated\": " << p.duplicated << ", \"reordered\": " << p.reordered << ", \"delayed\": " << p.delayed
+    << ", \"unanswered\": " << l.unanswered << "}"
     << ",\n  \"disturbances\": {\"push_start_s\": " << (d.push_start_s >= 0 ? json::number(d.push_start_s) : "null")
-    << ", \"push_duration_s\": " << json::number(d.push_duration_s) << ", \"push_force_N\": " << json::number(d.push_force_N)
-    << ", \"hole_start_m\": " << json::number(d.hole_start_m) << ", \"hole_width_m\": " << json::number(d.hole_width_m) << "}"
-    << ",\n  \"sim_seconds\": " << json::number(plant.time()) << ",\n  \"wall_seconds\": " << json::number(l.wall_s) << ",\n";
+    << ", \"push_duration_s\": " << json::number(d.push_duration_s)
+    << ", \"push_force_N\": " << json::number(d.push_force_N) << ", \"hole_start_m\": " << json::number(d.hole_start_m)
+    << ", \"hole_width_m\": " << json::number(d.hole_width_m) << "}"
+    << ",\n  \"sim_seconds\": " << json::number(plant.time()) << ",\n  \"wall_seconds\": " << json::number(l.wall_s)
+    << ",\n";
   writeStepsJson(o, run.steps);
   o << "\n}\n";
 }

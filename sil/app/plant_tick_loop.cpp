@@ -36,7 +36,8 @@ bool waitForAnswer(const SilPlantOptions& o, std::int64_t seq, PlantBus& bus, Pl
     return true;
   }
   r.firmware_lost = running;
-  r.lost_reason = "no command for state " + std::to_string(seq) + " within " + std::to_string(o.command_timeout_s) + " s";
+  r.lost_reason =
+      "no command for state " + std::to_string(seq) + " within " + std::to_string(o.command_timeout_s) + " s";
   return false;
 }
 

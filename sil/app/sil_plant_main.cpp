@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
   const plant::PayloadSchedule schedule = o.payload;
   sim::OdePlant plant(o.plant, [schedule](int k, double t) { return schedule.massAt(k, t); });
   const GaitParameters& start = gains::kGaits[o.controller];
-  plant.reset(Eigen::Map<const Vec7<double>>(start.fixed_point), Eigen::Map<const Vec7<double>>(start.fixed_point + 7), kLeftLeg);
+  plant.reset(Eigen::Map<const Vec7<double>>(start.fixed_point), Eigen::Map<const Vec7<double>>(start.fixed_point + 7),
+              kLeftLeg);
   sim::PlantPublisher publisher(o, plant, bus);
 
   int controller = o.controller;  // the controller walking the plant's current step

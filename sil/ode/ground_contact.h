@@ -25,10 +25,10 @@
 
 #include <ode/ode.h>
 
-#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
 #include "ode/ground_profile.h"
 #include "ode/ode_robot.h"
+#include "sensing/sensed_state.h"
 
 namespace biped::sim::ode {
 

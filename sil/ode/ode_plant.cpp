@@ -33,7 +33,8 @@ OdePlant::OdePlant(OdePlantOptions options, PayloadAtStep payload_at_step)
   // Soft ground (the profile's soft-ground group): k and c as ODE's ERP = h k / (h k + c) and
   // CFM = 1 / (h k + c) at the nominal step.
   double erp = options_.contact_erp, cfm = options_.contact_cfm;
-  const double k = options_.truth_errors.soft_ground_stiffness_N_per_m, c = options_.truth_errors.soft_ground_damping_Ns_per_m;
+  const double k = options_.truth_errors.soft_ground_stiffness_N_per_m,
+               c = options_.truth_errors.soft_ground_damping_Ns_per_m;
   if (k > 0.0) {
     erp = options_.dt_s * k / (options_.dt_s * k + c);
     cfm = 1.0 / (options_.dt_s * k + c);
@@ -61,7 +62,8 @@ void OdePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg stance) 
       robot_->place(turned, qd, stance, 0.0, options_.initial_toe_height_m);
     }
   }
-  for (int p = 0; p < kNumPhysicalJoints; ++p) robot_->setRotor(p, ode::jointAngle(*robot_, p), ode::jointRate(*robot_, p));
+  for (int p = 0; p < kNumPhysicalJoints; ++p)
+    robot_->setRotor(p, ode::jointAngle(*robot_, p), ode::jointRate(*robot_, p));
   rotors_preloaded_ = false;
   stance_ = stance;
   time_ = 0.0;
@@ -154,7 +156,7 @@ bool OdePlant::integrate(const double torque[kNumPhysicalJoints], double h, Vec7
       if (in_contact[leg]) continue;
       const Vec2<double> toe1 = ode::toePosition(*robot_, leg);
       const double z1 = ground_.relative(toe1)[1];  // above the ground under it (world z when flat)
-      if (!onGround(toe1)) continue;  // above the ground, or over a hole
+      if (!onGround(toe1)) continue;                // above the ground, or over a hole
       // Linear in the toe height. z0 > 0 for a toe without contact, except one that the shortened
       // step before went a hair through the plane as well: that one lands at once.
       const double t = z0[leg] > 0.0 ? remaining * z0[leg] / (z0[leg] - z1) : 0.0;

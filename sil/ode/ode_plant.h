@@ -46,7 +46,7 @@ class OdePlant final : public Plant {
   Vec2<double> hipPosition() const;
   Vec2<double> toeVelocity(Leg leg) const;
   Vec2<double> contactForce(Leg leg) const { return contact_->force(leg); }  // ground on toe, last ODE step
-  double mechanicalEnergy() const;  // T + V of all bodies, V = 0 at the ground
+  double mechanicalEnergy() const;                                           // T + V of all bodies, V = 0 at the ground
   double payloadBodyMass() const { return robot_->payloadBodyMass(); }
   void modelState(Vec7<double>& q, Vec7<double>& qd) const;  // current stance leg's coordinates
   // The state (old stance leg's coordinates) just before the last touchdown's impact, at the

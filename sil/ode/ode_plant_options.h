@@ -11,13 +11,14 @@ namespace biped::sim {
 // The robot as it is: what differs from the firmware's canonical model (the parameter table with
 // its actuators) and the firmware cannot know. All 1: the plant is the canonical model. Filled by
 // the robot profiles (--robot, sil/ode/README.md); indices are physical joints and ODE bodies.
-inline constexpr int kNumRobotBodies = 7;  // torso, left femur, left tibia, right femur, right tibia, upper arm, forearm
+inline constexpr int kNumRobotBodies =
+    7;  // torso, left femur, left tibia, right femur, right tibia, upper arm, forearm
 struct PlantTruthErrors {
-  double friction_scale[kNumPhysicalJoints] = {1, 1, 1, 1, 1, 1};         // true / nominal friction (Coulomb and viscous)
+  double friction_scale[kNumPhysicalJoints] = {1, 1, 1, 1, 1, 1};  // true / nominal friction (Coulomb and viscous)
   double torque_constant_scale[kNumPhysicalJoints] = {1, 1, 1, 1, 1, 1};  // delivered / commanded torque
   double mass_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};
-  double inertia_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};     // about the body's own COM
-  double com_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};         // COM distance from the proximal joint
+  double inertia_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};  // about the body's own COM
+  double com_scale[kNumRobotBodies] = {1, 1, 1, 1, 1, 1, 1};      // COM distance from the proximal joint
 
   // The harsh profile's plant errors (sil/ode/README.md, "Robot profiles"), outside the forms the
   // firmware's model has. All zero: off, and the plant is exactly the one without them.
@@ -25,8 +26,8 @@ struct PlantTruthErrors {
   double femur_length_delta_m[2] = {0, 0};
   double tibia_length_delta_m[2] = {0, 0};
   // payload-geometry: the payload's centre of mass is off the model's hand point along the forearm
-  // (positive toward the elbow: the link's direction u) and across it (the forearm body's x, m), and it is a body with its own inertia about
-  // its centre of mass (kg m^2 per kg of payload: a box of sides a, b gives (a^2 + b^2) / 12).
+  // (positive toward the elbow: the link's direction u) and across it (the forearm body's x, m), and it is a body with
+  // its own inertia about its centre of mass (kg m^2 per kg of payload: a box of sides a, b gives (a^2 + b^2) / 12).
   double grasp_along_m = 0.0;
   double grasp_across_m = 0.0;
   double payload_inertia_per_kg_m2 = 0.0;
@@ -34,7 +35,7 @@ struct PlantTruthErrors {
   // falling to Coulomb over the Stribeck velocity) instead of the fit's tanh; backlash at the output
   // (rad, the whole dead band) with a torsional gear spring-damper between rotor and link; the
   // motor's torque limited linearly to zero at the no-load speed (joint side, rad/s).
-  double breakaway_ratio[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};   // 0: the fit's friction form
+  double breakaway_ratio[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};  // 0: the fit's friction form
   double stribeck_velocity_radps[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};
   double backlash_rad[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};
   double gear_stiffness_Nm_per_rad[kNumPhysicalJoints] = {0, 0, 0, 0, 0, 0};  // 0: rigid gear (no backlash either)

@@ -13,13 +13,20 @@ namespace biped::sim::ode {
 Part partOfLink(LinkId link, Leg stance) {
   const bool left = stance == kLeftLeg;
   switch (link) {
-    case kTorso: return Part::kTorso;
-    case kStanceFemur: return left ? Part::kLeftFemur : Part::kRightFemur;
-    case kStanceTibia: return left ? Part::kLeftTibia : Part::kRightTibia;
-    case kSwingFemur: return left ? Part::kRightFemur : Part::kLeftFemur;
-    case kSwingTibia: return left ? Part::kRightTibia : Part::kLeftTibia;
-    case kUpperArm: return Part::kUpperArm;
-    default: return Part::kForearm;
+    case kTorso:
+      return Part::kTorso;
+    case kStanceFemur:
+      return left ? Part::kLeftFemur : Part::kRightFemur;
+    case kStanceTibia:
+      return left ? Part::kLeftTibia : Part::kRightTibia;
+    case kSwingFemur:
+      return left ? Part::kRightFemur : Part::kLeftFemur;
+    case kSwingTibia:
+      return left ? Part::kRightTibia : Part::kLeftTibia;
+    case kUpperArm:
+      return Part::kUpperArm;
+    default:
+      return Part::kForearm;
   }
 }
 
@@ -140,7 +147,8 @@ void OdeRobot::place(const Vec7<double>& q, const Vec7<double>& qd, Leg stance, 
     placeBody(part, toe_x + p[0], toe_z + p[1], phi[link], v[0], v[1], t.omega[link]);
   };
   for (const BodyDescription& d : kBodies)
-    put(partOfLink(d.link, stance), d.link == kForearm ? forearmWithPayloadCom(payload_kg_) : comFromHip(d, stance), d.link);
+    put(partOfLink(d.link, stance), d.link == kForearm ? forearmWithPayloadCom(payload_kg_) : comFromHip(d, stance),
+        d.link);
 }
 
 PointCoefficients OdeRobot::comFromHip(const BodyDescription& d, Leg stance) const {

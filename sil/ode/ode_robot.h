@@ -13,10 +13,10 @@
 
 #include <array>
 
-#include "sensing/sensed_state.h"
 #include "model/body_points.h"
 #include "model/coordinates.h"
 #include "ode/ode_plant_options.h"
+#include "sensing/sensed_state.h"
 
 namespace biped::sim::ode {
 
@@ -115,7 +115,7 @@ class OdeRobot {
   std::array<dBodyID, kNumParts> bodies_{};
   std::array<dJointID, kNumPhysicalJoints> hinges_{};
   double forearm_mass_ = 0.0, forearm_inertia_ = 0.0;  // the forearm's own (with truth errors)
-  PointCoefficients forearm_com_{};                      // the forearm's own COM, from the hip
+  PointCoefficients forearm_com_{};                    // the forearm's own COM, from the hip
   double payload_kg_ = 0.0;
   double rotor_angle_[kNumPhysicalJoints] = {}, rotor_rate_[kNumPhysicalJoints] = {};
   dVector3 toe_local_[2] = {};

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "sensing/joint_map.h"
 #include "model/actuators.h"
 #include "model/robot_parameters.h"
+#include "sensing/joint_map.h"
 
 namespace biped::sim::ode {
 namespace {
@@ -44,7 +44,9 @@ double torsoPitch(const OdeRobot& robot) {
 
 double torsoPitchRate(const OdeRobot& robot) { return dBodyGetAngularVel(robot.body(Part::kTorso))[1]; }
 
-double jointAngle(const OdeRobot& robot, int physical_joint) { return dJointGetHingeAngle(robot.hinge(physical_joint)); }
+double jointAngle(const OdeRobot& robot, int physical_joint) {
+  return dJointGetHingeAngle(robot.hinge(physical_joint));
+}
 
 double jointRate(const OdeRobot& robot, int physical_joint) {
   return dJointGetHingeAngleRate(robot.hinge(physical_joint));

@@ -2,9 +2,9 @@
 // model-coordinate state for a given stance leg, the sensors, and the mechanical energy.
 #pragma once
 
-#include "sensing/sensed_state.h"
 #include "model/coordinates.h"
 #include "ode/ode_robot.h"
+#include "sensing/sensed_state.h"
 
 namespace biped::sim::ode {
 

@@ -28,7 +28,8 @@ void ReferencePlant::reset(const Vec7<double>& q, const Vec7<double>& qd, Leg st
 
 ReferencePlant::State ReferencePlant::derivative(const State& x, const ModelTorqueLaw& law) const {
   const Vec6<double> u = law(x.q, x.qd);  // motor torques; the joints get them less friction
-  const Vec7<double> qdd = forwardDynamics<double>(x.q, x.qd, Vec6<double>(u - nominalJointFriction(x.qd)), current_.payload_kg);
+  const Vec7<double> qdd =
+      forwardDynamics<double>(x.q, x.qd, Vec6<double>(u - nominalJointFriction(x.qd)), current_.payload_kg);
   double power = 0.0;
   for (int i = 0; i < kNumActuated; ++i) power += std::abs(u[i] * x.qd[i]);
   return {x.qd, qdd, power, u.squaredNorm()};
@@ -140,7 +141,8 @@ void ReferencePlant::checkStep(const ModelTorqueLaw& law) {
   if (std::abs(toe[0]) <= options_.clearance_window_m)
     current_.min_swing_clearance_m = std::min(current_.min_swing_clearance_m, toe[1]);
   if (fz <= 0.0) return fail("stance foot lift-off (normal force " + std::to_string(fz) + " N)");
-  if (std::abs(fx) > options_.friction_mu * fz) return fail("stance foot slip (friction ratio " + std::to_string(std::abs(fx) / fz) + ")");
+  if (std::abs(fx) > options_.friction_mu * fz)
+    return fail("stance foot slip (friction ratio " + std::to_string(std::abs(fx) / fz) + ")");
   if (pointPosition<double>(pinned::kHip, t)[1] < options_.min_hip_height_m) return fail("fall: hip too low");
   if (std::abs(q_[kTorsoPitch]) > options_.max_torso_pitch_rad) return fail("fall: torso pitch beyond limit");
   if (time_ - step_start_ > options_.max_step_duration_s) return fail("stall: step took too long");

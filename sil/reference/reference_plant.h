@@ -9,16 +9,16 @@
 #include <vector>
 
 #include "failure_limits.h"
-#include "sensing/sensed_state.h"
 #include "model/model.h"
 #include "payload_schedule.h"
 #include "plant_interface.h"
+#include "sensing/sensed_state.h"
 
 namespace biped::plant {
 
 struct ReferencePlantOptions {
   double dt_s = 1e-4;
-  double friction_mu = 0.8;          // stance foot slips beyond this ratio
+  double friction_mu = 0.8;  // stance foot slips beyond this ratio
   // Failures: sil/failure_limits.h (the same limits as the ODE plant).
   double min_hip_height_m = sim::kPlantFailureLimits.min_hip_height_m;
   double max_torso_pitch_rad = sim::kPlantFailureLimits.max_torso_pitch_rad;

@@ -16,7 +16,8 @@ class Accelerometer {
  public:
   Accelerometer(double noise_density, double bias_max, double rate_hz, std::uint64_t seed)
       : sigma_(noise_density * std::sqrt(rate_hz)), rng_(seed) {
-    for (double& b : bias_) b = bias_max > 0.0 ? std::uniform_real_distribution<double>(-bias_max, bias_max)(rng_) : 0.0;
+    for (double& b : bias_)
+      b = bias_max > 0.0 ? std::uniform_real_distribution<double>(-bias_max, bias_max)(rng_) : 0.0;
   }
   void read(const double (&specific_force)[2], double (&out)[2]) {
     for (int i = 0; i < 2; ++i) {

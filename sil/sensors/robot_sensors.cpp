@@ -7,7 +7,14 @@ namespace biped::sim {
 namespace {
 
 // Random streams (sensor_settings.h, streamSeed).
-enum Stream : std::uint64_t { kGyroStream, kAccelStream, kPitchStream, kOffsetStream, kLeftContactStream, kRightContactStream };
+enum Stream : std::uint64_t {
+  kGyroStream,
+  kAccelStream,
+  kPitchStream,
+  kOffsetStream,
+  kLeftContactStream,
+  kRightContactStream
+};
 // The harsh profile's (imu-harsh, contacts-harsh): streams of their own, so the ones above draw the same.
 enum HarshStream : std::uint64_t { kVibrationStream = 10, kLeftThresholdStream, kRightThresholdStream };
 
@@ -32,8 +39,10 @@ RobotSensors::RobotSensors(const SensorSettings& s, double rate_hz, std::uint64_
       harsh_(s.harsh()),
       vibration_(s.vibration_gyro_radps, s.vibration_accel_mps2, s.vibration_hz, s.vibration_decay_s,
                  streamSeed(seed, kVibrationStream)),
-      threshold_{ThresholdContact(s.contact_threshold_N, s.contact_lag_s, s.contact_miss_prob, streamSeed(seed, kLeftThresholdStream)),
-                 ThresholdContact(s.contact_threshold_N, s.contact_lag_s, s.contact_miss_prob, streamSeed(seed, kRightThresholdStream))} {}
+      threshold_{ThresholdContact(s.contact_threshold_N, s.contact_lag_s, s.contact_miss_prob,
+                                  streamSeed(seed, kLeftThresholdStream)),
+                 ThresholdContact(s.contact_threshold_N, s.contact_lag_s, s.contact_miss_prob,
+                                  streamSeed(seed, kRightThresholdStream))} {}
 
 SensedState RobotSensors::sample(const SensorTruth& t) {
   SensedState s;
@@ -49,7 +58,8 @@ SensedState RobotSensors::sample(const SensorTruth& t) {
   if (harsh_) {
     // A true contact that closes is a touchdown (not the first sample's standing foot).
     for (int leg = 0; leg < 2; ++leg) {
-      if (have_last_contact_ && t.foot_contact[leg] && !last_contact_[leg] && vibration_.on()) vibration_.touchdown(t.time_s);
+      if (have_last_contact_ && t.foot_contact[leg] && !last_contact_[leg] && vibration_.on())
+        vibration_.touchdown(t.time_s);
       last_contact_[leg] = t.foot_contact[leg];
     }
     have_last_contact_ = true;
@@ -71,7 +81,8 @@ SensedState RobotSensors::sample(const SensorTruth& t) {
   }
   accel_.read(f, s.accel);
   for (int leg = 0; leg < 2; ++leg) {
-    const bool c = harsh_ ? threshold_[leg].read(t.foot_contact[leg], t.foot_force_N[leg], t.time_s) : t.foot_contact[leg];
+    const bool c =
+        harsh_ ? threshold_[leg].read(t.foot_contact[leg], t.foot_force_N[leg], t.time_s) : t.foot_contact[leg];
     s.foot_contact[leg] = contact_[leg].read(c, t.time_s);
   }
   SensedState out = delay_.push(s);

@@ -4,7 +4,8 @@
 
 namespace biped::sim {
 
-template <typename T> class SampleDelay {
+template <typename T>
+class SampleDelay {
  public:
   explicit SampleDelay(int ticks) : ticks_(ticks > 0 ? 1 : 0) {}
   T push(const T& sample) {

@@ -19,8 +19,8 @@ struct SensorSettings {
   double imu_offset_max = 0;       // rad, mounting offset uniform in [-max, max]
   bool imu_offset_fixed = false;   // use imu_offset_rad instead of a draw
   double imu_offset_rad = 0;
-  double contact_bounce_s = 0;     // the switch chatters this long after every true change
-  int latency_ticks = 0;           // 0 or 1: samples reach the bus this many ticks late
+  double contact_bounce_s = 0;  // the switch chatters this long after every true change
+  int latency_ticks = 0;        // 0 or 1: samples reach the bus this many ticks late
 
   // The harsh profile's sensor errors (sil/ode/README.md, "Robot profiles"); all zero: off.
   // kinematics: each encoder reads angle + its zero offset (rad, physical joint order).

@@ -42,7 +42,8 @@ TEST(ControlLaw, ProducesTheCommandedOutputDynamics) {
   };
   const DynamicsTerms<double> d = computeDynamicsTerms<double>(q, qd);
   EXPECT_LT((c.friction - nominalJointFriction(qd)).cwiseAbs().maxCoeff(), 1e-15);
-  const Vec7<double> qdd = d.M(p).llt().solve(inputForce<double>(Vec6<double>(c.u - nominalJointFriction(qd))) - d.h(p));
+  const Vec7<double> qdd =
+      d.M(p).llt().solve(inputForce<double>(Vec6<double>(c.u - nominalJointFriction(qd))) - d.h(p));
   const double e = 1e-4;
   auto at = [&](double t) { return Vec7<double>(q + qd * t + 0.5 * qdd * t * t); };
   const Vec6<double> ydd = (outputs(at(e)) - 2 * outputs(at(0)) + outputs(at(-e))) / (e * e);

@@ -42,7 +42,7 @@ TEST(JointVelocityFilter, DelayAndGainAtStepFrequencies) {
   std::printf("2 Hz sine, amplitude 3.77 rad/s: error %.3e rad/s, against the delayed derivative (%.2f ms) %.3e\n",
               worst, 1e3 * f.lowFrequencyDelay(), worst_delayed);
   EXPECT_NEAR(f.lowFrequencyDelay(), 1.125e-3, 1e-5);  // 2 zeta / wc at the default 200 Hz
-  EXPECT_LT(worst_delayed, 0.01 * worst);  // the error is the documented delay, nothing else
+  EXPECT_LT(worst_delayed, 0.01 * worst);              // the error is the documented delay, nothing else
 }
 
 TEST(JointVelocityFilter, QuantizationNoiseIsSmall) {

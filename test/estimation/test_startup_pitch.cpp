@@ -34,7 +34,9 @@ FirstSteps walkTwoSteps(std::uint64_t seed, int controller) {
   while (rig.walking(2)) {
     const SensedState s = rig.sample();
     const WalkingController::Tick t = rig.controller().tick(s);
-    if (t.step == 0) r.max_pitch_error = std::max(r.max_pitch_error, std::abs(t.estimated.torso_pitch - rig.truthOfSample().torso_pitch));
+    if (t.step == 0)
+      r.max_pitch_error =
+          std::max(r.max_pitch_error, std::abs(t.estimated.torso_pitch - rig.truthOfSample().torso_pitch));
     rig.advance(t.command);
   }
   r.steps = rig.plant().stepsCompleted();

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include "estimation/state_estimator.h"
-
 #include "estimation/toe_line_pitch.h"
 #include "gait_library.h"
 #include "sensing/joint_map.h"

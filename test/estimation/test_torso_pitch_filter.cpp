@@ -68,8 +68,9 @@ TEST(TorsoPitchFilter, EstimatesPitchBiasAndOffsetOverSeeds) {
     EXPECT_LT(e.offset_error, 1e-3) << "seed " << seed;
     EXPECT_LT(e.bias_error, 5e-4) << "seed " << seed;
   }
-  std::printf("20 seeds, worst: pitch RMS %.2e rad, offset error %.2e rad, bias error %.2e rad/s, rate RMS %.2e rad/s\n",
-              worst_pitch, worst_offset, worst_bias, worst_rate);
+  std::printf(
+      "20 seeds, worst: pitch RMS %.2e rad, offset error %.2e rad, bias error %.2e rad/s, rate RMS %.2e rad/s\n",
+      worst_pitch, worst_offset, worst_bias, worst_rate);
 }
 
 TEST(TorsoPitchFilter, SkipsBadInput) {

@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "transport/message_auth.h"
-#include "transport/lcm_io.h"
-#include "transport/operator_key.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"
 #include "support/allocation_counter.h"
+#include "transport/lcm_io.h"
+#include "transport/message_auth.h"
+#include "transport/operator_key.h"
 
 namespace biped {
 namespace {
@@ -82,7 +82,7 @@ TEST_F(CommandAuthTest, ARecordedArmReplayedLaterIsRejectedAsAReplay) {
   Receiver r(ringOf({key1_}));
   const Bytes recorded = signedArm(key1_, kNow);
   ASSERT_EQ(r.feed(recorded), AuthOutcome::kAccepted);
-  EXPECT_EQ(r.feed(recorded, kNow + 200000), AuthOutcome::kReplay);  // 0.2 s later, byte for byte
+  EXPECT_EQ(r.feed(recorded, kNow + 200000), AuthOutcome::kReplay);                    // 0.2 s later, byte for byte
   EXPECT_EQ(r.feed(signedArm(key1_, kNow - 1), kNow + 200000), AuthOutcome::kReplay);  // older than the last
   EXPECT_EQ(r.rx.armRequests(), 1);
   // Much later it is outside the window; and a firmware started after it was signed refuses it.
@@ -106,9 +106,12 @@ TEST_F(CommandAuthTest, EveryOneBitChangeIsRejectedAndAChangedBodyIsABadSignatur
       ASSERT_NE(a, AuthOutcome::kAccepted) << "byte " << byte << " bit " << bit;
       EXPECT_EQ(r.rx.armRequests() + r.rx.disarmRequests(), 0);
       const bool key_id = byte >= 25 && byte < 29;
-      if (byte < 8) EXPECT_EQ(a, AuthOutcome::kMalformed);  // another type's fingerprint
-      else if (key_id) EXPECT_EQ(a, AuthOutcome::kUnknownKey);
-      else EXPECT_EQ(a, AuthOutcome::kBadSignature) << "byte " << byte << " bit " << bit;
+      if (byte < 8)
+        EXPECT_EQ(a, AuthOutcome::kMalformed);  // another type's fingerprint
+      else if (key_id)
+        EXPECT_EQ(a, AuthOutcome::kUnknownKey);
+      else
+        EXPECT_EQ(a, AuthOutcome::kBadSignature) << "byte " << byte << " bit " << bit;
       bad_signature += a == AuthOutcome::kBadSignature;
     }
   }
@@ -124,7 +127,7 @@ TEST_F(CommandAuthTest, UnsignedForeignAndUnknownKeysAreRejected) {
   EXPECT_EQ(r.feed(b), AuthOutcome::kUnknownKey);  // unsigned: key id 0, no MAC
   m.auth.key_id = 1;
   m.encode(b.data(), 0, static_cast<int>(b.size()));
-  EXPECT_EQ(r.feed(b), AuthOutcome::kBadSignature);  // the right key id, no MAC
+  EXPECT_EQ(r.feed(b), AuthOutcome::kBadSignature);                              // the right key id, no MAC
   EXPECT_EQ(r.feed(Bytes(b.begin(), b.begin() + 25)), AuthOutcome::kMalformed);  // the old, unsigned size
   Bytes longer = b;
   longer.push_back(0);
@@ -207,7 +210,8 @@ biped_lcm::robot_state_t plausibleState(std::int64_t seq) {
 
 Bytes encodeState(biped_lcm::robot_state_t s, const OperatorKey* key) {
   Bytes b(512);
-  if (key == nullptr) b.resize(static_cast<std::size_t>(s.encode(b.data(), 0, static_cast<int>(b.size()))));
+  if (key == nullptr)
+    b.resize(static_cast<std::size_t>(s.encode(b.data(), 0, static_cast<int>(b.size()))));
   else
     b.resize(static_cast<std::size_t>(
         signMessage(s, *key, 1000, realtimeUs(), "STATE", b.data(), static_cast<int>(b.size()))));
@@ -270,7 +274,7 @@ class KeyFileTest : public CommandAuthTest {
 TEST_F(KeyFileTest, WrittenWithMode0600AndReadBack) {
   std::string error;
   ASSERT_TRUE(writeOperatorKeys(path_, ringOf({key1_}), false, error)) << error;
-  struct stat st{};
+  struct stat st {};
   ASSERT_EQ(stat(path_.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 0777, 0600u);
   EXPECT_FALSE(writeOperatorKeys(path_, ringOf({key1_}), false, error));  // never replaced by accident
@@ -334,7 +338,8 @@ TEST_F(KeyFileTest, TheFirmwareRefusesAWorldReadableKeyFile) {
   EXPECT_NE(text.find("chmod 600"), std::string::npos) << text;
   // A missing --key-file is an error too (a missing default file is not: every command is then rejected).
   const int rc2 = std::system((std::string(FIRMWARE_BIN) + " --lcm-url memq:// --duration 0.05 --key-file " + dir_ +
-                               "/none 2> /dev/null > /dev/null").c_str());
+                               "/none 2> /dev/null > /dev/null")
+                                  .c_str());
   ASSERT_TRUE(WIFEXITED(rc2));
   EXPECT_EQ(WEXITSTATUS(rc2), 1);
 }

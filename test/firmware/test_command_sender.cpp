@@ -10,12 +10,12 @@
 #include <thread>
 #include <vector>
 
-#include "channels.h"
-#include "transport/command_sender.h"
-#include "transport/lcm_io.h"
 #include "biped_lcm/robot_state_t.hpp"
+#include "channels.h"
 #include "gait_library.h"
 #include "support/allocation_counter.h"
+#include "transport/command_sender.h"
+#include "transport/lcm_io.h"
 
 namespace biped {
 namespace {
@@ -75,7 +75,7 @@ TEST(CommandSender, CountsTheCommandsANewerOneOverwrote) {
   std::string error;
   ASSERT_TRUE(sender.start(kUrl, "TEST_CMDSEND_COMMAND", error)) << error;
   for (int i = 1; i <= 2000; ++i) sender.post(command(i), monotonicNs());  // far faster than a send
-  sender.stop();  // sends the newest one still in the slot
+  sender.stop();                                                           // sends the newest one still in the slot
   EXPECT_EQ(sender.posted(), 2000);
   EXPECT_EQ(sender.sent() + sender.failures() + sender.superseded(), 2000);
   EXPECT_GE(sender.sent(), 1);
@@ -150,7 +150,8 @@ TEST(LockstepReceiver, HandlesStatesOnTheWaitingThreadAndTimesOutWithoutOne) {
   InputValidator validator;
   LcmStateReceiver receiver{mailbox, validator};
   std::string error;
-  ASSERT_TRUE(receiver.start(kUrl, "TEST_LOCKSTEP_STATE", "TEST_LOCKSTEP_ARM", LcmStateReceiver::ReceiveOn::kCaller, error))
+  ASSERT_TRUE(
+      receiver.start(kUrl, "TEST_LOCKSTEP_STATE", "TEST_LOCKSTEP_ARM", LcmStateReceiver::ReceiveOn::kCaller, error))
       << error;
   EXPECT_FALSE(receiver.hasOwnThread());
 

@@ -4,11 +4,11 @@
 
 #include <random>
 
-#include "commander/firmware_core.h"
-#include "transport/lcm_io.h"
 #include "biped_lcm/motor_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "commander/firmware_core.h"
 #include "gait_library.h"
+#include "transport/lcm_io.h"
 
 namespace biped {
 namespace {
@@ -137,7 +137,8 @@ TEST(InputResync, RestartedPublisherIsAcceptedAfterStaleness) {
   std::int64_t now = 1'000'000'000;
   for (std::int64_t seq = 1; seq <= 500; ++seq, now += 1'000'000) ASSERT_TRUE(v.accept(received(seq, seq * 1000, now)));
   std::int64_t seq = 1;
-  for (; now <= 1'000'000'000 + 499'000'000 + 20'000'000; ++seq, now += 1'000'000) EXPECT_FALSE(v.accept(received(seq, seq * 1000, now)));
+  for (; now <= 1'000'000'000 + 499'000'000 + 20'000'000; ++seq, now += 1'000'000)
+    EXPECT_FALSE(v.accept(received(seq, seq * 1000, now)));
   EXPECT_GT(v.drops(DropReason::kOldSeq), 15);
   EXPECT_EQ(v.drops(DropReason::kResyncing), 0);
   // Stale now: the new stream proves itself over kResyncMessages messages, then is the stream.
@@ -166,7 +167,8 @@ TEST(InputResync, OneForeignMessageNeverLocksOutTheStream) {
   EXPECT_EQ(v.resyncs(), 0);
   // Foreign messages that do not follow each other never make a stream.
   now += 100'000'000;
-  for (int i = 0; i < 10; ++i) EXPECT_FALSE(v.accept(received((std::int64_t{1} << 40) * (i % 2 ? 1 : 3), 5'000'000'000 * (i + 1), now + i)));
+  for (int i = 0; i < 10; ++i)
+    EXPECT_FALSE(v.accept(received((std::int64_t{1} << 40) * (i % 2 ? 1 : 3), 5'000'000'000 * (i + 1), now + i)));
   EXPECT_EQ(v.resyncs(), 0);
 }
 
@@ -203,7 +205,7 @@ TEST(FirmwareInput, ImuFieldsAreValidated) {
   in.feed(encode(s));
   ReceivedState latest;
   ASSERT_NE(in.mailbox.readIfNewer(0, latest), 0u);
-  EXPECT_EQ(latest.state.torso_pitch_rate, -0.5);  // the firmware's pitch rate is the gyro
+  EXPECT_EQ(latest.state.torso_pitch_rate, -0.5);    // the firmware's pitch rate is the gyro
   EXPECT_EQ(latest.state.torso_pitch, s.imu_pitch);  // and its pitch the IMU's own
   EXPECT_EQ(latest.state.accel[0], 1.5);
 }

@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "app/firmware_loop.h"
-#include "platform/stack_watermark.h"
 #include "biped_lcm/robot_state_t.hpp"
 #include "channels.h"
 #include "gait_library.h"
 #include "ode/ode_plant.h"
+#include "platform/stack_watermark.h"
 #include "support/allocation_counter.h"
 
 namespace biped {
@@ -208,7 +208,8 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend s
   if (send == CommandSend::kLoop) {
     EXPECT_EQ(loop.commandsSuperseded(), 0);
   }
-  EXPECT_LE(static_cast<double>(loop.commandsSuperseded()), 0.01 * expected + static_cast<double>(sleeper.lost_periods));
+  EXPECT_LE(static_cast<double>(loop.commandsSuperseded()),
+            0.01 * expected + static_cast<double>(sleeper.lost_periods));
 }
 
 TEST(FirmwareLoop, WalksAtOneKilohertzWithoutAllocating) { runTimed(1000, 4, SupervisorMode::kBracket); }

@@ -29,7 +29,8 @@ TEST(FirmwareOptions, RecordGivesBackTheCommandLine) {
   EXPECT_EQ(r.library_hash, 0x1234);
   EXPECT_FALSE(r.args_truncated);
   const std::vector<std::string> back = firmwareConfigArgs(r);
-  EXPECT_EQ(back, (std::vector<std::string>{"--clock", "lockstep", "--supervisor", "bank9", "--arm-at-start", "--stale-ms=300"}));
+  EXPECT_EQ(back, (std::vector<std::string>{"--clock", "lockstep", "--supervisor", "bank9", "--arm-at-start",
+                                            "--stale-ms=300"}));
 }
 
 TEST(FirmwareOptions, LongCommandLineIsCutAndSaysSo) {

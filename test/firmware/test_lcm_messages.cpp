@@ -10,7 +10,8 @@
 
 namespace {
 
-template <typename M> M roundTrip(const M& m) {
+template <typename M>
+M roundTrip(const M& m) {
   std::vector<std::uint8_t> buf(m.getEncodedSize());
   EXPECT_EQ(m.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
   M out{};

@@ -35,7 +35,8 @@ double bodyKineticEnergy(const Vec7<double>& q, const Vec7<double>& qd, double p
 double bodyPotentialEnergy(const Vec7<double>& q, double p) {
   const LinkTrig<double> t(q, Vec7<double>::Zero());
   double V = 0.0;
-  for (const BodyDescription& b : kBodies) V += b.mass_kg * params::kGravity * pointPosition<double>(fromStanceToe(b.com_from_hip), t)[1];
+  for (const BodyDescription& b : kBodies)
+    V += b.mass_kg * params::kGravity * pointPosition<double>(fromStanceToe(b.com_from_hip), t)[1];
   return V + p * params::kGravity * pointPosition<double>(pinned::kHand, t)[1];
 }
 
@@ -82,7 +83,8 @@ TEST(Bias, MatchesFiniteDifferenceLagrangian) {
     for (int i = 0; i < 7; ++i) {
       const Vec7<double> d = Vec7<double>::Unit(i) * e;
       const Mat7<double> dM_dqi =
-          (computeDynamicsTerms<double>(s.q + d, s.qd).M(p) - computeDynamicsTerms<double>(s.q - d, s.qd).M(p)) / (2 * e);
+          (computeDynamicsTerms<double>(s.q + d, s.qd).M(p) - computeDynamicsTerms<double>(s.q - d, s.qd).M(p)) /
+          (2 * e);
       mdot_qd += dM_dqi * s.qd * s.qd[i];
       dT[i] = (bodyKineticEnergy(s.q + d, s.qd, p) - bodyKineticEnergy(s.q - d, s.qd, p)) / (2 * e);
       dV[i] = (bodyPotentialEnergy(s.q + d, p) - bodyPotentialEnergy(s.q - d, p)) / (2 * e);

@@ -24,7 +24,9 @@ Augmented derivative(const Augmented& x, double t, double p, const TorqueLaw& la
   return {x.qd, s.qdd, u.dot(x.qd.head<6>())};
 }
 
-Augmented axpy(const Augmented& x, double a, const Augmented& k) { return {x.q + a * k.q, x.qd + a * k.qd, x.work + a * k.work}; }
+Augmented axpy(const Augmented& x, double a, const Augmented& k) {
+  return {x.q + a * k.q, x.qd + a * k.qd, x.work + a * k.work};
+}
 
 Augmented rk4Step(const Augmented& x, double t, double dt, double p, const TorqueLaw& law) {
   const Augmented k1 = derivative(x, t, p, law);
@@ -38,7 +40,9 @@ Augmented rk4Step(const Augmented& x, double t, double dt, double p, const Torqu
   return y;
 }
 
-double totalEnergy(const Augmented& x, double p) { return kineticEnergy<double>(x.q, x.qd, p) + potentialEnergy<double>(x.q, p); }
+double totalEnergy(const Augmented& x, double p) {
+  return kineticEnergy<double>(x.q, x.qd, p) + potentialEnergy<double>(x.q, p);
+}
 
 // Runs 2 s and returns the worst |E(t) - E(0) - W(t)| relative to the energy scale.
 double worstRelativeBalance(const test::RandomState& s0, double p, const TorqueLaw& law) {

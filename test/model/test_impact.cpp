@@ -67,10 +67,10 @@ TEST(Impact, DissipatesStopsNewStanceToeAndConservesAngularMomentum) {
 
     // Signed by the normal impulse: negative flags a toe that would be pulled into the ground.
     EXPECT_NEAR(r.friction_ratio, std::abs(r.impulse[0]) / r.impulse[1], 1e-12);
-    EXPECT_LT((r.old_stance_toe_velocity - extendedPointJacobian<double>(hip_relative::kStanceToe, t) *
-                                                r.qd_extended_post)
-                  .norm(),
-              1e-12);
+    EXPECT_LT(
+        (r.old_stance_toe_velocity - extendedPointJacobian<double>(hip_relative::kStanceToe, t) * r.qd_extended_post)
+            .norm(),
+        1e-12);
   }
 }
 

@@ -40,8 +40,9 @@ TEST(ModelAllocations, NoHeapAllocationWhileEvaluating) {
       const ImpactResult<double> im = impactMap<double>(s.q, s.qd, 0.2);
       bank.prepare(d, u);
       bank.accelerations(candidates.data(), 9, qdd.begin());
-      sink += d.M(0.1)(0, 0) + st.ground_reaction[1] + im.impulse[1] + qdd[4][0] + kineticEnergy<double>(s.q, s.qd, 0.3) +
-              potentialEnergy<double>(s.q, 0.3) + pointJacobian<double>(pinned::kSwingToe, t)(1, 2) +
+      sink += d.M(0.1)(0, 0) + st.ground_reaction[1] + im.impulse[1] + qdd[4][0] +
+              kineticEnergy<double>(s.q, s.qd, 0.3) + potentialEnergy<double>(s.q, 0.3) +
+              pointJacobian<double>(pinned::kSwingToe, t)(1, 2) +
               pointBiasAcceleration<double>(centerOfMassCoefficients(0.1), t)[0];
     }
   }

@@ -24,11 +24,11 @@
 #include <thread>
 #include <vector>
 
-#include "transport/message_auth.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "channels.h"
 #include "common/cli_args.h"
 #include "transport/lcm_bus.h"
+#include "transport/message_auth.h"
 
 namespace {
 
@@ -112,15 +112,16 @@ int main(int argc, char** argv) {
     m.auth.key_id = 1;
     m.auth.sender_id = 1;
     m.auth.timestamp_us = realtimeUs();
-    publish(encode(m));  // zero_mac
-    publish(sign(kDisarm, own, realtimeUs()));           // foreign_key
-    publish(sign(kDisarm, own99, realtimeUs()));         // foreign_id
+    publish(encode(m));                                     // zero_mac
+    publish(sign(kDisarm, own, realtimeUs()));              // foreign_key
+    publish(sign(kDisarm, own99, realtimeUs()));            // foreign_id
     publish(sign(kArm, own, realtimeUs() + 3600000000LL));  // future
   }
   const int k = static_cast<int>(captured.size());
-  std::printf("{\"sent\": %d, \"captured\": %d, \"expected\": {\"unknown_key\": %d, \"malformed\": %d, "
-              "\"bad_signature\": %d, \"replay\": %d}}\n",
-              sent, k, 2 * n, n, 3 * n + 2 * k, k);
+  std::printf(
+      "{\"sent\": %d, \"captured\": %d, \"expected\": {\"unknown_key\": %d, \"malformed\": %d, "
+      "\"bad_signature\": %d, \"replay\": %d}}\n",
+      sent, k, 2 * n, n, 3 * n + 2 * k, k);
   lcm_destroy(lcm);
   return failures ? 1 : 0;
 }

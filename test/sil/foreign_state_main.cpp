@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "biped_lcm/robot_state_t.hpp"
-#include "transport/message_auth.h"
 #include "channels.h"
 #include "transport/lcm_bus.h"
+#include "transport/message_auth.h"
 
 namespace {
 

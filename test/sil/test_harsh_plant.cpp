@@ -76,8 +76,10 @@ TEST(HarshBodies, TrueLinkLengthsKeepEveryHingeTogether) {
       dVector3 knee;
       dJointGetHingeAnchor(robot.hinge(leg == kLeftLeg ? kLeftKneeJoint : kRightKneeJoint), knee);
       const Vec2<double> t = ode::toePosition(robot, leg), hip = ode::hipPosition(robot);
-      EXPECT_NEAR(std::hypot(t[0] - knee[0], t[1] - knee[2]), params::kTibiaBody.length_m + e.tibia_length_delta_m[leg], 1e-12);
-      EXPECT_NEAR(std::hypot(hip[0] - knee[0], hip[1] - knee[2]), params::kFemurBody.length_m + e.femur_length_delta_m[leg], 1e-12);
+      EXPECT_NEAR(std::hypot(t[0] - knee[0], t[1] - knee[2]), params::kTibiaBody.length_m + e.tibia_length_delta_m[leg],
+                  1e-12);
+      EXPECT_NEAR(std::hypot(hip[0] - knee[0], hip[1] - knee[2]),
+                  params::kFemurBody.length_m + e.femur_length_delta_m[leg], 1e-12);
     }
     // The model's (exact) joint angles are read back: the geometry changes bodies, not angles.
     Vec7<double> q, qd;
@@ -120,10 +122,12 @@ TEST(HarshBodies, PayloadOffTheHandPointWithItsOwnInertia) {
   dBodyGetMass(point.body(ode::Part::kForearm), &m0);
   EXPECT_EQ(m.mass, m0.mass);
   // The forearm's inertia plus both masses' about the common COM plus the payload's own.
-  const double mf = params::kForearmBody.mass_kg, along = -params::kForearmBody.length_m + e.grasp_along_m +
-                                                          params::kForearmBody.com_from_proximal_m;
-  EXPECT_NEAR(m.I[5], params::kForearmBody.inertia_kgm2 + mf * 0.3 / (mf + 0.3) * (along * along + 1e-4) +
-                          0.3 * e.payload_inertia_per_kg_m2, 1e-12);
+  const double mf = params::kForearmBody.mass_kg,
+               along = -params::kForearmBody.length_m + e.grasp_along_m + params::kForearmBody.com_from_proximal_m;
+  EXPECT_NEAR(m.I[5],
+              params::kForearmBody.inertia_kgm2 + mf * 0.3 / (mf + 0.3) * (along * along + 1e-4) +
+                  0.3 * e.payload_inertia_per_kg_m2,
+              1e-12);
   // The forearm body's COM: off the axis by the payload's share of the across offset.
   const double share = 0.3 / (params::kForearmBody.mass_kg + 0.3);
   dVector3 local;
@@ -155,7 +159,8 @@ TEST(HarshActuators, StribeckFrictionAndTheTorqueSpeedLine) {
   EXPECT_EQ(rigid.motorTorque(0, 140.0, 7.0), 140.0);
   // Stiction: above Coulomb near rest, Coulomb (plus viscous) once past the Stribeck velocity.
   const double near_rest = harsh.friction(0, 0.05), moving = harsh.friction(0, 1.0);
-  EXPECT_NEAR(near_rest, 1.2 * (a.coulomb_Nm * (1 + 0.5 * std::exp(-1.0)) * std::tanh(5.0) + a.viscous_Nms * 0.05), 1e-12);
+  EXPECT_NEAR(near_rest, 1.2 * (a.coulomb_Nm * (1 + 0.5 * std::exp(-1.0)) * std::tanh(5.0) + a.viscous_Nms * 0.05),
+              1e-12);
   EXPECT_GT(near_rest, 1.2 * a.coulomb_Nm);
   EXPECT_NEAR(moving, 1.2 * (a.coulomb_Nm + a.viscous_Nms), 1e-9);
   EXPECT_EQ(harsh.friction(0, -0.2), -harsh.friction(0, 0.2));
@@ -214,7 +219,7 @@ TEST(HarshSensors, ThresholdLagAndMissedTouchdowns) {
     return out;
   };
   EXPECT_FALSE(tick(0));
-  EXPECT_FALSE(tick(20));  // in contact, below the threshold
+  EXPECT_FALSE(tick(20));                                    // in contact, below the threshold
   for (int i = 0; i < 3; ++i) EXPECT_FALSE(tick(200)) << i;  // above it, read 3 ms late
   EXPECT_TRUE(tick(200));
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(tick(0)) << i;

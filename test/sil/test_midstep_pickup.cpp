@@ -20,7 +20,9 @@ constexpr int kGoalSteps = 4;
 int nearestController(double kg) {
   int best = 0;
   for (int r = 1; r < gains::kGaitCount; ++r)
-    if (std::abs(gains::kGaits[r].nominal_payload_kg - kg) < std::abs(gains::kGaits[best].nominal_payload_kg - kg) - 1e-9) best = r;
+    if (std::abs(gains::kGaits[r].nominal_payload_kg - kg) <
+        std::abs(gains::kGaits[best].nominal_payload_kg - kg) - 1e-9)
+      best = r;
   return best;
 }
 
@@ -32,7 +34,8 @@ int stepsToNearest(double from_kg, double to_kg, double phase, bool realistic, s
   o.steps = kChangeStep + kGoalSteps + 3;
   o.supervisor.mode = SupervisorMode::kBracket;
   char spec[96];
-  std::snprintf(spec, sizeof spec, "0:%g,%d+%.4f:%g", from_kg, kChangeStep, phase * gains::kGaits[0].step_duration_s, to_kg);
+  std::snprintf(spec, sizeof spec, "0:%g,%d+%.4f:%g", from_kg, kChangeStep, phase * gains::kGaits[0].step_duration_s,
+                to_kg);
   std::string error;
   EXPECT_TRUE(plant::PayloadSchedule::parse(spec, o.payload, error)) << error;
   if (realistic) {

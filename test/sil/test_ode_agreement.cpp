@@ -8,10 +8,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "walking/walking_controller.h"
 #include "gait_library.h"
 #include "ode/ode_plant.h"
 #include "reference/reference_plant.h"
+#include "walking/walking_controller.h"
 
 namespace biped::sim {
 namespace {
@@ -57,10 +57,11 @@ TEST(OdeAgreement, SteadyStepMatchesTheReferencePlant) {
   ASSERT_FALSE(HasFailure());
   auto rel = [](double ode_value, double ref_value) { return (ode_value - ref_value) / ref_value; };
   const double de = rel(b.energy_J, a.energy_J), dl = rel(b.length_m, a.length_m), dt = rel(b.duration_s, a.duration_s);
-  std::printf("steps %d-%d at %.0f g, ODE vs reference: energy %.4f vs %.4f J (%+.3f%%), length %.5f vs %.5f m "
-              "(%+.3f%%), duration %.5f vs %.5f s (%+.3f%%)\n",
-              steps - window + 1, steps, payload * 1000, b.energy_J, a.energy_J, 100 * de, b.length_m, a.length_m,
-              100 * dl, b.duration_s, a.duration_s, 100 * dt);
+  std::printf(
+      "steps %d-%d at %.0f g, ODE vs reference: energy %.4f vs %.4f J (%+.3f%%), length %.5f vs %.5f m "
+      "(%+.3f%%), duration %.5f vs %.5f s (%+.3f%%)\n",
+      steps - window + 1, steps, payload * 1000, b.energy_J, a.energy_J, 100 * de, b.length_m, a.length_m, 100 * dl,
+      b.duration_s, a.duration_s, 100 * dt);
   EXPECT_LT(std::abs(de), 3e-3);
   EXPECT_LT(std::abs(dl), 1e-3);
   EXPECT_LT(std::abs(dt), 3e-3);

@@ -3,6 +3,7 @@
 // contact impact against the rigid impact map, and walking with the firmware controller.
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -10,20 +11,20 @@
 #include <thread>
 #include <vector>
 
-#include <Eigen/Cholesky>
-
 #include "estimation/stance_tracker.h"
-#include "walking/walking_controller.h"
 #include "gait_library.h"
 #include "model/model.h"
 #include "ode/ode_plant.h"
 #include "ode/robot_measurement.h"
+#include "walking/walking_controller.h"
 
 namespace biped::sim {
 namespace {
 
 Vec7<double> fixedPointQ(int r = 0) { return Eigen::Map<const Vec7<double>>(gains::kGaits[r].fixed_point); }
-Vec7<double> fixedPointQd(int r = 0) { return Eigen::Map<const Vec7<double>>(gains::kGaits[r].fixed_point + kNumCoords); }
+Vec7<double> fixedPointQd(int r = 0) {
+  return Eigen::Map<const Vec7<double>>(gains::kGaits[r].fixed_point + kNumCoords);
+}
 
 PayloadAtStep constantPayload(double kg) {
   return [kg](int, double) { return kg; };
@@ -204,18 +205,20 @@ TEST(OdePlant, WalksWithTheFirmwareController) {
     clearance = std::min(clearance, steps[k].min_swing_clearance_m);
   }
   for (const StepRecord& s : steps)
-    std::printf("step %2d: t0 %.4f s, T %.4f s, L %.4f m, E %.3f J, min Fz %.1f N, max |Fx|/Fz %.3f, impact %.3f, "
-                "clearance %.4f m, max |u| %.1f N m\n",
-                s.k, s.start_time_s, s.duration_s, s.length_m, s.energy_J, s.min_normal_force_N, s.max_friction_ratio,
-                s.impact_friction_ratio, s.min_swing_clearance_m, s.max_abs_torque_Nm);
+    std::printf(
+        "step %2d: t0 %.4f s, T %.4f s, L %.4f m, E %.3f J, min Fz %.1f N, max |Fx|/Fz %.3f, impact %.3f, "
+        "clearance %.4f m, max |u| %.1f N m\n",
+        s.k, s.start_time_s, s.duration_s, s.length_m, s.energy_J, s.min_normal_force_N, s.max_friction_ratio,
+        s.impact_friction_ratio, s.min_swing_clearance_m, s.max_abs_torque_Nm);
   Eigen::Matrix<double, 14, 1> x, star;
   x << steps.back().q_post, steps.back().qd_post;
   star << fixedPointQ(), fixedPointQd();
-  std::printf("steady (last %d steps): length %.4f m, duration %.4f s (table %.4f s), energy %.3f J/step, "
-              "min Fz %.1f N, max friction %.3f, min clearance %.4f m; |x_post - x*|/|x*| = %.4f; "
-              "wall %.2f s for %.2f s simulated (%.3f s/s)\n",
-              window, length, duration, gains::kGaits[0].step_duration_s, energy, min_fz, max_ratio, clearance,
-              (x - star).norm() / star.norm(), r.wall_s, plant.time(), r.wall_s / plant.time());
+  std::printf(
+      "steady (last %d steps): length %.4f m, duration %.4f s (table %.4f s), energy %.3f J/step, "
+      "min Fz %.1f N, max friction %.3f, min clearance %.4f m; |x_post - x*|/|x*| = %.4f; "
+      "wall %.2f s for %.2f s simulated (%.3f s/s)\n",
+      window, length, duration, gains::kGaits[0].step_duration_s, energy, min_fz, max_ratio, clearance,
+      (x - star).norm() / star.norm(), r.wall_s, plant.time(), r.wall_s / plant.time());
   // The gait's own step: the old stance toe's distance behind the new one at the fixed point.
   const double table_length =
       -pointPosition<double>(pinned::kSwingToe, LinkTrig<double>(fixedPointQ(), Vec7<double>::Zero()))[0];
@@ -231,9 +234,10 @@ TEST(OdePlant, WalksWithTheFirmwareController) {
   const double q_err = (m.q_post - steps.back().q_post).cwiseAbs().maxCoeff();
   const double qd_err = (m.qd_post - steps.back().qd_post).cwiseAbs().maxCoeff();
   const double qd_max = m.qd_post.cwiseAbs().maxCoeff();
-  std::printf("impact vs impact map: max |dq| %.2e rad, max |dqd| %.2e rad/s (|qd+| max %.2f), friction ratio "
-              "ODE %.3f model %.3f\n",
-              q_err, qd_err, qd_max, steps.back().impact_friction_ratio, m.friction_ratio);
+  std::printf(
+      "impact vs impact map: max |dq| %.2e rad, max |dqd| %.2e rad/s (|qd+| max %.2f), friction ratio "
+      "ODE %.3f model %.3f\n",
+      q_err, qd_err, qd_max, steps.back().impact_friction_ratio, m.friction_ratio);
   EXPECT_LT(q_err, 1.5 * plant.options().dt_s * qd_max);
   EXPECT_LT(qd_err, 0.005 * qd_max);
   EXPECT_NEAR(steps.back().impact_friction_ratio, m.friction_ratio, 0.01);
@@ -251,7 +255,7 @@ TEST(OdePlant, PayloadChangesWhenAStepStarts) {
   EXPECT_EQ(plant.steps()[2].payload_kg, 0.3);
   ASSERT_EQ(body_mass_at_step_start.size(), 4u);
   EXPECT_NEAR(body_mass_at_step_start[0], 0.0, 1e-5);  // step 1 starts
-  EXPECT_DOUBLE_EQ(body_mass_at_step_start[1], 0.3);    // step 2 starts
+  EXPECT_DOUBLE_EQ(body_mass_at_step_start[1], 0.3);   // step 2 starts
   EXPECT_DOUBLE_EQ(plant.currentPayload(), 0.3);
   for (int k = 0; k < 4; ++k) EXPECT_EQ(plant.steps()[k].k, k);
 }
@@ -336,8 +340,9 @@ TEST(OdePlant, QuickStepWalksToo) {
   const WalkRun r = walk(plant, 6);
   ASSERT_FALSE(r.fell) << r.reason;
   const StepRecord& last = plant.steps().back();
-  std::printf("quickstep (%d iterations): step 6 length %.4f m, duration %.4f s, energy %.3f J; wall %.2f s for %.2f s\n",
-              o.quickstep_iterations, last.length_m, last.duration_s, last.energy_J, r.wall_s, plant.time());
+  std::printf(
+      "quickstep (%d iterations): step 6 length %.4f m, duration %.4f s, energy %.3f J; wall %.2f s for %.2f s\n",
+      o.quickstep_iterations, last.length_m, last.duration_s, last.energy_J, r.wall_s, plant.time());
   EXPECT_NEAR(last.duration_s, gains::kGaits[0].step_duration_s, 0.1 * gains::kGaits[0].step_duration_s);
 }
 

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "commander/trips.h"
-#include "walking/walking_controller.h"
 #include "failure_limits.h"
 #include "gait_library.h"
 #include "ode/disturbances.h"
 #include "ode/ode_plant.h"
+#include "walking/walking_controller.h"
 
 namespace biped::sim {
 namespace {
@@ -69,7 +69,8 @@ TEST(Disturbances, PushActsOnlyFromItsStartAndAlongItsForce) {
     plain.advanceHeld(zero, 0.05);
     pushed.advanceHeld(zero, 0.05);
     const double dx = pushed.hipPosition()[0] - plain.hipPosition()[0];
-    std::printf("push %+.0f N for 50 ms: hip %.2e m %s the unpushed one\n", force, std::abs(dx), dx > 0 ? "ahead of" : "behind");
+    std::printf("push %+.0f N for 50 ms: hip %.2e m %s the unpushed one\n", force, std::abs(dx),
+                dx > 0 ? "ahead of" : "behind");
     EXPECT_GT(dx * force, 0.0);
     EXPECT_GT(std::abs(dx), 1e-4);
   }

@@ -65,7 +65,7 @@ TEST(RobotProfile, GroupsAloneDrawWhatTheyDrawInRealistic) {
   const RobotProfile a = drawRobotProfile(all), b = drawRobotProfile(alone);
   for (int j = 0; j < 6; ++j) EXPECT_EQ(a.truth.friction_scale[j], b.truth.friction_scale[j]);
   EXPECT_EQ(a.sensors.imu_offset_rad, b.sensors.imu_offset_rad);
-  EXPECT_EQ(b.truth.mass_scale[0], 1.0);  // bodies off
+  EXPECT_EQ(b.truth.mass_scale[0], 1.0);      // bodies off
   EXPECT_EQ(b.sensors.imu_pitch_noise, 0.0);  // the rest of imu off
   EXPECT_TRUE(b.sensors.joint_velocity);
   // Same seed, same draws; another seed, others.

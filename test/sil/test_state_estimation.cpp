@@ -74,10 +74,11 @@ Scores walkAndScore(std::uint64_t seed) {
 TEST(StateEstimation, TracksTheTruthOnRealisticWalks) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const Scores s = walkAndScore(seed);
-    std::printf("seed %llu: %d steps%s; joint velocity RMS %.2e rad/s, pitch RMS %.2e rad, pitch rate RMS %.2e rad/s, "
-                "gyro bias error %.2e rad/s, mounting offset error %.2e rad\n",
-                static_cast<unsigned long long>(seed), s.steps, s.fell ? " FELL" : "", s.velocity_rms, s.pitch_rms,
-                s.pitch_rate_rms, s.bias_error, s.offset_error);
+    std::printf(
+        "seed %llu: %d steps%s; joint velocity RMS %.2e rad/s, pitch RMS %.2e rad, pitch rate RMS %.2e rad/s, "
+        "gyro bias error %.2e rad/s, mounting offset error %.2e rad\n",
+        static_cast<unsigned long long>(seed), s.steps, s.fell ? " FELL" : "", s.velocity_rms, s.pitch_rms,
+        s.pitch_rate_rms, s.bias_error, s.offset_error);
     EXPECT_FALSE(s.fell) << "seed " << seed;
     EXPECT_EQ(s.tick_allocations, 0u) << "seed " << seed << ": the estimating tick allocated";
     EXPECT_EQ(s.steps, 8) << "seed " << seed;

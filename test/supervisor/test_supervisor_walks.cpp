@@ -32,8 +32,8 @@ std::vector<double> grams(const std::vector<double>& kg) {
 TEST(SupervisorWalk, BinarySearchSequenceFor250g) {
   const walk::WalkResult r = walkWith(SupervisorMode::kBinary, 0.25, 6);
   ASSERT_FALSE(r.fell) << r.fall_reason;
-  const std::vector<std::vector<double>> expected = {
-      {0, 200, 400}, {200, 300, 400}, {200, 250, 300}, {200, 250, 300}, {200, 250, 300}, {200, 250, 300}};
+  const std::vector<std::vector<double>> expected = {{0, 200, 400},   {200, 300, 400}, {200, 250, 300},
+                                                     {200, 250, 300}, {200, 250, 300}, {200, 250, 300}};
   for (int k = 0; k < 6; ++k) EXPECT_EQ(grams(r.steps[k].estimator_set_kg), expected[k]) << "step " << k + 1;
   EXPECT_NEAR(r.steps[5].p_hat_kg, 0.25, 1e-12);
 }
@@ -80,7 +80,8 @@ TEST(SupervisorWalk, RandomSwitchingDoesNotFall) {
   EXPECT_FALSE(r.fell) << r.fall_reason;
   EXPECT_EQ(r.steps_completed, o.steps);
   int switches = 0;
-  for (std::size_t k = 1; k < r.steps.size(); ++k) switches += r.steps[k].controller_index != r.steps[k - 1].controller_index;
+  for (std::size_t k = 1; k < r.steps.size(); ++k)
+    switches += r.steps[k].controller_index != r.steps[k - 1].controller_index;
   EXPECT_GT(switches, 2 * o.steps / 3);  // it really does switch
 }
 

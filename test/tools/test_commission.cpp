@@ -69,7 +69,8 @@ TEST(Commission, RealisticRobotIsCommissioned) {
   EXPECT_LE(r.walked_s, 120.0) << "commissioning walks at most 2 minutes";
   EXPECT_TRUE(checkPhysicalBounds(c, error)) << error;
   std::printf("IMU offset: truth %+.5f identified %+.5f (sigma %.5f, error %+.5f rad)\n", robot.sensors.imu_offset_rad,
-              c.identity.imu_offset_rad, c.identity.imu_offset_sigma_rad, c.identity.imu_offset_rad - robot.sensors.imu_offset_rad);
+              c.identity.imu_offset_rad, c.identity.imu_offset_sigma_rad,
+              c.identity.imu_offset_rad - robot.sensors.imu_offset_rad);
   EXPECT_TRUE(c.identity.imu_offset_known);
   EXPECT_NEAR(c.identity.imu_offset_rad, robot.sensors.imu_offset_rad, 1e-3);
   const double before_low = walkBias(s, nullptr, 0.07), before_high = walkBias(s, nullptr, 0.33);
@@ -100,8 +101,8 @@ TEST(Commission, InertialFitFindsTheBodiesWithExactSensors) {
       before += std::pow((truth[i] - nom[i]) / scale, 2);
       after += std::pow((found[i] - truth[i]) / scale, 2);
     }
-    std::printf("stance %d: base-parameter error (relative norm) %.4f nominal, %.4f identified\n", st, std::sqrt(before),
-                std::sqrt(after));
+    std::printf("stance %d: base-parameter error (relative norm) %.4f nominal, %.4f identified\n", st,
+                std::sqrt(before), std::sqrt(after));
     EXPECT_LT(std::sqrt(after), 0.3 * std::sqrt(before));
   }
 }

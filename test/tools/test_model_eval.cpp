@@ -1,6 +1,5 @@
 // model-eval's JSON against the library, through the URDF coordinate map, and its errors.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -31,8 +30,8 @@ TEST(ModelEval, JsonRoundTripsAgainstLibrary) {
     const double p = sampler.uniform(0.0, 0.4);
     char payload[32];
     std::snprintf(payload, sizeof payload, "%.17g", p);
-    const test::CommandResult r = test::runCommand(std::string(MODEL_EVAL_BIN) + " --payload-kg " + payload +
-                                                   " --q " + list(s.q) + " --qd " + list(s.qd));
+    const test::CommandResult r = test::runCommand(std::string(MODEL_EVAL_BIN) + " --payload-kg " + payload + " --q " +
+                                                   list(s.q) + " --qd " + list(s.qd));
     ASSERT_EQ(r.exit_code, 0) << r.output;
 
     const Vec7<double> q = T * s.q, qd = T * s.qd;
@@ -69,15 +68,15 @@ TEST(ModelEval, JsonRoundTripsAgainstLibrary) {
 TEST(ModelEval, BadInputExitsWithCode2) {
   const std::string bin = MODEL_EVAL_BIN;
   const char* bad[] = {
-      " --q 1,2,3",                            // wrong count
-      " --q 0,0,0,0,0,0,nan",                  // NaN
-      " --q 0,0,0,0,0,0,inf",                  // infinite
-      " --q 0,0,0,0,0,0,0 --frobnicate 1",     // unknown flag
-      " --q 0,0,0,0,0,0,x",                    // not a number
-      "",                                      // --q missing
-      " --q 0,0,0,0,0,0,0 --payload-kg -1",    // negative payload
-      " --q 0,0,0,0,0,0,0 --qd 1,2",           // wrong rate count
-      " --q",                                  // missing value
+      " --q 1,2,3",                          // wrong count
+      " --q 0,0,0,0,0,0,nan",                // NaN
+      " --q 0,0,0,0,0,0,inf",                // infinite
+      " --q 0,0,0,0,0,0,0 --frobnicate 1",   // unknown flag
+      " --q 0,0,0,0,0,0,x",                  // not a number
+      "",                                    // --q missing
+      " --q 0,0,0,0,0,0,0 --payload-kg -1",  // negative payload
+      " --q 0,0,0,0,0,0,0 --qd 1,2",         // wrong rate count
+      " --q",                                // missing value
   };
   for (const char* args : bad) {
     const test::CommandResult r = test::runCommand(bin + args + " 2>/dev/null");

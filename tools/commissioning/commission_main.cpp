@@ -50,10 +50,15 @@ int main(int argc, char** argv) {
   std::vector<cli::OptionSpec> specs = {
       {"out", true, "the robot file to write (TOML)", "FILE"},
       {"name", true, "the robot's name in the file (default: the profile and seed)", "TEXT"},
-      {"loads-kg", true, "known loads of the identification walks, one walk each, fixed controller (default 0)", "LIST"},
+      {"loads-kg", true, "known loads of the identification walks, one walk each, fixed controller (default 0)",
+       "LIST"},
       {"calibration-kg", true, "known load of the calibration walk, supervisor in the loop (default 0.2)", "KG"},
-      {"supervisor", true, "the supervisor of the calibration walk: bracket (default), binary, bank9 or bank401", "MODE"},
-      {"model", true, "nominal (default: the file keeps the nominal bodies; IMU and payload offsets) or identified (the fitted bodies and actuators, experimental)", "WHICH"},
+      {"supervisor", true, "the supervisor of the calibration walk: bracket (default), binary, bank9 or bank401",
+       "MODE"},
+      {"model", true,
+       "nominal (default: the file keeps the nominal bodies; IMU and payload offsets) or identified (the fitted bodies "
+       "and actuators, experimental)",
+       "WHICH"},
       {"steps", true, "steps per commissioning walk (default 70)", "N"},
       {"plant-dt", true, "plant integration step (default: the ODE plant's own)", "S"},
       {"help", false, "show this help", ""}};
@@ -79,8 +84,10 @@ int main(int argc, char** argv) {
   commission::CommissionSettings settings;
   settings.walk.plant = "ode";
   settings.progress = true;
-  if (!args.number("steps", 70, steps) || !args.number("plant-dt", 0.0, settings.walk.plant_dt_s)) return usageError(args.error());
-  if (steps < 20 || steps > 1000 || steps != static_cast<int>(steps)) return usageError("--steps must be an integer in [20, 1000]");
+  if (!args.number("steps", 70, steps) || !args.number("plant-dt", 0.0, settings.walk.plant_dt_s))
+    return usageError(args.error());
+  if (steps < 20 || steps > 1000 || steps != static_cast<int>(steps))
+    return usageError("--steps must be an integer in [20, 1000]");
   settings.steps = static_cast<int>(steps);
   if (!parseMasses(args.string("loads-kg", "0"), settings.loads_kg))
     return usageError("--loads-kg must be a comma-separated list of masses in [0, 0.4]");
@@ -112,10 +119,11 @@ int main(int argc, char** argv) {
                                              std::to_string(robot.seed);
   const char* parts[] = {"torso", "left femur", "left tibia", "right femur", "right tibia", "upper arm", "forearm"};
   for (int b = 0; b < 7; ++b)
-    std::printf("  %-11s m %.3f (nominal %.3f, sigma %.3f) kg, m d %+.4f (%+.4f, %.4f) kg m, J %.4f (%.4f, %.4f) kg m^2\n", parts[b],
-                fit.bodies[3 * b], fit.bodies_nominal[3 * b], fit.bodies_sigma[3 * b], fit.bodies[3 * b + 1],
-                fit.bodies_nominal[3 * b + 1], fit.bodies_sigma[3 * b + 1], fit.bodies[3 * b + 2], fit.bodies_nominal[3 * b + 2],
-                fit.bodies_sigma[3 * b + 2]);
+    std::printf(
+        "  %-11s m %.3f (nominal %.3f, sigma %.3f) kg, m d %+.4f (%+.4f, %.4f) kg m, J %.4f (%.4f, %.4f) kg m^2\n",
+        parts[b], fit.bodies[3 * b], fit.bodies_nominal[3 * b], fit.bodies_sigma[3 * b], fit.bodies[3 * b + 1],
+        fit.bodies_nominal[3 * b + 1], fit.bodies_sigma[3 * b + 1], fit.bodies[3 * b + 2],
+        fit.bodies_nominal[3 * b + 2], fit.bodies_sigma[3 * b + 2]);
   if (!checkPhysicalBounds(fit.contents, error)) {
     std::cerr << "commission: torque residual per coordinate, nominal -> identified (N m rms):";
     for (std::size_t i = 0; i < fit.residual_rms_per_coord.size(); ++i)
@@ -138,9 +146,11 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < fit.residual_rms_per_coord.size(); ++i)
     std::printf(" %.3f->%.3f", fit.nominal_rms_per_coord[i], fit.residual_rms_per_coord[i]);
   std::printf("\n");
-  std::printf("  payload estimate bias %+.2f g (sigma %.2f g) from %zu calibration estimates\n", c.identity.payload_bias_kg * 1e3,
-              c.identity.payload_bias_sigma_kg * 1e3, result.calibration_errors_kg.size());
-  std::printf("  IMU mounting offset %+.5f rad (sigma %.5f)%s\n", c.identity.imu_offset_rad, c.identity.imu_offset_sigma_rad,
+  std::printf("  payload estimate bias %+.2f g (sigma %.2f g) from %zu calibration estimates\n",
+              c.identity.payload_bias_kg * 1e3, c.identity.payload_bias_sigma_kg * 1e3,
+              result.calibration_errors_kg.size());
+  std::printf("  IMU mounting offset %+.5f rad (sigma %.5f)%s\n", c.identity.imu_offset_rad,
+              c.identity.imu_offset_sigma_rad,
               c.identity.imu_offset_known ? "" : " (not estimated: the IMU gives the pitch exactly)");
   std::printf("  torque constant scale");
   for (double v : c.torque_constant_scale) std::printf(" %.3f", v);

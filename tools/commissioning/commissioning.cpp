@@ -12,14 +12,15 @@ namespace {
 int nearestGait(double kg) {
   int best = 0;
   for (int r = 1; r < gains::kGaitCount; ++r)
-    if (std::abs(gains::kGaits[r].nominal_payload_kg - kg) < std::abs(gains::kGaits[best].nominal_payload_kg - kg)) best = r;
+    if (std::abs(gains::kGaits[r].nominal_payload_kg - kg) < std::abs(gains::kGaits[best].nominal_payload_kg - kg))
+      best = r;
   return best;
 }
 
 // One walk with a known load, starting on the controller designed for it; without the supervisor
 // unless `supervised` (the calibration walk).
-bool recordWalk(const walk::WalkOptions& base, double load_kg, int steps, bool supervised, WalkRecord& record, double& walked_s,
-                std::string& error, walk::WalkResult* result = nullptr) {
+bool recordWalk(const walk::WalkOptions& base, double load_kg, int steps, bool supervised, WalkRecord& record,
+                double& walked_s, std::string& error, walk::WalkResult* result = nullptr) {
   walk::WalkOptions o = base;
   o.payload = plant::PayloadSchedule(load_kg);
   o.controller = nearestGait(load_kg);
@@ -66,8 +67,8 @@ bool commissionRobot(const CommissionSettings& s, CommissionResult& out, std::st
   out.walks.resize(s.loads_kg.size());
   for (std::size_t i = 0; i < s.loads_kg.size(); ++i) {
     if (s.progress)
-      std::cerr << "commission: walk " << i + 1 << "/" << walks << ", known load " << s.loads_kg[i] * 1e3 << " g, " << s.steps
-                << " steps, fixed controller (identification)\n";
+      std::cerr << "commission: walk " << i + 1 << "/" << walks << ", known load " << s.loads_kg[i] * 1e3 << " g, "
+                << s.steps << " steps, fixed controller (identification)\n";
     if (!recordWalk(s.walk, s.loads_kg[i], s.steps, false, out.walks[i], out.walked_s, error)) return false;
   }
   if (!fitRobot(out.walks, s.fit, out.fit, error)) return false;
@@ -88,17 +89,19 @@ bool commissionRobot(const CommissionSettings& s, CommissionResult& out, std::st
   // The calibration: the supervisor, against the identified robot, carrying a known load. What its
   // estimate still misses is the payload-equivalent of the robot's remaining error at the hand.
   if (s.progress)
-    std::cerr << "commission: walk " << walks << "/" << walks << ", known load " << s.calibration_kg * 1e3 << " g, " << s.steps
-              << " steps, supervisor " << supervisorModeName(s.walk.supervisor.mode) << " (calibration)\n";
+    std::cerr << "commission: walk " << walks << "/" << walks << ", known load " << s.calibration_kg * 1e3 << " g, "
+              << s.steps << " steps, supervisor " << supervisorModeName(s.walk.supervisor.mode) << " (calibration)\n";
   walk::WalkOptions calibration = s.walk;
   calibration.robot_identity = &c.identity;
   WalkRecord record;
   walk::WalkResult result;
   if (!recordWalk(calibration, s.calibration_kg, s.steps, true, record, out.walked_s, error, &result)) return false;
   for (const walk::StepReport& step : result.steps)
-    if (step.k >= s.first_scored_step && step.p_hat_kg >= 0.0) out.calibration_errors_kg.push_back(step.p_hat_kg - s.calibration_kg);
+    if (step.k >= s.first_scored_step && step.p_hat_kg >= 0.0)
+      out.calibration_errors_kg.push_back(step.p_hat_kg - s.calibration_kg);
   const std::size_t n = out.calibration_errors_kg.size();
-  if (n < 10) return (error = "the calibration walk gave " + std::to_string(n) + " estimates (need 10: walk longer)"), false;
+  if (n < 10)
+    return (error = "the calibration walk gave " + std::to_string(n) + " estimates (need 10: walk longer)"), false;
   double mean = 0.0, var = 0.0;
   for (double e : out.calibration_errors_kg) mean += e / static_cast<double>(n);
   for (double e : out.calibration_errors_kg) var += (e - mean) * (e - mean) / static_cast<double>(n - 1);
@@ -109,9 +112,9 @@ bool commissionRobot(const CommissionSettings& s, CommissionResult& out, std::st
   std::ostringstream procedure;
   procedure << "tools/commission: identification walk(s) of " << s.steps << " steps with known loads";
   for (double l : s.loads_kg) procedure << " " << l * 1e3;
-  procedure << " g (fixed controller), then " << s.steps << " steps carrying " << s.calibration_kg * 1e3 << " g (supervisor "
-            << supervisorModeName(s.walk.supervisor.mode) << "); " << out.walked_s << " s walked; model "
-            << (s.identified_model ? "identified" : "nominal");
+  procedure << " g (fixed controller), then " << s.steps << " steps carrying " << s.calibration_kg * 1e3
+            << " g (supervisor " << supervisorModeName(s.walk.supervisor.mode) << "); " << out.walked_s
+            << " s walked; model " << (s.identified_model ? "identified" : "nominal");
   c.procedure = procedure.str();
   return true;
 }

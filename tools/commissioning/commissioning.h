@@ -12,16 +12,16 @@
 namespace biped::commission {
 
 struct CommissionSettings {
-  walk::WalkOptions walk;                     // plant, robot profile, rates, supervisor (payload and controller are set per walk)
-  std::vector<double> loads_kg{0.0};          // identification walks, one each, the controller of that mass, no supervisor
-  double calibration_kg = 0.2;                // then one walk with this known load and the supervisor in the loop
-  int steps = 70;                             // per walk
-  int first_scored_step = 6;                  // the calibration's p_hat counts from step index 6 (the 7th step) on
+  walk::WalkOptions walk;  // plant, robot profile, rates, supervisor (payload and controller are set per walk)
+  std::vector<double> loads_kg{0.0};  // identification walks, one each, the controller of that mass, no supervisor
+  double calibration_kg = 0.2;        // then one walk with this known load and the supervisor in the loop
+  int steps = 70;                     // per walk
+  int first_scored_step = 6;          // the calibration's p_hat counts from step index 6 (the 7th step) on
   // The robot file carries the fitted bodies and actuators; else (default) the nominal table, and
   // the calibration alone says what the model misses at the hand (docs/commissioning.md).
   bool identified_model = false;
   FitSettings fit;
-  bool progress = false;                      // one line a walk on stderr
+  bool progress = false;  // one line a walk on stderr
 };
 
 struct CommissionResult {

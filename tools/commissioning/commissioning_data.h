@@ -10,9 +10,9 @@
 namespace biped::commission {
 
 struct TickRecord {
-  double time_s = 0.0;  // the state's sensor time
-  int stance = 0;       // 0 left, 1 right: the stance leg the model coordinates are relative to
-  int step = 0;         // steps completed (a new step starts at each touchdown)
+  double time_s = 0.0;                          // the state's sensor time
+  int stance = 0;                               // 0 left, 1 right: the stance leg the model coordinates are relative to
+  int step = 0;                                 // steps completed (a new step starts at each touchdown)
   Vec7<double> q = Vec7<double>::Zero();        // model coordinates, the firmware's estimate
   Vec6<double> u_motor = Vec6<double>::Zero();  // the motor torque commanded (model coordinates)
   double pitch_rate = 0.0;  // the torso's pitch rate as the firmware has it (the gyro less its bias)

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sensing/joint_map.h"
 #include "model/dynamics.h"
+#include "sensing/joint_map.h"
 
 namespace biped::commission {
 namespace {
@@ -49,13 +49,20 @@ Eigen::Matrix<double, kPerStance, 1> nominalBase() {
 // The model link physical body `part` is while `stance` (0 left, 1 right) is the stance leg.
 int linkOfPart(int part, int stance) {
   switch (part) {
-    case 0: return kTorso;
-    case 1: return stance == 0 ? kStanceFemur : kSwingFemur;
-    case 2: return stance == 0 ? kStanceTibia : kSwingTibia;
-    case 3: return stance == 0 ? kSwingFemur : kStanceFemur;
-    case 4: return stance == 0 ? kSwingTibia : kStanceTibia;
-    case 5: return kUpperArm;
-    default: return kForearm;
+    case 0:
+      return kTorso;
+    case 1:
+      return stance == 0 ? kStanceFemur : kSwingFemur;
+    case 2:
+      return stance == 0 ? kStanceTibia : kSwingTibia;
+    case 3:
+      return stance == 0 ? kSwingFemur : kStanceFemur;
+    case 4:
+      return stance == 0 ? kSwingTibia : kStanceTibia;
+    case 5:
+      return kUpperArm;
+    default:
+      return kForearm;
   }
 }
 const BodyDescription& bodyOnLink(int link) {
@@ -234,7 +241,8 @@ void collectSamples(const WalkRecord& w, const FitSettings& s, std::vector<Sampl
         const Vec6<double> friction = nominalJointFriction(qd_now);
         Vec7<double> rhs = Vec7<double>::Zero();
         for (int c = 0; c < kNumActuated; ++c) {
-          const double u = 0.5 * (w.ticks[m - L - 1].u_motor[c] + w.ticks[m - L].u_motor[c]);  // held over the difference's span
+          const double u =
+              0.5 * (w.ticks[m - L - 1].u_motor[c] + w.ticks[m - L].u_motor[c]);  // held over the difference's span
           const int joint = physicalIndex(c, stance == 0 ? kLeftLeg : kRightLeg);
           Y(c, kTorqueConstantAt + joint) = -u;
           Y(c, kFrictionAt + joint) = friction[c];
@@ -343,7 +351,8 @@ bool fitRobot(const std::vector<WalkRecord>& walks, const FitSettings& s, FitRep
   const MassDistribution& nominal = pinnedMassDistribution();
   const auto pairs = offDiagonalPairs();
   const Eigen::Matrix<double, kBodyParameters, 1> bodies = x.head<kBodyParameters>();
-  const Eigen::Matrix<double, kBodyParameters, kBodyParameters> body_cov = covariance.topLeftCorner<kBodyParameters, kBodyParameters>();
+  const Eigen::Matrix<double, kBodyParameters, kBodyParameters> body_cov =
+      covariance.topLeftCorner<kBodyParameters, kBodyParameters>();
   out.bodies.assign(bodies.data(), bodies.data() + kBodyParameters);
   out.bodies_nominal.assign(x0.data(), x0.data() + kBodyParameters);
   for (int i = 0; i < kBodyParameters; ++i) out.bodies_sigma.push_back(std::sqrt(body_cov(i, i)));
@@ -395,7 +404,8 @@ bool fitRobot(const std::vector<WalkRecord>& walks, const FitSettings& s, FitRep
     mean /= wsum;
     double spread = 0.0;
     for (const WalkRecord& w : walks)
-      if (w.estimated_pitch && w.imu_offset_sigma_rad > 0.0) spread = std::max(spread, std::abs(w.imu_offset_rad - mean));
+      if (w.estimated_pitch && w.imu_offset_sigma_rad > 0.0)
+        spread = std::max(spread, std::abs(w.imu_offset_rad - mean));
     c.identity.imu_offset_known = true;
     c.identity.imu_offset_rad = mean;
     c.identity.imu_offset_sigma_rad = std::max(std::sqrt(1.0 / wsum), spread);

@@ -2,13 +2,12 @@
 // stance toe pinned, the dynamics are linear in the mass distribution's link-space numbers:
 //   A^T F = B (k o u - s o f(qd)) - R qdd - p (M1 qdd + h1),
 //   F_j = sum_k K_jk [cos(phi_j - phi_k) a_k - sin(phi_k - phi_j) w_k^2] + I_j a_j - g mc_j sin(phi_j)
-// with a = A qdd, w = A qd the link accelerations and rates (the torso's from the gyro), R the reflected rotor inertia (known:
-// the firmware knows its gears, and it fixes the scale that would otherwise leave K, mc, k and s
-// unobservable together), p the known load. Only K_jj + I_j enters. The unknowns are each physical
-// body's mass m, first moment m d along its link and inertia J about its proximal joint (the
-// dynamics are linear in them, and a leg is the stance leg one step and the swing leg the next, so
-// both stances share them), and per physical joint the torque-constant error dk and the friction
-// scale error ds. Which combinations the walks determine is in the fit's information matrix
+// with a = A qdd, w = A qd the link accelerations and rates (the torso's from the gyro), R the reflected rotor inertia
+// (known: the firmware knows its gears, and it fixes the scale that would otherwise leave K, mc, k and s unobservable
+// together), p the known load. Only K_jj + I_j enters. The unknowns are each physical body's mass m, first moment m d
+// along its link and inertia J about its proximal joint (the dynamics are linear in them, and a leg is the stance leg
+// one step and the swing leg the next, so both stances share them), and per physical joint the torque-constant error dk
+// and the friction scale error ds. Which combinations the walks determine is in the fit's information matrix
 // (docs/commissioning.md); the rest stays at the prior. Positions are low-passed forward
 // and backward (zero phase), velocities and accelerations are their central differences, the
 // torque goes through the same filter, and samples near impacts are left out. The fit is ridge
@@ -29,7 +28,7 @@ struct FitSettings {
   int stride = 4;                        // every n-th tick becomes a sample
   double skip_after_touchdown_s = 0.12;  // the impact, smeared by the zero-phase filter, and its edge
   double skip_before_touchdown_s = 0.12;
-  double prior_relative = 0.10;          // prior sigma: this share of each body's nominal m, m d and J
+  double prior_relative = 0.10;  // prior sigma: this share of each body's nominal m, m d and J
   double torque_constant_prior = 0.10;
   double friction_prior = 0.5;
   // The model coordinates whose equations enter the fit (bit c: coordinate c). Default: the swing

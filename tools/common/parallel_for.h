@@ -9,7 +9,8 @@
 
 namespace biped {
 
-template <typename Body> void parallelFor(int n, int jobs, Body body) {
+template <typename Body>
+void parallelFor(int n, int jobs, Body body) {
   std::atomic<int> next{0};
   auto worker = [&] {
     for (int i = next++; i < n; i = next++) body(i);

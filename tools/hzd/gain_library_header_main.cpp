@@ -40,8 +40,9 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
   if (args.has("help")) {
-    std::cout << args.usage("gain-library-header", "Usage: gain-library-header --out FILE TABLE.json...\n"
-                                                   "Writes the gait library header, sorted by nominal payload, with its content hash.");
+    std::cout << args.usage("gain-library-header",
+                            "Usage: gain-library-header --out FILE TABLE.json...\n"
+                            "Writes the gait library header, sorted by nominal payload, with its content hash.");
     return 0;
   }
   if (!args.has("out") || files.empty()) {
@@ -57,14 +58,15 @@ int main(int argc, char** argv) {
       return 1;
     }
     if (!t.feasible || !t.closed_loop_ok) {
-      std::cerr << "gain-library-header: " << f << " is not a verified design (feasible " << t.feasible << ", closed loop "
-                << t.closed_loop_ok << ")\n";
+      std::cerr << "gain-library-header: " << f << " is not a verified design (feasible " << t.feasible
+                << ", closed loop " << t.closed_loop_ok << ")\n";
       return 1;
     }
     tables.push_back(t);
   }
-  std::sort(tables.begin(), tables.end(),
-            [](const hzd::GaitTable& a, const hzd::GaitTable& b) { return a.gait.nominal_payload_kg < b.gait.nominal_payload_kg; });
+  std::sort(tables.begin(), tables.end(), [](const hzd::GaitTable& a, const hzd::GaitTable& b) {
+    return a.gait.nominal_payload_kg < b.gait.nominal_payload_kg;
+  });
   for (std::size_t i = 1; i < tables.size(); ++i) {
     if (tables[i].gait.nominal_payload_kg == tables[i - 1].gait.nominal_payload_kg) {
       std::cerr << "gain-library-header: two tables for " << tables[i].gait.nominal_payload_kg << " kg\n";
@@ -88,7 +90,8 @@ int main(int argc, char** argv) {
     << "#pragma once\n\n#include <cstdint>\n\n#include \"control/gait.h\"\n\nnamespace biped::gains {\n\n"
     << "inline constexpr int kGaitCount = " << gaits.size() << ";\n"
     << "inline constexpr std::uint64_t kLibraryHash = " << hash_text << ";\n"
-    << "inline constexpr const char* kLibrarySourceRevision = \"" << args.string("source-revision", "unknown") << "\";\n\n"
+    << "inline constexpr const char* kLibrarySourceRevision = \"" << args.string("source-revision", "unknown")
+    << "\";\n\n"
     << "// Sorted by nominal payload; index r is controller r.\n"
     << "inline constexpr GaitParameters kGaits[kGaitCount] = {\n";
   for (const GaitParameters& g : gaits) {
@@ -98,8 +101,8 @@ int main(int argc, char** argv) {
       for (int k = 0; k <= kMaxBezierDegree; ++k) o << (k ? ", " : "") << num(k <= g.degree ? g.alpha[i][k] : 0.0);
       o << "}";
     }
-    o << "},\n     " << num(g.theta_plus) << ", " << num(g.theta_minus) << ", " << num(g.kp) << ", " << num(g.kd) << ", "
-      << num(g.step_duration_s) << ",\n     {";
+    o << "},\n     " << num(g.theta_plus) << ", " << num(g.theta_minus) << ", " << num(g.kp) << ", " << num(g.kd)
+      << ", " << num(g.step_duration_s) << ",\n     {";
     for (int i = 0; i < 2 * kNumCoords; ++i) o << (i ? ", " : "") << num(g.fixed_point[i]);
     o << "}},\n";
   }
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
     std::cerr << "gain-library-header: " << error << "\n";
     return 1;
   }
-  std::cerr << "gain-library-header: " << gaits.size() << " gaits, hash " << hash_text << ", wrote " << args.string("out") << "\n";
+  std::cerr << "gain-library-header: " << gaits.size() << " gaits, hash " << hash_text << ", wrote "
+            << args.string("out") << "\n";
   return 0;
 }

@@ -29,14 +29,16 @@ enum class ConstraintKind : int {
 };
 
 inline const char* constraintName(ConstraintKind k) {
-  static const char* names[] = {"normal_force",     "friction_ratio",  "torque_limit",  "swing_clearance",
-                                "knee_range",       "hip_range",       "shoulder_range", "elbow_range",
-                                "hand_ahead_of_hip", "theta_rate",     "speed_band",    "restricted_multiplier",
-                                "impact_impulse",   "old_stance_liftoff", "touchdown_velocity", "swing_leg_reach"};
+  static const char* names[] = {
+      "normal_force",      "friction_ratio",     "torque_limit",       "swing_clearance",
+      "knee_range",        "hip_range",          "shoulder_range",     "elbow_range",
+      "hand_ahead_of_hip", "theta_rate",         "speed_band",         "restricted_multiplier",
+      "impact_impulse",    "old_stance_liftoff", "touchdown_velocity", "swing_leg_reach"};
   return names[static_cast<int>(k)];
 }
 
-template <typename S> struct ConstraintValues {
+template <typename S>
+struct ConstraintValues {
   std::vector<S> g;
   std::vector<ConstraintKind> kind;
   void add(ConstraintKind k, const S& value) {
@@ -45,7 +47,8 @@ template <typename S> struct ConstraintValues {
   }
 };
 
-template <typename S> ConstraintValues<S> evaluateConstraints(const OrbitEvaluation<S>& ev, const DesignSettings& cfg) {
+template <typename S>
+ConstraintValues<S> evaluateConstraints(const OrbitEvaluation<S>& ev, const DesignSettings& cfg) {
   ConstraintValues<S> c;
   const S force_scale(100.0);
   const Vec6<double> limits = torqueLimits();
@@ -62,7 +65,8 @@ template <typename S> ConstraintValues<S> evaluateConstraints(const OrbitEvaluat
     }
     if (j > 0 && j < n - 1) {
       const S profile = S(4.0) * smp.s * (S(1.0) - smp.s);
-      c.add(ConstraintKind::kSwingClearance, (S(cfg.swing_clearance_m) * profile - smp.swing_toe[1]) / S(cfg.swing_clearance_m));
+      c.add(ConstraintKind::kSwingClearance,
+            (S(cfg.swing_clearance_m) * profile - smp.swing_toe[1]) / S(cfg.swing_clearance_m));
     }
     for (int knee : {kStanceKnee, kSwingKnee}) {
       c.add(ConstraintKind::kKneeRange, (S(params::kKneeMin_rad) - smp.q[knee]) / S(0.1));

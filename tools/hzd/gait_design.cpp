@@ -30,7 +30,8 @@ struct GaitResidual {
   int num_constraints;
   std::vector<double> weights;
 
-  template <typename T> bool operator()(T const* const* params, T* residuals) const {
+  template <typename T>
+  bool operator()(T const* const* params, T* residuals) const {
     using std::sqrt;
     const OrbitEvaluation<T> ev = evaluateOrbit<T>(params[0], *cfg);
     const T h = (ev.shape.theta_minus - ev.shape.theta_plus) / T(static_cast<double>(cfg->intervals));
@@ -152,9 +153,10 @@ DesignResult designGait(const DesignSettings& settings, const std::vector<double
     fillConstraintReport(result, settings);
     for (int i = 0; i < num_constraints; ++i) lambda[i] = std::max(0.0, lambda[i] + mu * result.constraints.g[i]);
     if (progress) {
-      *progress << "  outer " << outer << ": mu " << mu << ", cost " << result.orbit.cost_u2 / result.orbit.shape.step_length
-                << " N^2 m^2 s / m, max violation " << result.max_violation << ", multiplier " << result.orbit.multiplier
-                << ", speed " << result.orbit.speed << " m/s, " << summary.iterations.size() << " LM iterations ("
+      *progress << "  outer " << outer << ": mu " << mu << ", cost "
+                << result.orbit.cost_u2 / result.orbit.shape.step_length << " N^2 m^2 s / m, max violation "
+                << result.max_violation << ", multiplier " << result.orbit.multiplier << ", speed "
+                << result.orbit.speed << " m/s, " << summary.iterations.size() << " LM iterations ("
                 << ceres::TerminationTypeToString(summary.termination_type) << ")\n";
     }
     if (result.max_violation > 0.25 * previous_violation) mu = std::min(mu * 5.0, 1e6);

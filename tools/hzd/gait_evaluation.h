@@ -24,7 +24,8 @@ namespace biped::hzd {
 // clang-tidy 14 reports __i0/__i1 here: they are the loop indices clang itself makes up for the
 // implicit copy/move of alpha[][] when S is a Jet (not trivially copyable); llvm/llvm-project#50006.
 // NOLINTNEXTLINE(bugprone-reserved-identifier): false positive on compiler-generated names.
-template <typename S> struct GaitShape {
+template <typename S>
+struct GaitShape {
   int degree = 5;
   S alpha[kNumActuated][kMaxBezierDegree + 1];
   S theta_plus, theta_minus;
@@ -32,10 +33,11 @@ template <typename S> struct GaitShape {
   ImpactResult<S> impact;     // applied to (q_minus, qd_minus)
   S delta;                    // sigma+ / sigma-
   S step_length;
-  S hip_height_ratio;         // hip height / swing leg length at impact (< 1 needed)
+  S hip_height_ratio;  // hip height / swing leg length at impact (< 1 needed)
 };
 
-template <typename S> struct OrbitSample {
+template <typename S>
+struct OrbitSample {
   S s, theta, zeta, dtheta, ddtheta, inertia, kappa;
   Vec7<S> q, qd, qdd;
   Vec6<S> u;
@@ -44,7 +46,8 @@ template <typename S> struct OrbitSample {
   S hand_ahead_of_hip;
 };
 
-template <typename S> struct OrbitEvaluation {
+template <typename S>
+struct OrbitEvaluation {
   GaitShape<S> shape;
   std::vector<OrbitSample<S>> samples;  // 2N+1, uniform in s
   S zeta_minus{}, multiplier{}, duration{}, cost_u2{}, speed{};
@@ -52,7 +55,8 @@ template <typename S> struct OrbitEvaluation {
 };
 
 // Builds the Bezier coefficients and the impact from the design variables.
-template <typename S> GaitShape<S> buildShape(const S* x, int degree, double payload, double rotor_scale) {
+template <typename S>
+GaitShape<S> buildShape(const S* x, int degree, double payload, double rotor_scale) {
   using std::acos;
   using std::cos;
   using std::sin;
@@ -107,7 +111,8 @@ template <typename S> GaitShape<S> buildShape(const S* x, int degree, double pay
 }
 
 // Configuration and its theta-derivatives at phase s: q, dq/dtheta, d2q/dtheta2.
-template <typename S> void configurationAt(const GaitShape<S>& g, const S& s, Vec7<S>& q, Vec7<S>& a, Vec7<S>& b) {
+template <typename S>
+void configurationAt(const GaitShape<S>& g, const S& s, Vec7<S>& q, Vec7<S>& a, Vec7<S>& b) {
   const S span = g.theta_minus - g.theta_plus;
   const S theta = g.theta_plus + s * span;
   for (int i = 0; i < kNumActuated; ++i) {
@@ -121,7 +126,8 @@ template <typename S> void configurationAt(const GaitShape<S>& g, const S& s, Ve
   b[kTorsoPitch] = -b[kStanceHip] - S(0.5) * b[kStanceKnee];
 }
 
-template <typename S> OrbitEvaluation<S> evaluateOrbit(const S* x, const DesignSettings& cfg) {
+template <typename S>
+OrbitEvaluation<S> evaluateOrbit(const S* x, const DesignSettings& cfg) {
   using std::sqrt;
   OrbitEvaluation<S> ev;
   ev.shape = buildShape<S>(x, cfg.degree, cfg.payload_kg, cfg.rotor_scale);
@@ -145,8 +151,8 @@ template <typename S> OrbitEvaluation<S> evaluateOrbit(const S* x, const DesignS
     mass[j] = t.M(p);
     gravity[j] = t.G(p);
     velocity_product[j] = t.h(p) - gravity[j];  // C(q, a) a
-    smp.qd = a;   // scaled by theta rate in pass 2
-    smp.qdd = b;  // idem (the b part)
+    smp.qd = a;                                 // scaled by theta rate in pass 2
+    smp.qdd = b;                                // idem (the b part)
     smp.inertia = (mass[j] * a)[kTorsoPitch];
     smp.kappa = -gravity[j][kTorsoPitch];
     integrand[j] = smp.inertia * smp.kappa;
@@ -156,7 +162,8 @@ template <typename S> OrbitEvaluation<S> evaluateOrbit(const S* x, const DesignS
   cumulative[0] = S(0.0);
   const S h = span / S(static_cast<double>(cfg.intervals));
   for (int k = 0; k + 2 < n; k += 2) {
-    cumulative[k + 1] = cumulative[k] + h / S(24.0) * (S(5.0) * integrand[k] + S(8.0) * integrand[k + 1] - integrand[k + 2]);
+    cumulative[k + 1] =
+        cumulative[k] + h / S(24.0) * (S(5.0) * integrand[k] + S(8.0) * integrand[k + 1] - integrand[k + 2]);
     cumulative[k + 2] = cumulative[k] + h / S(6.0) * (integrand[k] + S(4.0) * integrand[k + 1] + integrand[k + 2]);
   }
   const S K = cumulative[n - 1];
@@ -175,8 +182,8 @@ template <typename S> OrbitEvaluation<S> evaluateOrbit(const S* x, const DesignS
     smp.dtheta = sqrt(S(2.0) * zeta_safe) / smp.inertia;
     const Vec7<S> a = smp.qd, b = smp.qdd;
     const S w2 = smp.dtheta * smp.dtheta;
-    smp.ddtheta = -(w2 * ((mass[j] * b)[kTorsoPitch] + velocity_product[j][kTorsoPitch]) + gravity[j][kTorsoPitch]) /
-                  smp.inertia;
+    smp.ddtheta =
+        -(w2 * ((mass[j] * b)[kTorsoPitch] + velocity_product[j][kTorsoPitch]) + gravity[j][kTorsoPitch]) / smp.inertia;
     smp.qd = a * smp.dtheta;
     smp.qdd = a * smp.ddtheta + b * w2;
     const Vec7<S> generalized = mass[j] * smp.qdd + velocity_product[j] * w2 + gravity[j];

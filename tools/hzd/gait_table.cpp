@@ -63,10 +63,11 @@ void writeOrbitExtremes(std::ostream& o, const DesignResult& d) {
     if (std::abs(s.s - 0.5) < 1e-9) min_clear = s.swing_toe[1];
   }
   o << "  \"orbit_extremes\": {\"min_normal_force_N\": " << json::number(min_fz)
-    << ", \"max_friction_ratio\": " << json::number(max_ratio) << ", \"max_abs_leg_torque_Nm\": " << json::number(max_leg)
+    << ", \"max_friction_ratio\": " << json::number(max_ratio)
+    << ", \"max_abs_leg_torque_Nm\": " << json::number(max_leg)
     << ", \"max_abs_arm_torque_Nm\": " << json::number(max_arm) << ", \"min_knee_rad\": " << json::number(min_knee)
-    << ", \"mid_step_swing_clearance_m\": " << json::number(min_clear)
-    << ", \"old_stance_liftoff_mps\": " << json::number(d.orbit.shape.impact.old_stance_toe_velocity[1] * d.orbit.theta_rate_minus)
+    << ", \"mid_step_swing_clearance_m\": " << json::number(min_clear) << ", \"old_stance_liftoff_mps\": "
+    << json::number(d.orbit.shape.impact.old_stance_toe_velocity[1] * d.orbit.theta_rate_minus)
     << ", \"impact_friction_ratio\": " << json::number(d.orbit.shape.impact.friction_ratio) << "},\n";
 }
 
@@ -80,12 +81,14 @@ void writeGaitTable(std::ostream& o, const GaitTable& t) {
   o << "  \"nominal_payload_kg\": " << json::number(g.nominal_payload_kg) << ",\n";
   o << "  \"feasible\": " << (t.feasible ? "true" : "false") << ",\n";
   o << "  \"closed_loop_ok\": " << (t.closed_loop_ok ? "true" : "false") << ",\n";
-  if (!t.closed_loop_failure.empty()) o << "  \"closed_loop_failure\": " << json::quoted(t.closed_loop_failure) << ",\n";
+  if (!t.closed_loop_failure.empty())
+    o << "  \"closed_loop_failure\": " << json::quoted(t.closed_loop_failure) << ",\n";
   o << "  \"bezier_degree\": " << g.degree << ",\n";
   o << "  \"bezier_coefficients\": {\n";
   const char* names[kNumActuated] = {"stance_hip", "stance_knee", "swing_hip", "swing_knee", "shoulder", "elbow"};
   for (int i = 0; i < kNumActuated; ++i)
-    o << "    " << json::quoted(names[i]) << ": " << json::array(row(g.alpha[i], g.degree + 1)) << (i + 1 < kNumActuated ? ",\n" : "\n");
+    o << "    " << json::quoted(names[i]) << ": " << json::array(row(g.alpha[i], g.degree + 1))
+      << (i + 1 < kNumActuated ? ",\n" : "\n");
   o << "  },\n";
   o << "  \"theta_plus_rad\": " << json::number(g.theta_plus) << ",\n";
   o << "  \"theta_minus_rad\": " << json::number(g.theta_minus) << ",\n";
@@ -124,14 +127,15 @@ void writeGaitTable(std::ostream& o, const GaitTable& t) {
     << ", \"min_normal_force_N\": " << json::number(s.min_normal_force_N)
     << ", \"max_friction_ratio\": " << json::number(s.max_friction_ratio)
     << ", \"swing_clearance_m\": " << json::number(s.swing_clearance_m)
-    << ", \"min_speed_mps\": " << json::number(s.min_speed_mps) << ", \"max_speed_mps\": " << json::number(s.max_speed_mps)
+    << ", \"min_speed_mps\": " << json::number(s.min_speed_mps)
+    << ", \"max_speed_mps\": " << json::number(s.max_speed_mps)
     << ", \"max_restricted_multiplier\": " << json::number(s.max_restricted_multiplier)
     << ", \"min_liftoff_speed_mps\": " << json::number(s.min_liftoff_speed_mps)
     << ", \"min_touchdown_speed_mps\": " << json::number(s.min_touchdown_speed_mps)
     << ", \"min_theta_rate\": " << json::number(s.min_theta_rate)
     << ", \"torque_reference_Nm\": " << json::number(s.torque_reference_Nm)
-    << ", \"rotor_scale\": " << json::number(s.rotor_scale)
-    << ", \"max_outer_iterations\": " << s.max_outer_iterations << ", \"max_inner_iterations\": " << s.max_inner_iterations
+    << ", \"rotor_scale\": " << json::number(s.rotor_scale) << ", \"max_outer_iterations\": " << s.max_outer_iterations
+    << ", \"max_inner_iterations\": " << s.max_inner_iterations
     << ", \"constraint_tolerance\": " << json::number(s.constraint_tolerance) << "}}\n";
   o << "}\n";
 }

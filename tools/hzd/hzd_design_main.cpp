@@ -17,24 +17,25 @@ int usageError(const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"payload-kg", true, "nominal payload of this controller (required)", "KG"},
-                  {"out", true, "gain table to write (JSON, required)", "FILE"},
-                  {"warm-start", true, "start from this gain table's design (e.g. the neighbouring mass)", "FILE"},
-                  {"repeat", true, "re-run the design recorded in this table: same start, degree, intervals and gains", "FILE"},
-                  {"degree", true, "Bezier degree, >= 5 (default 5)", "M"},
-                  {"intervals", true, "Simpson intervals along the step (default 20)", "N"},
-                  {"kp", true, "output PD proportional gain (default 400)", "1/S2"},
-                  {"kd", true, "output PD derivative gain (default 40)", "1/S"},
-                  {"min-speed", true, "average speed band, lower end (default 0.6)", "M/S"},
-                  {"max-speed", true, "average speed band, upper end (default 0.9)", "M/S"},
-                  {"min-normal-force", true, "stance normal force floor (default 100)", "N"},
-                  {"rotor-scale", true,
-                   "share of the reflected rotor inertia in the design model, in [0, 1] (default 1: the robot); "
-                   "below 1 only as a continuation step, written but not checked on the reference plant",
-                   "F"},
-                  {"source-revision", true, "recorded in the table (tools/make-gain-library passes git's)", "REV"},
-                  {"quiet", false, "no progress output", ""},
-                  {"help", false, "show this help", ""}});
+  cli::Args args(
+      {{"payload-kg", true, "nominal payload of this controller (required)", "KG"},
+       {"out", true, "gain table to write (JSON, required)", "FILE"},
+       {"warm-start", true, "start from this gain table's design (e.g. the neighbouring mass)", "FILE"},
+       {"repeat", true, "re-run the design recorded in this table: same start, degree, intervals and gains", "FILE"},
+       {"degree", true, "Bezier degree, >= 5 (default 5)", "M"},
+       {"intervals", true, "Simpson intervals along the step (default 20)", "N"},
+       {"kp", true, "output PD proportional gain (default 400)", "1/S2"},
+       {"kd", true, "output PD derivative gain (default 40)", "1/S"},
+       {"min-speed", true, "average speed band, lower end (default 0.6)", "M/S"},
+       {"max-speed", true, "average speed band, upper end (default 0.9)", "M/S"},
+       {"min-normal-force", true, "stance normal force floor (default 100)", "N"},
+       {"rotor-scale", true,
+        "share of the reflected rotor inertia in the design model, in [0, 1] (default 1: the robot); "
+        "below 1 only as a continuation step, written but not checked on the reference plant",
+        "F"},
+       {"source-revision", true, "recorded in the table (tools/make-gain-library passes git's)", "REV"},
+       {"quiet", false, "no progress output", ""},
+       {"help", false, "show this help", ""}});
   const char* summary =
       "Designs one HZD walking gait with Ceres: Bezier virtual constraints of the normalized phase,\n"
       "impact-invariant, periodic and exponentially stable, within the contact, clearance, torque,\n"
@@ -97,7 +98,8 @@ int main(int argc, char** argv) {
       std::cerr << "hzd-design: " << error << "\n";
       return 1;
     }
-    if (static_cast<int>(recorded.initial_design_variables.size()) != hzd::numDesignVariables(recorded.settings.degree)) {
+    if (static_cast<int>(recorded.initial_design_variables.size()) !=
+        hzd::numDesignVariables(recorded.settings.degree)) {
       std::cerr << "hzd-design: " << args.string("repeat") << " records no usable initial_design_variables\n";
       return 1;
     }
@@ -110,12 +112,15 @@ int main(int argc, char** argv) {
     x0 = recorded.initial_design_variables;
     warm = recorded.warm_start;
   }
-  if (progress) *progress << "hzd-design: payload " << cfg.payload_kg << " kg, degree " << cfg.degree << ", warm start " << warm << "\n";
+  if (progress)
+    *progress << "hzd-design: payload " << cfg.payload_kg << " kg, degree " << cfg.degree << ", warm start " << warm
+              << "\n";
 
   const hzd::DesignResult design = hzd::designGait(cfg, x0, progress);
   if (progress)
     *progress << "hzd-design: " << (design.feasible ? "feasible" : "INFEASIBLE") << " after " << design.outer_iterations
-              << " updates, " << design.ceres_iterations << " LM iterations, " << design.seconds << " s; checking closed loop\n";
+              << " updates, " << design.ceres_iterations << " LM iterations, " << design.seconds
+              << " s; checking closed loop\n";
   const GaitParameters gait = hzd::makeGaitParameters(design.orbit, cfg.payload_kg, gains);
   // The reference plant is the robot (full rotors): a continuation step's gait is not checked on it.
   const bool continuation_step = cfg.rotor_scale != 1.0;
@@ -142,8 +147,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (progress) {
-    *progress << "hzd-design: step " << table.step_length_m << " m in " << table.step_duration_s << " s (" << table.speed_mps
-              << " m/s), energy " << table.energy_per_step_J << " J/step, restricted multiplier "
+    *progress << "hzd-design: step " << table.step_length_m << " m in " << table.step_duration_s << " s ("
+              << table.speed_mps << " m/s), energy " << table.energy_per_step_J << " J/step, restricted multiplier "
               << table.restricted_multiplier << ", full-order spectral radius " << table.spectral_radius << " ("
               << (check.ok ? "stable" : "NOT VERIFIED: " + check.failure) << ")\n"
               << "hzd-design: wrote " << args.string("out") << "\n";

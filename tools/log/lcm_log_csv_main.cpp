@@ -1,10 +1,10 @@
 // lcm-log-csv: turns an LCM log of a run into one CSV per channel (see --help).
 #include <lcm/eventlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <algorithm>
 #include <map>
 #include <sstream>
 #include <string>
@@ -21,7 +21,8 @@
 
 namespace {
 
-template <typename T, std::size_t N> void row(std::ostream& o, const T (&a)[N]) {
+template <typename T, std::size_t N>
+void row(std::ostream& o, const T (&a)[N]) {
   for (std::size_t i = 0; i < N; ++i) o << ',' << +a[i];
 }
 
@@ -30,7 +31,9 @@ bool writeRow(const std::string& name, const void* data, int size, std::ostream&
   if (name == biped::channels::kState) {
     robot_state_t m{};
     if (m.decode(data, 0, size) < 0) return false;
-    if (header) o << "seq,utime,q_lhip,q_lknee,q_rhip,q_rknee,q_shoulder,q_elbow,has_joint_velocity,qd_lhip,qd_lknee,qd_rhip,qd_rknee,qd_shoulder,qd_elbow,imu_pitch,gyro_pitch_rate,accel_x,accel_z,contact_left,contact_right\n";
+    if (header)
+      o << "seq,utime,q_lhip,q_lknee,q_rhip,q_rknee,q_shoulder,q_elbow,has_joint_velocity,qd_lhip,qd_lknee,qd_rhip,qd_"
+           "rknee,qd_shoulder,qd_elbow,imu_pitch,gyro_pitch_rate,accel_x,accel_z,contact_left,contact_right\n";
     o << m.seq << ',' << m.utime;
     row(o, m.joint_position);
     o << ',' << +m.has_joint_velocity;
@@ -49,11 +52,13 @@ bool writeRow(const std::string& name, const void* data, int size, std::ostream&
     plant_truth_t m{};
     if (m.decode(data, 0, size) < 0) return false;
     if (header)
-      o << "seq,utime,sim_time,payload_kg,fell,fall_reason,stance_leg,steps_completed,hip_x,hip_z,f_left_x,f_left_z,f_right_x,f_right_z,"
+      o << "seq,utime,sim_time,payload_kg,fell,fall_reason,stance_leg,steps_completed,hip_x,hip_z,f_left_x,f_left_z,f_"
+           "right_x,f_right_z,"
            "q_lhip,q_lknee,q_rhip,q_rknee,q_shoulder,q_elbow,qd_lhip,qd_lknee,qd_rhip,qd_rknee,qd_shoulder,qd_elbow,"
-           "torso_pitch,torso_pitch_rate,gyro_bias,accel_bias_x,accel_bias_z,imu_mounting_offset,contact_left,contact_right\n";
-    o << m.seq << ',' << m.utime << ',' << m.sim_time << ',' << m.payload_kg << ',' << +m.fell << ',' << +m.fall_reason << ','
-      << +m.stance_leg << ',' << m.steps_completed;
+           "torso_pitch,torso_pitch_rate,gyro_bias,accel_bias_x,accel_bias_z,imu_mounting_offset,contact_left,contact_"
+           "right\n";
+    o << m.seq << ',' << m.utime << ',' << m.sim_time << ',' << m.payload_kg << ',' << +m.fell << ',' << +m.fall_reason
+      << ',' << +m.stance_leg << ',' << m.steps_completed;
     row(o, m.hip_position);
     row(o, m.contact_force);
     row(o, m.joint_position);
@@ -64,14 +69,19 @@ bool writeRow(const std::string& name, const void* data, int size, std::ostream&
   } else if (name == biped::channels::kSupervisorStatus) {
     supervisor_status_t m{};
     if (m.decode(data, 0, size) < 0) return false;
-    if (header) o << "seq,utime,step,mode,safe_mode,window_closed,at_edge,active_controller,next_controller,p_hat_kg,restarts,candidate_count,best_kg,best_monitoring\n";
-    o << m.seq << ',' << m.utime << ',' << m.step << ',' << +m.mode << ',' << +m.safe_mode << ',' << +m.window_closed << ','
-      << +m.at_edge << ',' << +m.active_controller << ',' << +m.next_controller << ',' << m.p_hat_kg << ',' << m.restarts << ','
-      << m.candidate_count << ',' << m.best_candidates_kg[0] << ',' << m.best_monitoring[0] << '\n';
+    if (header)
+      o << "seq,utime,step,mode,safe_mode,window_closed,at_edge,active_controller,next_controller,p_hat_kg,restarts,"
+           "candidate_count,best_kg,best_monitoring\n";
+    o << m.seq << ',' << m.utime << ',' << m.step << ',' << +m.mode << ',' << +m.safe_mode << ',' << +m.window_closed
+      << ',' << +m.at_edge << ',' << +m.active_controller << ',' << +m.next_controller << ',' << m.p_hat_kg << ','
+      << m.restarts << ',' << m.candidate_count << ',' << m.best_candidates_kg[0] << ',' << m.best_monitoring[0]
+      << '\n';
   } else if (name == biped::channels::kLoopTiming) {
     loop_timing_t m{};
     if (m.decode(data, 0, size) < 0) return false;
-    if (header) o << "seq,utime,rate_hz,ticks,missed,lat_min_us,lat_avg_us,lat_max_us,exec_min_us,exec_avg_us,exec_max_us,valid_states,drops_total,safe_mode,safe_entries\n";
+    if (header)
+      o << "seq,utime,rate_hz,ticks,missed,lat_min_us,lat_avg_us,lat_max_us,exec_min_us,exec_avg_us,exec_max_us,valid_"
+           "states,drops_total,safe_mode,safe_entries\n";
     std::int64_t drops = 0;
     for (auto d : m.drops) drops += d;
     o << m.seq << ',' << m.utime << ',' << m.rate_hz << ',' << m.ticks << ',' << m.missed_deadlines;
@@ -81,14 +91,17 @@ bool writeRow(const std::string& name, const void* data, int size, std::ostream&
   } else if (name == biped::channels::kStepDecision) {
     step_decision_t m{};
     if (m.decode(data, 0, size) < 0) return false;
-    if (header) o << "seq,utime,sensor_time_s,step,mode,window_closed,candidate_count,p_hat_kg,previous_controller,chosen_controller,restarts,best_kg,best_monitoring\n";
-    o << m.seq << ',' << m.utime << ',' << m.sensor_time_s << ',' << m.step << ',' << +m.mode << ',' << +m.window_closed << ','
-      << m.candidate_count << ',' << m.p_hat_kg << ',' << +m.previous_controller << ',' << +m.chosen_controller << ','
-      << m.restarts << ',' << m.candidates_kg[0] << ',' << m.monitoring[0] << '\n';
+    if (header)
+      o << "seq,utime,sensor_time_s,step,mode,window_closed,candidate_count,p_hat_kg,previous_controller,chosen_"
+           "controller,restarts,best_kg,best_monitoring\n";
+    o << m.seq << ',' << m.utime << ',' << m.sensor_time_s << ',' << m.step << ',' << +m.mode << ',' << +m.window_closed
+      << ',' << m.candidate_count << ',' << m.p_hat_kg << ',' << +m.previous_controller << ',' << +m.chosen_controller
+      << ',' << m.restarts << ',' << m.candidates_kg[0] << ',' << m.monitoring[0] << '\n';
   } else if (name == biped::channels::kTickInput) {
     tick_inputs_t m{};
     if (m.decode(data, 0, size) < 0 || m.count < 0 || m.count > tick_inputs_t::MAX_TICKS) return false;
-    if (header) o << "seq,now_ns,state_seq,state_utime,state_received_ns,states_received,arm_requests,disarm_requests,fault\n";
+    if (header)
+      o << "seq,now_ns,state_seq,state_utime,state_received_ns,states_received,arm_requests,disarm_requests,fault\n";
     for (int i = 0; i < m.count; ++i) {
       const tick_input_t& t = m.ticks[i];
       o << t.seq << ',' << t.now_ns << ',' << t.state_seq << ',' << t.state_utime << ',' << t.state_received_ns << ','

@@ -15,7 +15,8 @@ bool readLcmLog(const std::string& path, std::vector<LogEvent>& events, std::str
     return false;
   }
   events.clear();
-  for (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log); e != nullptr; e = lcm_eventlog_read_next_event(log)) {
+  for (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log); e != nullptr;
+       e = lcm_eventlog_read_next_event(log)) {
     LogEvent ev;
     ev.channel.assign(e->channel, static_cast<std::size_t>(e->channellen));
     ev.timestamp_us = e->timestamp;

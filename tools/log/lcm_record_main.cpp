@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   cli::Args args({{"log", true, "the event log to write (overwritten)", "FILE"},
                   {"lcm-url", true, "the bus (default: LCM's default, or $LCM_DEFAULT_URL)", "URL"},
                   {"channel", true, "record only channels matching this regex (default .*)", "REGEX"},
-                  {"batch-ms", true, "write what arrived every MS ms instead of waking for each message (default 5; 0: at once)", "MS"},
+                  {"batch-ms", true,
+                   "write what arrived every MS ms instead of waking for each message (default 5; 0: at once)", "MS"},
                   {"quiet", false, "no counts at the end", ""},
                   {"help", false, "show this help", ""}});
   if (!args.parse(argc, argv)) {
@@ -92,9 +93,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   double batch = 5;
-  if (!args.number("batch-ms", 5, batch) || batch < 0 || batch > 1000 || batch != std::floor(batch) || !args.has("log")) {
-    std::fprintf(stderr, "lcm-record: %s\n",
-                 !args.has("log") ? "--log FILE is required (see --help)" : "--batch-ms must be an integer in [0, 1000]");
+  if (!args.number("batch-ms", 5, batch) || batch < 0 || batch > 1000 || batch != std::floor(batch) ||
+      !args.has("log")) {
+    std::fprintf(
+        stderr, "lcm-record: %s\n",
+        !args.has("log") ? "--log FILE is required (see --help)" : "--batch-ms must be an integer in [0, 1000]");
     return cli::kExitUsage;
   }
   const long batch_ms = static_cast<long>(batch);
@@ -165,7 +168,8 @@ int main(int argc, char** argv) {
   clock_gettime(CLOCK_MONOTONIC, &t0);
   for (;;) {
     clock_gettime(CLOCK_MONOTONIC, &t);
-    const double elapsed = static_cast<double>(t.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec - t0.tv_nsec);
+    const double elapsed =
+        static_cast<double>(t.tv_sec - t0.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec - t0.tv_nsec);
     if (g_stop > 1 || elapsed > 1.0 || lcm_handle_timeout(lcm, 50) <= 0) break;
   }
   lcm_unsubscribe(lcm, sub);
@@ -173,15 +177,17 @@ int main(int argc, char** argv) {
   const bool flushed = std::fflush(r.log->f) == 0;
   lcm_eventlog_destroy(r.log);
   if (!flushed) ++r.write_errors;
-  if (handle_errors > 0) std::fprintf(stderr, "lcm-record: %lld failed receives from the bus\n", static_cast<long long>(handle_errors));
+  if (handle_errors > 0)
+    std::fprintf(stderr, "lcm-record: %lld failed receives from the bus\n", static_cast<long long>(handle_errors));
   if (!quiet) {
     std::printf("lcm-record: %lld messages, %lld bytes into %s\n", static_cast<long long>(r.messages),
                 static_cast<long long>(r.bytes), path.c_str());
-    for (const auto& [channel, n] : r.per_channel) std::printf("  %s: %lld\n", channel.c_str(), static_cast<long long>(n));
+    for (const auto& [channel, n] : r.per_channel)
+      std::printf("  %s: %lld\n", channel.c_str(), static_cast<long long>(n));
   }
   if (r.write_errors > 0) {
-    std::fprintf(stderr, "lcm-record: %lld messages could not be written to %s\n", static_cast<long long>(r.write_errors),
-                 path.c_str());
+    std::fprintf(stderr, "lcm-record: %lld messages could not be written to %s\n",
+                 static_cast<long long>(r.write_errors), path.c_str());
     return 1;
   }
   return handle_errors > 0 ? 1 : 0;

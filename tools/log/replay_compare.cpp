@@ -30,7 +30,8 @@ class Comparer {
     std::memcpy(&y, &b, sizeof y);
     if (!diff_ && x != y) diff_ = FieldDiff{name, exactDouble(a), exactDouble(b)};
   }
-  template <std::size_t N> void reals(const char* name, const double (&a)[N], const double (&b)[N]) {
+  template <std::size_t N>
+  void reals(const char* name, const double (&a)[N], const double (&b)[N]) {
     for (std::size_t i = 0; i < N; ++i) real(std::string(name) + "[" + std::to_string(i) + "]", a[i], b[i]);
   }
   std::optional<FieldDiff> result() const { return diff_; }

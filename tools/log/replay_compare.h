@@ -15,8 +15,10 @@ struct FieldDiff {
   std::string recorded, replayed;
 };
 
-std::optional<FieldDiff> compareCommand(const biped_lcm::motor_command_t& a, const biped_lcm::motor_command_t& b);  // recorded, replayed
-std::optional<FieldDiff> compareDecision(const biped_lcm::step_decision_t& a, const biped_lcm::step_decision_t& b);  // recorded, replayed
+std::optional<FieldDiff> compareCommand(const biped_lcm::motor_command_t& a,
+                                        const biped_lcm::motor_command_t& b);  // recorded, replayed
+std::optional<FieldDiff> compareDecision(const biped_lcm::step_decision_t& a,
+                                         const biped_lcm::step_decision_t& b);  // recorded, replayed
 
 std::string exactDouble(double v);  // "%.17g (0x<bits>)"
 

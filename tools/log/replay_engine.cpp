@@ -2,10 +2,10 @@
 
 #include <memory>
 
-#include "transport/core_messages.h"
-#include "transport/lcm_io.h"
 #include "biped_lcm/robot_state_t.hpp"
 #include "gait_library.h"
+#include "transport/core_messages.h"
+#include "transport/lcm_io.h"
 
 namespace biped::replay {
 
@@ -13,7 +13,7 @@ namespace {
 
 struct TickInput {
   std::int64_t now_ns = 0;
-  std::int64_t state_seq = 0;    // 0: no new state
+  std::int64_t state_seq = 0;     // 0: no new state
   std::int64_t state_utime = -1;  // -1: unknown (inferred)
   std::int64_t received_ns = 0;
   std::int64_t arms = 0, disarms = 0;
@@ -23,7 +23,8 @@ struct TickInput {
 // The firmware's reception, fed from the log.
 class Reception {
  public:
-  Reception(const RecordedRun& run, std::int64_t stale_ns) : states_(run.states), validator_(stale_ns), receiver_(mailbox_, validator_) {}
+  Reception(const RecordedRun& run, std::int64_t stale_ns)
+      : states_(run.states), validator_(stale_ns), receiver_(mailbox_, validator_) {}
 
   // Handles the logged states up to the one the tick read; false with a message when it is not
   // in the log or the replay's validation did not accept it.
@@ -36,7 +37,8 @@ class Reception {
       if (m.seq == in.state_seq && (in.state_utime < 0 || m.utime == in.state_utime)) break;
     }
     if (target == states_.size()) {
-      problem = "the firmware read state seq " + std::to_string(in.state_seq) + " (utime " + std::to_string(in.state_utime) +
+      problem = "the firmware read state seq " + std::to_string(in.state_seq) + " (utime " +
+                std::to_string(in.state_utime) +
                 "), which is not in the log after the states replayed so far (the recorder lost it?)";
       return false;
     }
@@ -49,7 +51,8 @@ class Reception {
     }
     const std::uint64_t v = mailbox_.readIfNewer(version_, out);
     if (v == 0 || out.seq != in.state_seq) {
-      problem = "the replay's validation did not accept state seq " + std::to_string(in.state_seq) + ", which the firmware read";
+      problem = "the replay's validation did not accept state seq " + std::to_string(in.state_seq) +
+                ", which the firmware read";
       return false;
     }
     version_ = v;
@@ -73,7 +76,12 @@ class Inputs {
   bool get(std::int64_t tick, const RecordedCommand* cmd, TickInput& in, bool& exact) {
     if (const auto it = run_.inputs.find(tick); !infer_ && it != run_.inputs.end()) {
       const biped_lcm::tick_input_t& t = it->second;
-      in = TickInput{t.now_ns, t.state_seq, t.state_utime, t.state_received_ns, t.arm_requests, t.disarm_requests,
+      in = TickInput{t.now_ns,
+                     t.state_seq,
+                     t.state_utime,
+                     t.state_received_ns,
+                     t.arm_requests,
+                     t.disarm_requests,
                      static_cast<Trip>(t.fault)};
       exact = true;
       last_state_seq_ = t.state_seq != 0 ? t.state_seq : last_state_seq_;
@@ -114,7 +122,8 @@ ReplayReport runReplay(const RecordedRun& run, const LoopConfig& config, bool in
   // The log's outputs end with its last COMMAND: ticks the recorder did not see end (a real-time
   // firmware ticks on while the harness stops the recorder) have nothing to compare.
   const std::int64_t last_tick = run.commands.back().msg.seq;
-  if (!run.inputs.empty()) r.ticks_after_last_command = std::max<std::int64_t>(0, run.inputs.rbegin()->first - last_tick);
+  if (!run.inputs.empty())
+    r.ticks_after_last_command = std::max<std::int64_t>(0, run.inputs.rbegin()->first - last_tick);
   std::size_t cmd_index = 0, decision_index = 0;
   std::int64_t arms_seen = 0, disarms_seen = 0, decision_seq = 0;
   ReceivedState latest{};

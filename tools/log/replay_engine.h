@@ -36,7 +36,7 @@ struct ReplayReport {
   std::int64_t commands_compared = 0, commands_differing = 0, commands_missing = 0;
   std::int64_t decisions_compared = 0, decisions_differing = 0;
   std::int64_t ticks_after_last_command = 0;  // recorded inputs of ticks after the log's last COMMAND (not replayed)
-  std::optional<Divergence> first;                           // the earliest, whichever message
+  std::optional<Divergence> first;            // the earliest, whichever message
   std::optional<Divergence> first_command, first_decision;  // the earliest of each
   std::string input_problem;  // the replay could not give the core the firmware's input (stopped there)
   std::vector<biped_lcm::step_decision_t> replayed_decisions;

@@ -8,7 +8,8 @@ namespace biped::replay {
 
 namespace {
 
-template <typename T> bool decode(const LogEvent& e, T& msg) {
+template <typename T>
+bool decode(const LogEvent& e, T& msg) {
   return msg.decode(e.data.data(), 0, static_cast<int>(e.data.size())) == static_cast<int>(e.data.size());
 }
 

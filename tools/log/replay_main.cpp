@@ -2,9 +2,8 @@
 // bit (see --help). Exit codes: 0 identical, 1 diverged, 2 usage or unreadable log.
 #include <cstdio>
 #include <iostream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app/firmware_options.h"
 #include "commander/robot_file.h"
@@ -69,20 +68,29 @@ int usage(const std::string& m) {
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"log", true, "the LCM log (or as the first argument)", "FILE"},
-                  {"channel-prefix", true, "the run's channel prefix (default none)", "P"},
-                  {"firmware-args", true, "the firmware's options, for a log without FIRMWARE_CONFIG (replaces the recorded ones)", "'OPTIONS'"},
-                  {"with", true, "counterfactual: firmware options added to the recorded ones (later wins), e.g. '--supervisor bank9'", "'OPTIONS'"},
-                  {"infer-inputs", false, "ignore the log's TICK_INPUT records and infer each tick's inputs from its COMMAND, as for a log from an older firmware", ""},
-                  {"json", true, "write the report as JSON here", "FILE"},
-                  {"quiet", false, "only the verdict", ""},
-                  {"help", false, "show this help", ""}});
+  cli::Args args(
+      {{"log", true, "the LCM log (or as the first argument)", "FILE"},
+       {"channel-prefix", true, "the run's channel prefix (default none)", "P"},
+       {"firmware-args", true, "the firmware's options, for a log without FIRMWARE_CONFIG (replaces the recorded ones)",
+        "'OPTIONS'"},
+       {"with", true,
+        "counterfactual: firmware options added to the recorded ones (later wins), e.g. '--supervisor bank9'",
+        "'OPTIONS'"},
+       {"infer-inputs", false,
+        "ignore the log's TICK_INPUT records and infer each tick's inputs from its COMMAND, as for a log from an older "
+        "firmware",
+        ""},
+       {"json", true, "write the report as JSON here", "FILE"},
+       {"quiet", false, "only the verdict", ""},
+       {"help", false, "show this help", ""}});
   // replay LOG [OPTIONS]: the log first (or --log FILE anywhere).
   std::vector<const char*> opts{argv[0]};
   std::string log_path;
   for (int i = 1; i < argc; ++i) {
-    if (i == 1 && std::string(argv[i]).rfind("--", 0) != 0) log_path = argv[i];
-    else opts.push_back(argv[i]);
+    if (i == 1 && std::string(argv[i]).rfind("--", 0) != 0)
+      log_path = argv[i];
+    else
+      opts.push_back(argv[i]);
   }
   if (!args.parse(static_cast<int>(opts.size()), opts.data())) return usage(args.error());
   if (args.has("help")) {
@@ -95,18 +103,21 @@ int main(int argc, char** argv) {
   std::vector<replay::LogEvent> events;
   replay::RecordedRun run;
   std::string error;
-  if (!replay::readLcmLog(log_path, events, error) || !replay::indexLog(events, args.string("channel-prefix"), run, error))
+  if (!replay::readLcmLog(log_path, events, error) ||
+      !replay::indexLog(events, args.string("channel-prefix"), run, error))
     return usage(error);
 
   std::vector<std::string> fw_args;
   if (args.has("firmware-args")) {
     fw_args = splitWords(args.string("firmware-args"));
   } else if (run.config) {
-    if (run.config->args_truncated) return usage("the log's FIRMWARE_CONFIG was cut (command line too long): pass --firmware-args");
+    if (run.config->args_truncated)
+      return usage("the log's FIRMWARE_CONFIG was cut (command line too long): pass --firmware-args");
     if (static_cast<std::uint64_t>(run.config->library_hash) != gains::kLibraryHash) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "the log's firmware ran gain library %016llx, this replay has %016llx",
-                    static_cast<unsigned long long>(run.config->library_hash), static_cast<unsigned long long>(gains::kLibraryHash));
+                    static_cast<unsigned long long>(run.config->library_hash),
+                    static_cast<unsigned long long>(gains::kLibraryHash));
       return usage(buf);
     }
     fw_args = firmwareConfigArgs(*run.config);
@@ -122,7 +133,8 @@ int main(int argc, char** argv) {
   for (const auto& s : all) fw_argv.push_back(s.c_str());
   cli::Args fw(firmwareOptionSpecs());
   LoopConfig cfg;
-  if (!fw.parse(static_cast<int>(fw_argv.size()), fw_argv.data()) || !firmwareConfigFromArgs(fw, gains::kGaitCount, cfg, error))
+  if (!fw.parse(static_cast<int>(fw_argv.size()), fw_argv.data()) ||
+      !firmwareConfigFromArgs(fw, gains::kGaitCount, cfg, error))
     return usage("firmware options: " + (error.empty() ? fw.error() : error));
   // The robot file the firmware ran with (or --with --robot-file FILE): the same identity.
   static RobotFileContents robot_file;
@@ -136,7 +148,8 @@ int main(int argc, char** argv) {
   const replay::ReplayReport report = replay::runReplay(run, cfg, args.has("infer-inputs"));
   const replay::ReportContext ctx{log_path, all, !with.empty(), args.has("quiet")};
   replay::printReport(std::cout, ctx, run, report);
-  if (args.has("json") && !writeTextFile(args.string("json"), replay::reportJson(ctx, run, report).dump(2) + "\n", error)) {
+  if (args.has("json") &&
+      !writeTextFile(args.string("json"), replay::reportJson(ctx, run, report).dump(2) + "\n", error)) {
     std::cerr << "replay: " << error << "\n";
     return cli::kExitUsage;
   }

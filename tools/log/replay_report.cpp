@@ -14,8 +14,9 @@ std::string joined(const std::vector<std::string>& words) {
 
 std::string divergenceText(const Divergence& d) {
   char head[200];
-  std::snprintf(head, sizeof head, "tick %lld (step %d, sensor time %.6f s): %s seq %lld, field %s", static_cast<long long>(d.tick),
-                d.step, d.sensor_time_s, d.message.c_str(), static_cast<long long>(d.seq), d.diff.field.c_str());
+  std::snprintf(head, sizeof head, "tick %lld (step %d, sensor time %.6f s): %s seq %lld, field %s",
+                static_cast<long long>(d.tick), d.step, d.sensor_time_s, d.message.c_str(),
+                static_cast<long long>(d.seq), d.diff.field.c_str());
   return std::string(head) + ": recorded " + d.diff.recorded + ", replayed " + d.diff.replayed;
 }
 
@@ -45,11 +46,13 @@ const biped_lcm::step_decision_t* at(const std::vector<biped_lcm::step_decision_
 }
 
 void printStepTable(std::ostream& o, const RecordedRun& run, const ReplayReport& r) {
-  o << "step | recorded:   p_hat g  cands best g ctrl -> next | replayed:   p_hat g  cands best g ctrl -> next | what differs\n";
+  o << "step | recorded:   p_hat g  cands best g ctrl -> next | replayed:   p_hat g  cands best g ctrl -> next | what "
+       "differs\n";
   const std::size_t n = std::max(run.decisions.size(), r.replayed_decisions.size());
   auto cell = [](const biped_lcm::step_decision_t* d) {
     char buf[80];
-    if (d == nullptr) std::snprintf(buf, sizeof buf, "%36s", "-");
+    if (d == nullptr)
+      std::snprintf(buf, sizeof buf, "%36s", "-");
     else
       std::snprintf(buf, sizeof buf, "%16.1f %6d %6.0f %4d -> %4d", d->p_hat_kg * 1e3, d->candidate_count,
                     d->candidates_kg[0] * 1e3, d->previous_controller, d->chosen_controller);
@@ -78,9 +81,9 @@ nlohmann::json decisionJson(const biped_lcm::step_decision_t& d) {
 
 nlohmann::json divergenceJson(const std::optional<Divergence>& d) {
   if (!d) return nullptr;
-  return {{"tick", d->tick},         {"step", d->step},   {"sensor_time_s", d->sensor_time_s},
-          {"message", d->message},   {"seq", d->seq},     {"field", d->diff.field},
-          {"recorded", d->diff.recorded}, {"replayed", d->diff.replayed}};
+  return {
+      {"tick", d->tick}, {"step", d->step},        {"sensor_time_s", d->sensor_time_s}, {"message", d->message},
+      {"seq", d->seq},   {"field", d->diff.field}, {"recorded", d->diff.recorded},      {"replayed", d->diff.replayed}};
 }
 
 }  // namespace
@@ -91,9 +94,11 @@ void printReport(std::ostream& o, const ReportContext& ctx, const RecordedRun& r
       << (ctx.counterfactual ? " (counterfactual)" : "") << "\n";
     o << "replay: " << r.ticks << " ticks (" << r.ticks_exact << " with recorded inputs, " << r.ticks_inferred
       << " inferred from COMMAND), " << r.commands_compared << " commands and " << r.decisions_compared
-      << " step decisions compared; " << r.commands_differing << " commands and " << r.decisions_differing << " decisions differ";
+      << " step decisions compared; " << r.commands_differing << " commands and " << r.decisions_differing
+      << " decisions differ";
     if (r.commands_missing) o << "; " << r.commands_missing << " ticks without a recorded COMMAND";
-    if (r.ticks_after_last_command) o << "; " << r.ticks_after_last_command << " ticks after the log's last COMMAND not replayed";
+    if (r.ticks_after_last_command)
+      o << "; " << r.ticks_after_last_command << " ticks after the log's last COMMAND not replayed";
     if (run.tick_inputs_dropped) o << "; the firmware dropped " << run.tick_inputs_dropped << " tick inputs";
     if (run.later_runs_ignored) o << "; a later firmware run in the log is not replayed";
     o << "\n";
@@ -104,30 +109,32 @@ void printReport(std::ostream& o, const ReportContext& ctx, const RecordedRun& r
   if (r.first_command && r.first_decision) {
     const bool command_first = r.first->message == "COMMAND";
     const Divergence& other = command_first ? *r.first_decision : *r.first_command;
-    o << "replay: first " << (command_first ? "decision" : "command") << " divergence at " << divergenceText(other) << "\n";
+    o << "replay: first " << (command_first ? "decision" : "command") << " divergence at " << divergenceText(other)
+      << "\n";
   }
   if (r.identical())
-    o << "replay: identical: every COMMAND and STEP_DECISION bit for bit" << (r.ticks_inferred ? " (some inputs inferred)" : "")
-      << "\n";
+    o << "replay: identical: every COMMAND and STEP_DECISION bit for bit"
+      << (r.ticks_inferred ? " (some inputs inferred)" : "") << "\n";
 }
 
 nlohmann::json reportJson(const ReportContext& ctx, const RecordedRun& run, const ReplayReport& r) {
-  nlohmann::json j{{"log", ctx.log_path},
-                   {"firmware_args", std::vector<std::string>(ctx.firmware_args.begin() + (ctx.firmware_args.empty() ? 0 : 1),
-                                                              ctx.firmware_args.end())},
-                   {"counterfactual", ctx.counterfactual},
-                   {"identical", r.identical()},
-                   {"ticks", r.ticks},
-                   {"ticks_exact", r.ticks_exact},
-                   {"ticks_inferred", r.ticks_inferred},
-                   {"commands_compared", r.commands_compared},
-                   {"commands_differing", r.commands_differing},
-                   {"commands_missing", r.commands_missing},
-                   {"ticks_after_last_command", r.ticks_after_last_command},
-                   {"decisions_compared", r.decisions_compared},
-                   {"decisions_differing", r.decisions_differing},
-                   {"tick_inputs_dropped", run.tick_inputs_dropped},
-                   {"input_problem", r.input_problem}};
+  nlohmann::json j{
+      {"log", ctx.log_path},
+      {"firmware_args", std::vector<std::string>(ctx.firmware_args.begin() + (ctx.firmware_args.empty() ? 0 : 1),
+                                                 ctx.firmware_args.end())},
+      {"counterfactual", ctx.counterfactual},
+      {"identical", r.identical()},
+      {"ticks", r.ticks},
+      {"ticks_exact", r.ticks_exact},
+      {"ticks_inferred", r.ticks_inferred},
+      {"commands_compared", r.commands_compared},
+      {"commands_differing", r.commands_differing},
+      {"commands_missing", r.commands_missing},
+      {"ticks_after_last_command", r.ticks_after_last_command},
+      {"decisions_compared", r.decisions_compared},
+      {"decisions_differing", r.decisions_differing},
+      {"tick_inputs_dropped", run.tick_inputs_dropped},
+      {"input_problem", r.input_problem}};
   j["first_divergence"] = divergenceJson(r.first);
   j["first_command_divergence"] = divergenceJson(r.first_command);
   j["first_decision_divergence"] = divergenceJson(r.first_decision);

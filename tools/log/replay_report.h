@@ -2,11 +2,10 @@
 // counterfactual replay, the per-step decisions recorded against replayed; as text and as JSON.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "log/replay_engine.h"
 

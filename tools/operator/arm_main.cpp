@@ -13,24 +13,27 @@
 #include <iostream>
 #include <thread>
 
-#include "transport/message_auth.h"
-#include "transport/operator_key.h"
 #include "biped_lcm/arm_command_t.hpp"
 #include "channels.h"
 #include "common/cli_args.h"
 #include "transport/lcm_bus.h"
+#include "transport/message_auth.h"
+#include "transport/operator_key.h"
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
-                  {"channel-prefix", true, "prefix of every channel name", "P"},
-                  {"disarm", false, "send a disarm request instead (trips the firmware into safe mode)", ""},
-                  {"repeat", true, "send this many requests (default 1)", "N"},
-                  {"interval-ms", true, "between repeated requests (default 20)", "MS"},
-                  {"key-file", true, "the operator's key file (firmware-keygen; default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key)", "FILE"},
-                  {"key-id", true, "sign with this key of the file (default: its newest)", "N"},
-                  {"sender-id", true, "this tool's sender id: the firmware keeps a replay window per sender (default 1)", "N"},
-                  {"help", false, "show this help", ""}});
+  cli::Args args(
+      {{"lcm-url", true, std::string("LCM bus (default ") + channels::kDefaultUrl + ")", "URL"},
+       {"channel-prefix", true, "prefix of every channel name", "P"},
+       {"disarm", false, "send a disarm request instead (trips the firmware into safe mode)", ""},
+       {"repeat", true, "send this many requests (default 1)", "N"},
+       {"interval-ms", true, "between repeated requests (default 20)", "MS"},
+       {"key-file", true,
+        "the operator's key file (firmware-keygen; default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key)",
+        "FILE"},
+       {"key-id", true, "sign with this key of the file (default: its newest)", "N"},
+       {"sender-id", true, "this tool's sender id: the firmware keeps a replay window per sender (default 1)", "N"},
+       {"help", false, "show this help", ""}});
   if (!args.parse(argc, argv)) {
     std::cerr << "firmware-arm: " << args.error() << "\n";
     return cli::kExitUsage;
@@ -63,7 +66,7 @@ int main(int argc, char** argv) {
   OperatorKeyRing ring;
   std::string error;
   if (readOperatorKeys(key_path, ring, error) != KeyFileStatus::kOk) {
-    std::cerr << "firmware-arm: " << error<< "\n";
+    std::cerr << "firmware-arm: " << error << "\n";
     return 1;
   }
   const OperatorKey* key = args.has("key-id") ? ring.find(static_cast<std::int32_t>(key_id)) : ring.newest();

@@ -6,8 +6,8 @@
 #include <iostream>
 #include <string>
 
-#include "transport/operator_key.h"
 #include "common/cli_args.h"
+#include "transport/operator_key.h"
 
 namespace {
 
@@ -25,12 +25,13 @@ int fail(const std::string& m) {
 
 int main(int argc, char** argv) {
   using namespace biped;
-  cli::Args args({{"out", true, "the key file (default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key)", "FILE"},
-                  {"key-id", true, "id of the new key (default 1; with --add: one above the file's newest)", "N"},
-                  {"force", false, "replace an existing file with a file holding only the new key", ""},
-                  {"add", false, "rotation: add a new key to a file that holds one (firmware and tools accept both)", ""},
-                  {"drop", true, "rotation done: remove the key with this id from the file (one must remain)", "N"},
-                  {"help", false, "show this help", ""}});
+  cli::Args args(
+      {{"out", true, "the key file (default $BIPED_OPERATOR_KEY, else ~/.config/biped/operator.key)", "FILE"},
+       {"key-id", true, "id of the new key (default 1; with --add: one above the file's newest)", "N"},
+       {"force", false, "replace an existing file with a file holding only the new key", ""},
+       {"add", false, "rotation: add a new key to a file that holds one (firmware and tools accept both)", ""},
+       {"drop", true, "rotation done: remove the key with this id from the file (one must remain)", "N"},
+       {"help", false, "show this help", ""}});
   if (!args.parse(argc, argv)) {
     std::cerr << "firmware-keygen: " << args.error() << "\n";
     return cli::kExitUsage;

@@ -7,8 +7,8 @@
 
 int main(int argc, char** argv) {
   using biped::cli::Args;
-  Args args({{"payload-kg", true, "payload mass at the hand (default 0)", "KG"},
-             {"help", false, "show this help", ""}});
+  Args args(
+      {{"payload-kg", true, "payload mass at the hand (default 0)", "KG"}, {"help", false, "show this help", ""}});
   const char* summary =
       "Writes a URDF of the pinned single-support robot (fixed base at the stance toe, 7 revolute\n"
       "joints about y, z up, x forward, payload as its own link) to standard output.";

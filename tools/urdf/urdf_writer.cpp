@@ -40,7 +40,8 @@ void revolute(std::ostream& o, const char* name, const char* parent, const char*
     << "    <limit lower=\"" << num(lower) << "\" upper=\"" << num(upper) << "\" effort=\"" << num(effort)
     << "\" velocity=\"20\"/>\n";
   if (actuator)
-    o << "    <dynamics damping=\"" << num(actuator->viscous_Nms) << "\" friction=\"" << num(actuator->coulomb_Nm) << "\"/>\n";
+    o << "    <dynamics damping=\"" << num(actuator->viscous_Nms) << "\" friction=\"" << num(actuator->coulomb_Nm)
+      << "\"/>\n";
   o << "  </joint>\n";
 }
 

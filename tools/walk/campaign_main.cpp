@@ -12,9 +12,9 @@
 
 #include "commander/robot_file.h"
 #include "common/cli_args.h"
-#include "common/write_file.h"
 #include "common/json_writer.h"
 #include "common/parallel_for.h"
+#include "common/write_file.h"
 #include "gait_library.h"
 #include "ode/ode_plant_options.h"
 #include "walk/walk_session.h"
@@ -59,7 +59,8 @@ class Progress {
     std::lock_guard<std::mutex> lock(m_);
     ++done_;
     if (done_ % every() == 0 || done_ == total_)
-      std::cerr << "campaign " << what_ << ": " << done_ << "/" << total_ << " (" << elapsed() << " s) " << line << "\n";
+      std::cerr << "campaign " << what_ << ": " << done_ << "/" << total_ << " (" << elapsed() << " s) " << line
+                << "\n";
   }
   double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
 
@@ -103,7 +104,8 @@ int runDwell(const CampaignOptions& c) {
     o.supervisor.mode = SupervisorMode::kRandom;
     o.supervisor.random_seed = dwellSeed(c.masses_kg[i]);
     results[i] = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
-    progress.tick(results[i].fell ? "FALL at " + std::to_string(c.masses_kg[i]) + " kg: " + results[i].fall_reason : "");
+    progress.tick(results[i].fell ? "FALL at " + std::to_string(c.masses_kg[i]) + " kg: " + results[i].fall_reason
+                                  : "");
   });
   const double seconds = progress.elapsed();
   int falls = 0, total_steps = 0, switches = 0;
@@ -131,7 +133,8 @@ int runDwell(const CampaignOptions& c) {
     << gains::kLibraryHash << std::dec << "\",\n  \"walks\": [\n"
     << walks.str() << "\n  ]\n}\n";
   char line[256];
-  md << "### Dwell time N_d = 1: random switching on the " << c.plant << " plant\n\n| masses | steps each | total steps | switches | falls | steps/s (" << c.jobs
+  md << "### Dwell time N_d = 1: random switching on the " << c.plant
+     << " plant\n\n| masses | steps each | total steps | switches | falls | steps/s (" << c.jobs
      << " jobs) |\n|---|---|---|---|---|---|\n";
   std::snprintf(line, sizeof line, "| %d (%.0f-%.0f g) | %d | %d | %d | %d | %.0f |\n", n, c.masses_kg.front() * 1000,
                 c.masses_kg.back() * 1000, steps, total_steps, switches, falls, total_steps / seconds);
@@ -164,13 +167,15 @@ int runConvergence(const CampaignOptions& c) {
   std::ostringstream j, md;
   j << "{\n  \"campaign\": \"convergence\",\n  \"plant\": " << json::quoted(c.plant)
     << ",\n  \"plant_dt_s\": " << json::number(plantStep(c)) << ",\n  \"steps\": " << steps
-    << ",\n  \"robot\": " << json::quoted(c.robot.profile) << ",\n  \"robot_groups\": "
-    << json::quoted(sim::groupNames(c.robot.groups)) << ",\n  \"robot_seeds\": " << ns << ",\n  \"library_hash\": \"" << std::hex
-    << gains::kLibraryHash << std::dec << "\",\n  \"modes\": {\n";
+    << ",\n  \"robot\": " << json::quoted(c.robot.profile)
+    << ",\n  \"robot_groups\": " << json::quoted(sim::groupNames(c.robot.groups)) << ",\n  \"robot_seeds\": " << ns
+    << ",\n  \"library_hash\": \"" << std::hex << gains::kLibraryHash << std::dec << "\",\n  \"modes\": {\n";
   md << "### Convergence on the " << c.plant << " plant: every true mass, each supervisor mode (" << steps << " steps"
-     << (c.robot.groups ? ", robot groups " + sim::groupNames(c.robot.groups) + ", " + std::to_string(ns) + " seeds" : std::string())
+     << (c.robot.groups ? ", robot groups " + sim::groupNames(c.robot.groups) + ", " + std::to_string(ns) + " seeds"
+                        : std::string())
      << ")\n\n"
-     << "| mode | masses | falls | settled by step 4 | final within 25 g | both | worst final error g | mean settle step | misses (settle > 4 or error > 25 g) |\n"
+     << "| mode | masses | falls | settled by step 4 | final within 25 g | both | worst final error g | mean settle "
+        "step | misses (settle > 4 or error > 25 g) |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (int m = 0; m < nmode; ++m) {
     int falls = 0, settled = 0, close = 0, both = 0;
@@ -195,21 +200,25 @@ int runConvergence(const CampaignOptions& c) {
         ++miss_count;
       }
       j << (run ? ", " : "") << "{\"mass_kg\": " << json::number(p) << ", \"robot_seed\": " << c.robot.seed + run % ns
-        << ", \"robot\": " << sim::robotProfileJson(sim::drawRobotProfile(c.robot, c.robot.seed + static_cast<std::uint64_t>(run % ns)))
-        << ", \"steps_completed\": " << r.steps_completed << ", \"fall_reason\": " << (r.fell ? json::quoted(r.fall_reason) : "null")
-        << ", \"settle_step\": " << s << ", \"final_error_kg\": "
-        << json::number(err) << ", \"fell\": " << (r.fell ? "true" : "false") << ", \"controllers\": [";
+        << ", \"robot\": "
+        << sim::robotProfileJson(sim::drawRobotProfile(c.robot, c.robot.seed + static_cast<std::uint64_t>(run % ns)))
+        << ", \"steps_completed\": " << r.steps_completed
+        << ", \"fall_reason\": " << (r.fell ? json::quoted(r.fall_reason) : "null") << ", \"settle_step\": " << s
+        << ", \"final_error_kg\": " << json::number(err) << ", \"fell\": " << (r.fell ? "true" : "false")
+        << ", \"controllers\": [";
       for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << r.steps[k].controller_index;
       j << "], \"controller_payload_kg\": [";
-      for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << json::number(r.steps[k].controller_payload_kg);
+      for (std::size_t k = 0; k < r.steps.size(); ++k)
+        j << (k ? "," : "") << json::number(r.steps[k].controller_payload_kg);
       j << "], \"p_hat_kg\": [";
       for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << json::number(r.steps[k].p_hat_kg);
       j << "]}";
     }
     j << "]" << (m + 1 < nmode ? ",\n" : "\n");
     char line[512];
-    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d | %d | %.1f | %.2f | %s%s |\n", supervisorModeName(c.modes[m]), nm * ns,
-                  falls, settled, close, both, worst * 1000, settle_sum / (nm * ns), miss_count ? misses.str().c_str() : "none",
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %d | %d | %d | %.1f | %.2f | %s%s |\n",
+                  supervisorModeName(c.modes[m]), nm * ns, falls, settled, close, both, worst * 1000,
+                  settle_sum / (nm * ns), miss_count ? misses.str().c_str() : "none",
                   miss_count > 12 ? (" and " + std::to_string(miss_count - 12) + " more").c_str() : "");
     md << line;
   }
@@ -226,7 +235,9 @@ int runEnergy(const CampaignOptions& c) {
   auto oracle = [](double p) {
     int best = 0;
     for (int r = 1; r < gains::kGaitCount; ++r)
-      if (std::abs(gains::kGaits[r].nominal_payload_kg - p) < std::abs(gains::kGaits[best].nominal_payload_kg - p) - 1e-12) best = r;
+      if (std::abs(gains::kGaits[r].nominal_payload_kg - p) <
+          std::abs(gains::kGaits[best].nominal_payload_kg - p) - 1e-12)
+        best = r;
     return best;
   };
   parallelFor(nv * nm, c.jobs, [&](int job) {
@@ -260,8 +271,9 @@ int runEnergy(const CampaignOptions& c) {
     << ",\n  \"library_hash\": \"" << std::hex << gains::kLibraryHash << std::dec << "\",\n  \"runs\": [\n";
   for (int job = 0; job < nv * nm; ++job) {
     const walk::WalkResult& r = results[job];
-    j << "    {\"variant\": " << json::quoted(name(job / nm)) << ", \"mass_kg\": " << json::number(c.masses_kg[job % nm])
-      << ", \"fell\": " << (r.fell ? "true" : "false") << ", \"energy_J\": [";
+    j << "    {\"variant\": " << json::quoted(name(job / nm))
+      << ", \"mass_kg\": " << json::number(c.masses_kg[job % nm]) << ", \"fell\": " << (r.fell ? "true" : "false")
+      << ", \"energy_J\": [";
     for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << json::number(r.steps[k].energy_J);
     j << "], \"controllers\": [";
     for (std::size_t k = 0; k < r.steps.size(); ++k) j << (k ? "," : "") << r.steps[k].controller_index;
@@ -280,14 +292,16 @@ int runEnergy(const CampaignOptions& c) {
     md << cell;
     for (int v = 0; v < nv; ++v) {
       const walk::WalkResult& r = results[v * nm + i];
-      std::snprintf(cell, sizeof cell, " %s |", r.fell ? "FELL" : (std::to_string(cumulative(r, steps)).substr(0, 6)).c_str());
+      std::snprintf(cell, sizeof cell, " %s |",
+                    r.fell ? "FELL" : (std::to_string(cumulative(r, steps)).substr(0, 6)).c_str());
       md << cell;
     }
     // Steady per-step figures over the last 10 steps.
     const double fixed0 = walk::steadyEnergyPerStep(results[i]);
     const double adaptive = nv > 2 ? walk::steadyEnergyPerStep(results[nm + i]) : fixed0;
     const double orc = walk::steadyEnergyPerStep(results[(nv - 1) * nm + i]);
-    std::snprintf(cell, sizeof cell, " %.1f%% | %+.2f%% |\n", (1 - adaptive / fixed0) * 100, (adaptive / orc - 1) * 100);
+    std::snprintf(cell, sizeof cell, " %.1f%% | %+.2f%% |\n", (1 - adaptive / fixed0) * 100,
+                  (adaptive / orc - 1) * 100);
     md << cell;
   }
   return writeOutputs(c, j.str(), md.str()) ? 0 : 1;
@@ -315,8 +329,10 @@ int runLibrary(const CampaignOptions& c) {
   };
   std::ostringstream j, md;
   j << "{\n  \"campaign\": \"library\",\n  \"steps\": " << steps << ",\n  \"controllers\": [\n";
-  md << "### Every controller at its nominal mass, " << steps << " steps: ODE against the reference plant (steady: last 10 steps)\n\n"
-     << "| r | mass g | falls ref/ODE | energy J ref | energy J ODE | diff | length m ref | length m ODE | diff | duration s ref | duration s ODE | diff |\n"
+  md << "### Every controller at its nominal mass, " << steps
+     << " steps: ODE against the reference plant (steady: last 10 steps)\n\n"
+     << "| r | mass g | falls ref/ODE | energy J ref | energy J ODE | diff | length m ref | length m ODE | diff | "
+        "duration s ref | duration s ODE | diff |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (int r = 0; r < n; ++r) {
     const walk::WalkResult &a = results[r], &b = results[n + r];
@@ -324,15 +340,17 @@ int runLibrary(const CampaignOptions& c) {
     const double la = steady(a, &walk::StepReport::length_m), lb = steady(b, &walk::StepReport::length_m);
     const double da = steady(a, &walk::StepReport::duration_s), db = steady(b, &walk::StepReport::duration_s);
     char line[512];
-    std::snprintf(line, sizeof line, "| %d | %.0f | %d/%d | %.3f | %.3f | %+.2f%% | %.4f | %.4f | %+.2f%% | %.4f | %.4f | %+.2f%% |\n", r,
+    std::snprintf(line, sizeof line,
+                  "| %d | %.0f | %d/%d | %.3f | %.3f | %+.2f%% | %.4f | %.4f | %+.2f%% | %.4f | %.4f | %+.2f%% |\n", r,
                   gains::kGaits[r].nominal_payload_kg * 1000, a.fell, b.fell, ea, eb, (eb / ea - 1) * 100, la, lb,
                   (lb / la - 1) * 100, da, db, (db / da - 1) * 100);
     md << line;
     j << "    {\"controller\": " << r << ", \"reference\": {\"fell\": " << (a.fell ? "true" : "false")
-      << ", \"energy_J\": " << json::number(ea) << ", \"length_m\": " << json::number(la) << ", \"duration_s\": " << json::number(da)
-      << "}, \"ode\": {\"fell\": " << (b.fell ? "true" : "false") << ", \"energy_J\": " << json::number(eb)
-      << ", \"length_m\": " << json::number(lb) << ", \"duration_s\": " << json::number(db) << ", \"wall_seconds\": "
-      << json::number(b.wall_seconds) << "}}" << (r + 1 < n ? ",\n" : "\n");
+      << ", \"energy_J\": " << json::number(ea) << ", \"length_m\": " << json::number(la)
+      << ", \"duration_s\": " << json::number(da) << "}, \"ode\": {\"fell\": " << (b.fell ? "true" : "false")
+      << ", \"energy_J\": " << json::number(eb) << ", \"length_m\": " << json::number(lb)
+      << ", \"duration_s\": " << json::number(db) << ", \"wall_seconds\": " << json::number(b.wall_seconds) << "}}"
+      << (r + 1 < n ? ",\n" : "\n");
   }
   j << "  ]\n}\n";
   return writeOutputs(c, j.str(), md.str()) ? 0 : 1;
@@ -362,7 +380,8 @@ bool parseMasses(const std::string& spec, std::vector<double>& out) {
 
 int main(int argc, char** argv) {
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "help") {
-    std::cout << "Usage: campaign dwell|convergence|energy|library [options]   (campaign KIND --help for the options)\n";
+    std::cout
+        << "Usage: campaign dwell|convergence|energy|library [options]   (campaign KIND --help for the options)\n";
     return argc < 2 ? cli::kExitUsage : 0;
   }
   const std::string kind = argv[1];
@@ -370,17 +389,21 @@ int main(int argc, char** argv) {
     std::cerr << "campaign: unknown campaign '" << kind << "' (dwell, convergence, energy, library)\n";
     return cli::kExitUsage;
   }
-  std::vector<cli::OptionSpec> specs = {{"plant", true, "reference (default) or ode", "NAME"},
-                  {"jobs", true, "parallel walks (default 2)", "N"},
-                  {"masses-g", true, "true masses: START:STEP:END or a list (defaults: dwell 1:1:400, convergence 0:1:400, energy 100,200,300,400)", "G"},
-                  {"modes", true, "supervisor modes, comma-separated (default binary,bracket,bank9,bank401)", "LIST"},
-                  {"steps", true, "steps per walk (defaults: dwell 100, convergence 10, energy 30)", "N"},
-                  {"plant-dt", true, "reference plant step (default 2.5e-4 s)", "S"},
-                  {"json", true, "write the results here", "FILE"},
-                  {"markdown", true, "write the table here", "FILE"},
-                  {"robot-seeds", true, "convergence: walk each mass and mode with this many robot seeds, --robot-seed on (default 1)", "N"},
-                  {"estimation", true, "the firmware's state estimate: auto (default), measured or estimated", "MODE"},
-                  {"help", false, "show this help", ""}};
+  std::vector<cli::OptionSpec> specs = {
+      {"plant", true, "reference (default) or ode", "NAME"},
+      {"jobs", true, "parallel walks (default 2)", "N"},
+      {"masses-g", true,
+       "true masses: START:STEP:END or a list (defaults: dwell 1:1:400, convergence 0:1:400, energy 100,200,300,400)",
+       "G"},
+      {"modes", true, "supervisor modes, comma-separated (default binary,bracket,bank9,bank401)", "LIST"},
+      {"steps", true, "steps per walk (defaults: dwell 100, convergence 10, energy 30)", "N"},
+      {"plant-dt", true, "reference plant step (default 2.5e-4 s)", "S"},
+      {"json", true, "write the results here", "FILE"},
+      {"markdown", true, "write the table here", "FILE"},
+      {"robot-seeds", true,
+       "convergence: walk each mass and mode with this many robot seeds, --robot-seed on (default 1)", "N"},
+      {"estimation", true, "the firmware's state estimate: auto (default), measured or estimated", "MODE"},
+      {"help", false, "show this help", ""}};
   for (const cli::OptionSpec& o : sim::robotProfileOptionSpecs()) specs.push_back(o);
   specs.push_back(robotFileOptionSpec());
   cli::Args args(specs);
@@ -389,13 +412,14 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
   if (args.has("help")) {
-    std::cout << args.usage("campaign " + kind, "Runs the " + kind + " campaign (firmware control at 1 kHz; library: both plants).");
+    std::cout << args.usage("campaign " + kind,
+                            "Runs the " + kind + " campaign (firmware control at 1 kHz; library: both plants).");
     return 0;
   }
   CampaignOptions c;
   double jobs = 2, steps = 0;
-  if (!args.number("jobs", 2, jobs) || !args.number("steps", 0, steps) || !args.number("plant-dt", 2.5e-4, c.plant_dt) ||
-      jobs < 1 || steps < 0 || c.plant_dt <= 0 || c.plant_dt > 1e-3) {
+  if (!args.number("jobs", 2, jobs) || !args.number("steps", 0, steps) ||
+      !args.number("plant-dt", 2.5e-4, c.plant_dt) || jobs < 1 || steps < 0 || c.plant_dt <= 0 || c.plant_dt > 1e-3) {
     std::cerr << "campaign: " << (args.error().empty() ? "bad --jobs, --steps or --plant-dt" : args.error()) << "\n";
     return cli::kExitUsage;
   }
@@ -427,7 +451,9 @@ int main(int argc, char** argv) {
     std::cerr << "campaign: --estimation must be auto, measured or estimated\n";
     return cli::kExitUsage;
   }
-  const std::string default_masses = kind == "dwell" ? "1:1:400" : kind == "convergence" ? "0:1:400" : "100,200,300,400";
+  const std::string default_masses = kind == "dwell"         ? "1:1:400"
+                                     : kind == "convergence" ? "0:1:400"
+                                                             : "100,200,300,400";
   if (!parseMasses(args.string("masses-g", default_masses), c.masses_kg)) {
     std::cerr << "campaign: bad --masses-g '" << args.string("masses-g") << "'\n";
     return cli::kExitUsage;
@@ -448,7 +474,8 @@ int main(int argc, char** argv) {
     return cli::kExitUsage;
   }
   if (c.robot.groups != 0 && (c.plant != "ode" || kind == "library")) {
-    std::cerr << "campaign: robot profiles other than ideal need --plant ode (and not the library campaign, which runs both plants)\n";
+    std::cerr << "campaign: robot profiles other than ideal need --plant ode (and not the library campaign, which runs "
+                 "both plants)\n";
     return cli::kExitUsage;
   }
   c.json_path = args.string("json");

@@ -6,8 +6,8 @@
 #include <thread>
 
 #include "common/cli_args.h"
-#include "common/write_file.h"
 #include "common/json_writer.h"
+#include "common/write_file.h"
 #include "gait_library.h"
 #include "walk/walk_session.h"
 
@@ -30,7 +30,8 @@ int main(int argc, char** argv) {
   }
   double steps = 100, jobs = 2;
   if (!args.number("steps", 100, steps) || !args.number("jobs", 2, jobs) || steps < 1 || jobs < 1) {
-    std::cerr << "cross-mass: " << (args.error().empty() ? "--steps and --jobs must be positive" : args.error()) << "\n";
+    std::cerr << "cross-mass: " << (args.error().empty() ? "--steps and --jobs must be positive" : args.error())
+              << "\n";
     return cli::kExitUsage;
   }
   const int n = gains::kGaitCount;
@@ -50,7 +51,8 @@ int main(int argc, char** argv) {
       o.steps = static_cast<int>(steps);
       o.controller = r;
       o.payload = plant::PayloadSchedule(gains::kGaits[m].nominal_payload_kg);
-      o.mode = args.string("control-mode", "firmware") == "ideal" ? walk::ControlMode::kIdeal : walk::ControlMode::kFirmware;
+      o.mode =
+          args.string("control-mode", "firmware") == "ideal" ? walk::ControlMode::kIdeal : walk::ControlMode::kFirmware;
       const walk::WalkResult res = walk::runWalk(gains::kGaits, n, o);
       Cell& c = cells[job];
       c.fell = res.fell;
@@ -63,8 +65,8 @@ int main(int argc, char** argv) {
       }
       std::lock_guard<std::mutex> lock(print);
       std::cerr << "cross-mass: [" << ++done << "/" << n * n << "] controller " << r << " on "
-                << gains::kGaits[m].nominal_payload_kg * 1000 << " g: " << (c.fell ? "FELL (" + c.reason + ")" : "walked")
-                << ", " << c.energy << " J/step\n";
+                << gains::kGaits[m].nominal_payload_kg * 1000
+                << " g: " << (c.fell ? "FELL (" + c.reason + ")" : "walked") << ", " << c.energy << " J/step\n";
     }
   };
   std::vector<std::thread> threads;
@@ -90,10 +92,12 @@ int main(int argc, char** argv) {
     o << "],\n  \"cells\": [\n";
     for (int job = 0; job < n * n; ++job) {
       const Cell& c = cells[job];
-      o << "    {\"controller\": " << job / n << ", \"payload_index\": " << job % n << ", \"fell\": " << (c.fell ? "true" : "false")
-        << ", \"steps_completed\": " << c.steps << ", \"steady_energy_J\": " << json::number(c.energy)
-        << ", \"step_duration_s\": " << json::number(c.duration) << ", \"step_length_m\": " << json::number(c.length)
-        << ", \"fall_reason\": " << (c.fell ? json::quoted(c.reason) : "null") << "}" << (job + 1 < n * n ? ",\n" : "\n");
+      o << "    {\"controller\": " << job / n << ", \"payload_index\": " << job % n
+        << ", \"fell\": " << (c.fell ? "true" : "false") << ", \"steps_completed\": " << c.steps
+        << ", \"steady_energy_J\": " << json::number(c.energy) << ", \"step_duration_s\": " << json::number(c.duration)
+        << ", \"step_length_m\": " << json::number(c.length)
+        << ", \"fall_reason\": " << (c.fell ? json::quoted(c.reason) : "null") << "}"
+        << (job + 1 < n * n ? ",\n" : "\n");
     }
     o << "  ]\n}\n";
     if (!finishWriting(o, args.string("json"), error)) {

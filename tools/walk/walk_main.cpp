@@ -20,27 +20,35 @@ int usageError(const std::string& m) {
 
 int main(int argc, char** argv) {
   using namespace biped;
-  std::vector<cli::OptionSpec> specs = {{"plant", true, "reference (the exact hybrid model; default) or ode (the SIL rigid-body plant)", "NAME"},
-                  {"payload-kg", true, "true payload of the plant (default 0)", "KG"},
-                  {"payload-schedule", true, "payload changes, e.g. 0:0,10:0.3,25+0.4:0 (STEP:KG at a step's start, STEP+SECONDS:KG within it)", "SPEC"},
-                  {"steps", true, "steps to walk (default 30)", "N"},
-                  {"controller", true, "library controller index, 0 = lightest (default 0)", "R"},
-                  {"rate-hz", true, "firmware control rate (default 1000)", "HZ"},
-                  {"plant-dt", true, "plant integration step (default: the plant's own, sil/ode/README.md and sil/reference)", "S"},
-                  {"friction", true, "ground friction coefficient (default 0.8)", "MU"},
-                  {"control-mode", true, "firmware (ticks at --rate-hz) or ideal (law at every RK4 stage)", "MODE"},
-                  {"supervisor", true, "off (default), binary, bracket, bank9 or bank401", "MODE"},
-                  {"random-switching", true, "a uniformly random controller every step, seeded (no supervisor)", "SEED"},
-                  {"dwell-steps", true, "supervisor dwell time N_d in steps (default 1)", "N"},
-                  {"firmware-latency-ticks", true, "the firmware's own sensor-latency setting, 0-3 (default 1; the plant's is --sensor-latency-ticks)", "N"},
-                  {"touchdown-velocity", true, "joint velocities at a touchdown when filtering them: impact-map (default: the model's impact map of the pre-impact estimate) or filter (the filter follows the jump alone, a torque spike)", "HOW"},
-                  {"estimation", true, "the firmware's state estimate: auto (default: estimated without joint velocities), measured or estimated", "MODE"},
-                  {"window-fraction", true, "monitoring window T_h / nominal step duration (default 0.8)", "F"},
-                  {"lambda", true, "estimator pole, A_p = -lambda I (default 10)", "1/S"},
-                  {"trace", true, "CSV time series of every active estimator's |e_p| and l_p", "FILE"},
-                  {"json", true, "write the per-step report here", "FILE"},
-                  {"quiet", false, "no per-step output", ""},
-                  {"help", false, "show this help", ""}};
+  std::vector<cli::OptionSpec> specs = {
+      {"plant", true, "reference (the exact hybrid model; default) or ode (the SIL rigid-body plant)", "NAME"},
+      {"payload-kg", true, "true payload of the plant (default 0)", "KG"},
+      {"payload-schedule", true,
+       "payload changes, e.g. 0:0,10:0.3,25+0.4:0 (STEP:KG at a step's start, STEP+SECONDS:KG within it)", "SPEC"},
+      {"steps", true, "steps to walk (default 30)", "N"},
+      {"controller", true, "library controller index, 0 = lightest (default 0)", "R"},
+      {"rate-hz", true, "firmware control rate (default 1000)", "HZ"},
+      {"plant-dt", true, "plant integration step (default: the plant's own, sil/ode/README.md and sil/reference)", "S"},
+      {"friction", true, "ground friction coefficient (default 0.8)", "MU"},
+      {"control-mode", true, "firmware (ticks at --rate-hz) or ideal (law at every RK4 stage)", "MODE"},
+      {"supervisor", true, "off (default), binary, bracket, bank9 or bank401", "MODE"},
+      {"random-switching", true, "a uniformly random controller every step, seeded (no supervisor)", "SEED"},
+      {"dwell-steps", true, "supervisor dwell time N_d in steps (default 1)", "N"},
+      {"firmware-latency-ticks", true,
+       "the firmware's own sensor-latency setting, 0-3 (default 1; the plant's is --sensor-latency-ticks)", "N"},
+      {"touchdown-velocity", true,
+       "joint velocities at a touchdown when filtering them: impact-map (default: the model's impact map of the "
+       "pre-impact estimate) or filter (the filter follows the jump alone, a torque spike)",
+       "HOW"},
+      {"estimation", true,
+       "the firmware's state estimate: auto (default: estimated without joint velocities), measured or estimated",
+       "MODE"},
+      {"window-fraction", true, "monitoring window T_h / nominal step duration (default 0.8)", "F"},
+      {"lambda", true, "estimator pole, A_p = -lambda I (default 10)", "1/S"},
+      {"trace", true, "CSV time series of every active estimator's |e_p| and l_p", "FILE"},
+      {"json", true, "write the per-step report here", "FILE"},
+      {"quiet", false, "no per-step output", ""},
+      {"help", false, "show this help", ""}};
   for (const cli::OptionSpec& spec : sim::robotProfileOptionSpecs()) specs.push_back(spec);
   specs.push_back(robotFileOptionSpec());
   cli::Args args(specs);
@@ -59,7 +67,8 @@ int main(int argc, char** argv) {
       !args.number("payload-kg", 0.0, payload) || !args.number("friction", 0.8, o.friction_mu))
     return usageError(args.error());
   o.plant = args.string("plant", "reference");
-  if (o.plant != "reference" && o.plant != "ode") return usageError("--plant must be reference or ode (got '" + o.plant + "')");
+  if (o.plant != "reference" && o.plant != "ode")
+    return usageError("--plant must be reference or ode (got '" + o.plant + "')");
   if (steps < 1 || steps != static_cast<int>(steps)) return usageError("--steps must be a positive integer");
   if (controller < 0 || controller >= gains::kGaitCount || controller != static_cast<int>(controller))
     return usageError("--controller must be an integer in [0, " + std::to_string(gains::kGaitCount - 1) + "]");
@@ -68,9 +77,12 @@ int main(int argc, char** argv) {
     return usageError("--plant-dt must be in (0, 1/rate]");
   if (o.friction_mu <= 0.0 || o.friction_mu > 5.0) return usageError("--friction must be in (0, 5]");
   const std::string mode = args.string("control-mode", "firmware");
-  if (mode == "ideal") o.mode = walk::ControlMode::kIdeal;
-  else if (mode != "firmware") return usageError("--control-mode must be firmware or ideal");
-  if (args.has("payload-kg") && args.has("payload-schedule")) return usageError("give --payload-kg or --payload-schedule, not both");
+  if (mode == "ideal")
+    o.mode = walk::ControlMode::kIdeal;
+  else if (mode != "firmware")
+    return usageError("--control-mode must be firmware or ideal");
+  if (args.has("payload-kg") && args.has("payload-schedule"))
+    return usageError("give --payload-kg or --payload-schedule, not both");
   if (args.has("payload-schedule")) {
     std::string error;
     if (!plant::PayloadSchedule::parse(args.string("payload-schedule"), o.payload, error)) return usageError(error);
@@ -88,7 +100,8 @@ int main(int argc, char** argv) {
     return usageError(args.error());
   if (args.has("random-switching")) {
     if (o.supervisor.mode != SupervisorMode::kOff) return usageError("--random-switching replaces the supervisor");
-    if (seed < 0 || seed != static_cast<double>(static_cast<long long>(seed))) return usageError("--random-switching needs a non-negative integer seed");
+    if (seed < 0 || seed != static_cast<double>(static_cast<long long>(seed)))
+      return usageError("--random-switching needs a non-negative integer seed");
     o.supervisor.mode = SupervisorMode::kRandom;
     o.supervisor.random_seed = static_cast<std::uint64_t>(seed);
   }
@@ -103,9 +116,11 @@ int main(int argc, char** argv) {
     return usageError("--firmware-latency-ticks must be an integer in [0, 3]");
   o.estimation.sensor_latency_ticks = static_cast<int>(firmware_latency);
   o.supervisor.dwell_steps = static_cast<int>(dwell);
-  if (o.supervisor.window_fraction <= 0 || o.supervisor.window_fraction > 1.5) return usageError("--window-fraction must be in (0, 1.5]");
+  if (o.supervisor.window_fraction <= 0 || o.supervisor.window_fraction > 1.5)
+    return usageError("--window-fraction must be in (0, 1.5]");
   if (o.supervisor.lambda < 0) return usageError("--lambda must be >= 0");
-  if (o.mode == walk::ControlMode::kIdeal && o.plant != "reference") return usageError("--control-mode ideal needs --plant reference");
+  if (o.mode == walk::ControlMode::kIdeal && o.plant != "reference")
+    return usageError("--control-mode ideal needs --plant reference");
   if (o.mode == walk::ControlMode::kIdeal && o.supervisor.mode != SupervisorMode::kOff)
     return usageError("--control-mode ideal runs one fixed controller (no supervisor)");
   o.steps = static_cast<int>(steps);
@@ -118,7 +133,8 @@ int main(int argc, char** argv) {
   RobotFileContents robot_file;
   bool have_robot_file = false;
   if (!readRobotFileOption(args, robot_file, have_robot_file, profile_error)) return usageError(profile_error);
-  if (have_robot_file && o.mode == walk::ControlMode::kIdeal) return usageError("--robot-file needs --control-mode firmware");
+  if (have_robot_file && o.mode == walk::ControlMode::kIdeal)
+    return usageError("--robot-file needs --control-mode firmware");
   if (have_robot_file) o.robot_identity = &robot_file.identity;
 
   std::ofstream trace_file;
@@ -127,7 +143,8 @@ int main(int argc, char** argv) {
     std::cerr << "walk: " << error << "\n";
     return 1;
   }
-  const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o, args.has("trace") ? &trace_file : nullptr);
+  const walk::WalkResult r =
+      walk::runWalk(gains::kGaits, gains::kGaitCount, o, args.has("trace") ? &trace_file : nullptr);
   if (!args.has("quiet")) {
     for (const walk::StepReport& s : r.steps) {
       std::cout << "step " << s.k << ": controller " << s.controller_index << " (" << s.controller_payload_kg * 1000
@@ -135,7 +152,8 @@ int main(int argc, char** argv) {
       if (s.p_hat_kg >= 0.0) {
         std::cout << ", p_hat " << s.p_hat_kg * 1000 << " g" << (s.at_edge ? " (at edge)" : "") << ", set {";
         if (s.estimator_set_kg.size() <= 9)
-          for (std::size_t i = 0; i < s.estimator_set_kg.size(); ++i) std::cout << (i ? "," : "") << s.estimator_set_kg[i] * 1000;
+          for (std::size_t i = 0; i < s.estimator_set_kg.size(); ++i)
+            std::cout << (i ? "," : "") << s.estimator_set_kg[i] * 1000;
         else
           std::cout << s.estimator_set_kg.size() << " candidates";
         std::cout << "} g";

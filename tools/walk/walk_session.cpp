@@ -1,23 +1,23 @@
 #include "walk/walk_session.h"
 
 #include <chrono>
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 
+#include "commander/firmware_core.h"
+#include "commander/robot_file.h"
 #include "common/json_writer.h"
 #include "control/hzd_control_law.h"
 #include "control/phase.h"
-#include "walking/walking_controller.h"
+#include "estimation/finite_difference_velocity.h"
 #include "ode/ode_plant.h"
 #include "ode/sensor_truth_source.h"
-#include "commander/firmware_core.h"
-#include "estimation/finite_difference_velocity.h"
-#include "commander/robot_file.h"
 #include "reference/reference_plant.h"
 #include "sensors/robot_sensors.h"
 #include "step_report_json.h"
+#include "walking/walking_controller.h"
 
 namespace biped::walk {
 
@@ -28,7 +28,8 @@ constexpr int kMaxArmWaitTicks = 2000;  // 2 s of a robot that never touches the
 void writeTraceRow(std::ostream& out, double time, const WalkingController::Tick& t, const Supervisor& sup) {
   const EstimatorBank& bank = sup.bank();
   out << time << ',' << t.step << ',' << t.active_index << ',' << stanceLegAngle<double>(t.q) << ',' << bank.count();
-  for (int i = 0; i < bank.count(); ++i) out << ',' << bank.candidate(i) << ',' << bank.errorNorm(i) << ',' << bank.monitoring(i);
+  for (int i = 0; i < bank.count(); ++i)
+    out << ',' << bank.candidate(i) << ',' << bank.errorNorm(i) << ',' << bank.monitoring(i);
   out << '\n';
 }
 
@@ -48,9 +49,11 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   oopt.truth_errors = o.robot.truth;  // the robot as it is (all 1 for the ideal profile)
   const plant::PayloadSchedule schedule = o.payload;
   std::unique_ptr<sim::OdePlant> ode;
-  if (o.plant == "ode") ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k, double t) { return schedule.massAt(k, t); });
+  if (o.plant == "ode")
+    ode = std::make_unique<sim::OdePlant>(oopt, [schedule](int k, double t) { return schedule.massAt(k, t); });
   sim::Plant& plant = ode ? static_cast<sim::Plant&>(*ode) : reference;
-  if (!ode && !o.robot.ideal()) throw std::invalid_argument("runWalk: robot profiles other than ideal need the ODE plant");
+  if (!ode && !o.robot.ideal())
+    throw std::invalid_argument("runWalk: robot profiles other than ideal need the ODE plant");
   // The robot's sensors, as sil-plant applies them, stamped as the bus stamps them (utime in
   // integer microseconds from 1): the firmware's WalkingController estimates its state from them
   // with the same time steps in both harnesses.
@@ -62,15 +65,15 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
     return s;
   };
   const GaitParameters& first = library[o.controller];
-  plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7), kLeftLeg);
+  plant.reset(Eigen::Map<const Vec7<double>>(first.fixed_point), Eigen::Map<const Vec7<double>>(first.fixed_point + 7),
+              kLeftLeg);
 
   int step_controller = o.controller;  // the controller active during the plant's current step
-  plant.onStep([&](const sim::StepRecord& r) {
-    result.steps.push_back(sim::stepReport(r, library, step_controller));
-  });
+  plant.onStep([&](const sim::StepRecord& r) { result.steps.push_back(sim::stepReport(r, library, step_controller)); });
 
   const double tick = 1.0 / o.rate_hz;
-  if (trace) *trace << "time_s,step,controller,theta_rad,estimators,then per estimator: mass_kg,error_norm,monitoring\n";
+  if (trace)
+    *trace << "time_s,step,controller,theta_rad,estimators,then per estimator: mass_kg,error_norm,monitoring\n";
   if (o.mode == ControlMode::kIdeal) {
     const plant::ModelTorqueLaw law = [&](const Vec7<double>& q, const Vec7<double>& qd) {
       return hzdControl(library[step_controller], q, qd).u;
@@ -108,7 +111,8 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
         const Leg stance = armingStance(raw);
         armed = controller.estimator().hasPitchReference(raw, stance);
         if (!armed) {
-          if (++waited > kMaxArmWaitTicks) throw std::runtime_error("runWalk: no absolute pitch reference to arm on (both switches open)");
+          if (++waited > kMaxArmWaitTicks)
+            throw std::runtime_error("runWalk: no absolute pitch reference to arm on (both switches open)");
           controller.observe(raw);
           double rate[kNumPhysicalJoints];
           for (int j = 0; j < kNumPhysicalJoints; ++j) rate[j] = raw.joint_velocity[j];
@@ -167,10 +171,9 @@ void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r)
       << "  \"supervisor\": " << json::quoted(supervisorModeName(o.supervisor.mode)) << ",\n"
       << "  \"robot\": " << sim::robotProfileJson(o.robot) << ",\n";
   if (o.robot_identity)
-    out << "  \"robot_file_hash\": " << json::quoted(hexHash(o.robot_identity->file_hash)) << ",\n  \"robot_file_mismatch\": "
-        << (r.robot_mismatch ? "true" : "false") << ",\n";
-  out
-      << "  \"control_mode\": " << json::quoted(o.mode == ControlMode::kIdeal ? "ideal" : "firmware") << ",\n"
+    out << "  \"robot_file_hash\": " << json::quoted(hexHash(o.robot_identity->file_hash))
+        << ",\n  \"robot_file_mismatch\": " << (r.robot_mismatch ? "true" : "false") << ",\n";
+  out << "  \"control_mode\": " << json::quoted(o.mode == ControlMode::kIdeal ? "ideal" : "firmware") << ",\n"
       << "  \"rate_hz\": " << json::number(o.rate_hz) << ",\n"
       << "  \"steps_requested\": " << o.steps << ",\n"
       << "  \"steps_completed\": " << r.steps_completed << ",\n"

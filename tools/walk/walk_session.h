@@ -27,7 +27,7 @@ struct WalkOptions {
   int steps = 30;
   int controller = 0;
   double rate_hz = 1000.0;
-  double plant_dt_s = 0.0;  // > 0: the plant's integration step; 0: the plant's own default
+  double plant_dt_s = 0.0;   // > 0: the plant's integration step; 0: the plant's own default
   double friction_mu = 0.8;  // the stance foot slips beyond this ratio
   ControlMode mode = ControlMode::kFirmware;
   // The robot as it is (ODE plant only): plant errors and sensors; default ideal.
