@@ -36,7 +36,7 @@ project_gtest(test_arming_estimate unit estimation/test_arming_estimate.cpp LIBS
 project_gtest(test_model_payload_bank unit model/test_payload_bank.cpp)
 project_gtest(test_model_allocations unit model/test_model_allocations.cpp LIBS allocation_counter)
 
-project_gtest(test_model_eval integration tools/test_model_eval.cpp)
+project_gtest(test_model_eval integration tools/test_model_eval.cpp LIBS tools_common nlohmann_json::nlohmann_json)
 target_compile_definitions(test_model_eval PRIVATE MODEL_EVAL_BIN="$<TARGET_FILE:model-eval>")
 add_dependencies(test_model_eval model-eval)
 
@@ -51,7 +51,7 @@ project_gtest(test_control_law unit control/test_control_law.cpp LIBS biped_cont
 project_gtest(test_gain_library integration gains/test_gain_library.cpp LIBS hzd_design gain_library)
 target_compile_definitions(test_gain_library PRIVATE GAINS_DIR="${CMAKE_SOURCE_DIR}/gains")
 
-project_gtest(test_walk integration tools/test_walk.cpp LIBS walk_session gain_library)
+project_gtest(test_walk integration tools/test_walk.cpp LIBS walk_session gain_library nlohmann_json::nlohmann_json)
 target_compile_definitions(test_walk PRIVATE WALK_BIN="$<TARGET_FILE:walk>")
 add_dependencies(test_walk walk)
 

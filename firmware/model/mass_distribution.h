@@ -22,20 +22,32 @@ inline Eigen::Matrix<double, kNumLinks, 1> asVector(const PointCoefficients& p) 
   return Eigen::Map<const Eigen::Matrix<double, kNumLinks, 1>>(p.c.data());
 }
 
-// origin_from_hip: the origin's coefficients relative to the hip (zero for the hip itself).
-inline MassDistribution makeMassDistribution(const PointCoefficients& origin_from_hip) {
+// No bodies yet: the sums start at zero.
+inline MassDistribution emptyMassDistribution() {
   MassDistribution d;
   d.K.setZero();
   d.first_moment.setZero();
   d.link_inertia.setZero();
   d.mass_kg = 0.0;
-  for (const BodyDescription& b : kBodies) {
-    const auto c = asVector(b.com_from_hip.minus(origin_from_hip));
-    d.K += b.mass_kg * c * c.transpose();
-    d.first_moment += b.mass_kg * c;
-    d.link_inertia[b.link] += b.inertia_kgm2;
-    d.mass_kg += b.mass_kg;
-  }
+  return d;
+}
+
+// One body's terms: mass m at COM coefficients c (relative to the distribution's origin), with
+// inertia I about its COM, carried by link `link`.
+inline void addBody(MassDistribution& d, LinkId link, double mass_kg, const PointCoefficients& com,
+                    double inertia_kgm2) {
+  const auto c = asVector(com);
+  d.K += mass_kg * c * c.transpose();
+  d.first_moment += mass_kg * c;
+  d.link_inertia[link] += inertia_kgm2;
+  d.mass_kg += mass_kg;
+}
+
+// origin_from_hip: the origin's coefficients relative to the hip (zero for the hip itself).
+inline MassDistribution makeMassDistribution(const PointCoefficients& origin_from_hip) {
+  MassDistribution d = emptyMassDistribution();
+  for (const BodyDescription& b : kBodies)
+    addBody(d, b.link, b.mass_kg, b.com_from_hip.minus(origin_from_hip), b.inertia_kgm2);
   return d;
 }
 

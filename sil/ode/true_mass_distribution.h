@@ -10,21 +10,13 @@
 namespace biped::sim {
 
 inline MassDistribution trueMassDistribution(const PlantTruthErrors& e, Leg stance) {
-  MassDistribution d;
-  d.K.setZero();
-  d.first_moment.setZero();
-  d.link_inertia.setZero();
-  d.mass_kg = 0.0;
+  MassDistribution d = emptyMassDistribution();
   for (const BodyDescription& b : kBodies) {
     const int part = static_cast<int>(ode::partOfLink(b.link, stance));
     PointCoefficients com = b.com_from_hip;
     com.c[b.link] *= e.com_scale[part];
-    const double mass = b.mass_kg * e.mass_scale[part];
-    const auto c = asVector(com.minus(hip_relative::kStanceToe));
-    d.K += mass * c * c.transpose();
-    d.first_moment += mass * c;
-    d.link_inertia[b.link] += b.inertia_kgm2 * e.inertia_scale[part];
-    d.mass_kg += mass;
+    addBody(d, b.link, b.mass_kg * e.mass_scale[part], com.minus(hip_relative::kStanceToe),
+            b.inertia_kgm2 * e.inertia_scale[part]);
   }
   return d;
 }

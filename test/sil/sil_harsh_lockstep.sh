@@ -9,16 +9,5 @@ trap 'rm -rf "$out"' EXIT
 robot=(--robot harsh --rigid-gears --robot-seed 11)
 "$root/tools/sil" --no-build --ramp-ms 0 --steps 8 --payload-kg 0.25 --supervisor bracket "${robot[@]}" --log-dir "$out/h" --json "$out/sil.json" > "$out/sil.log"
 "$bin/walk" --plant ode --supervisor bracket --payload-kg 0.25 --steps 8 "${robot[@]}" --quiet --json "$out/walk.json" > /dev/null
-python3 - "$out/sil.json" "$out/walk.json" <<'PY'
-import json, sys
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-assert a["robot"] == b["robot"] and a["robot"]["profile"] == "harsh", (a["robot"], b["robot"])
-assert a["steps_completed"] == b["steps_completed"] == 8, (a["steps_completed"], b["steps_completed"])
-bad = {k: v for k, v in a["firmware_stats"]["drops"].items() if k != "repeated_seq" and v}
-assert not bad, bad
-for x, y in zip(a["steps"], b["steps"]):
-    assert x["controller_index"] == y["controller_index"], (x["k"], x["controller_index"], y["controller_index"])
-    for key in ("energy_J", "duration_s", "length_m"):
-        assert x[key] == y[key], (x["k"], key, x[key], y[key])
-print(f"harsh robot (rigid gears), seed 11: lockstep over LCM and in-process identical over {a['steps_completed']} steps")
-PY
+python3 "$root/test/support/same_walk.py" "$out/sil.json" "$out/walk.json" 8 "harsh robot (rigid gears), seed 11"
+python3 -c 'import json, sys; assert json.load(open(sys.argv[1]))["robot"]["profile"] == "harsh"' "$out/sil.json"

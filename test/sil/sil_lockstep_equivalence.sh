@@ -22,20 +22,7 @@ PY
 robot=(--robot realistic --robot-seed 3)
 "$root/tools/sil" --no-build --ramp-ms 0 --steps 8 --payload-kg 0.25 --supervisor bracket "${robot[@]}" --log-dir "$out/r" --json "$out/sil_r.json" > "$out/sil_r.log"
 "$bin/walk" --plant ode --supervisor bracket --payload-kg 0.25 --steps 8 "${robot[@]}" --quiet --json "$out/walk_r.json" > /dev/null
-python3 - "$out/sil_r.json" "$out/walk_r.json" <<'PY'
-import json, sys
-a, b = (json.load(open(p)) for p in sys.argv[1:3])
-assert a["robot"] == b["robot"], (a["robot"], b["robot"])
-assert a["steps_completed"] == b["steps_completed"], (a["steps_completed"], b["steps_completed"])
-# Every state valid (a busy machine may make the plant re-send a waiting state: a repeated seq).
-bad = {k: v for k, v in a["firmware_stats"]["drops"].items() if k != "repeated_seq" and v}
-assert not bad, bad
-for x, y in zip(a["steps"], b["steps"]):
-    assert x["controller_index"] == y["controller_index"], (x["k"], x["controller_index"], y["controller_index"])
-    for key in ("energy_J", "duration_s", "length_m"):
-        assert x[key] == y[key], (x["k"], key, x[key], y[key])
-print(f"realistic robot, seed 3: lockstep over LCM and in-process identical over {a['steps_completed']} steps")
-PY
+python3 "$root/test/support/same_walk.py" "$out/sil_r.json" "$out/walk_r.json" 8 "realistic robot, seed 3"
 # lcm-log-csv exports the raw sensors and the truth the estimator will be scored against.
 if [[ -s "$out/r/run.lcmlog" ]]; then
   mkdir -p "$out/csv"

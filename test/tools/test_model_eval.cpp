@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
+#include "common/json_read.h"
 #include "model/model.h"
-#include "support/json_probe.h"
 #include "support/random_state.h"
 #include "urdf/urdf_coordinates.h"
 
@@ -33,6 +33,7 @@ TEST(ModelEval, JsonRoundTripsAgainstLibrary) {
     const test::CommandResult r = test::runCommand(std::string(MODEL_EVAL_BIN) + " --payload-kg " + payload + " --q " +
                                                    list(s.q) + " --qd " + list(s.qd));
     ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json doc = nlohmann::json::parse(r.output);
 
     const Vec7<double> q = T * s.q, qd = T * s.qd;
     const LinkTrig<double> t(q, qd);
@@ -40,26 +41,26 @@ TEST(ModelEval, JsonRoundTripsAgainstLibrary) {
     const Mat7<double> M = T.transpose() * d.M(p) * T;
     const Vec7<double> h = T.transpose() * d.h(p), G = T.transpose() * d.G(p);
 
-    const std::vector<double> jm = test::jsonNumbers(r.output, "M");
+    const std::vector<double> jm = doc.at("M").get<std::vector<double>>();
     ASSERT_EQ(jm.size(), 49u);
     for (int i = 0; i < 7; ++i)
       for (int j = 0; j < 7; ++j) EXPECT_DOUBLE_EQ(jm[7 * i + j], M(i, j));
-    const std::vector<double> jh = test::jsonNumbers(r.output, "h"), jg = test::jsonNumbers(r.output, "G");
+    const std::vector<double> jh = doc.at("h").get<std::vector<double>>(), jg = doc.at("G").get<std::vector<double>>();
     ASSERT_EQ(jh.size(), 7u);
     ASSERT_EQ(jg.size(), 7u);
     for (int i = 0; i < 7; ++i) {
       EXPECT_DOUBLE_EQ(jh[i], h[i]);
       EXPECT_DOUBLE_EQ(jg[i], G[i]);
     }
-    EXPECT_DOUBLE_EQ(test::jsonNumbers(r.output, "kinetic_energy").at(0), kineticEnergy<double>(q, qd, p));
-    EXPECT_DOUBLE_EQ(test::jsonNumbers(r.output, "potential_energy").at(0), potentialEnergy<double>(q, p));
-    const std::vector<double> hand = test::jsonNumbers(r.output, "hand_position");
+    EXPECT_DOUBLE_EQ(doc.at("kinetic_energy").get<double>(), kineticEnergy<double>(q, qd, p));
+    EXPECT_DOUBLE_EQ(doc.at("potential_energy").get<double>(), potentialEnergy<double>(q, p));
+    const std::vector<double> hand = doc.at("hand_position").get<std::vector<double>>();
     const Vec2<double> hand_lib = pointPosition<double>(pinned::kHand, t);
     ASSERT_EQ(hand.size(), 3u);
     EXPECT_DOUBLE_EQ(hand[0], hand_lib[0]);
     EXPECT_EQ(hand[1], 0.0);
     EXPECT_DOUBLE_EQ(hand[2], hand_lib[1]);
-    const std::vector<double> foot = test::jsonNumbers(r.output, "swing_foot_position");
+    const std::vector<double> foot = doc.at("swing_foot_position").get<std::vector<double>>();
     ASSERT_EQ(foot.size(), 3u);
     EXPECT_DOUBLE_EQ(foot[2], pointPosition<double>(pinned::kSwingToe, t)[1]);
   }

@@ -3,8 +3,8 @@
 
 #include <cstdio>
 
+#include "common/json_read.h"
 #include "gait_library.h"
-#include "support/json_probe.h"
 #include "support/sanitizer_scale.h"
 #include "walk/walk_session.h"
 
@@ -48,14 +48,13 @@ TEST(WalkTool, JsonAndExitCodes) {
   const std::string json_path = testing::TempDir() + "walk_test.json";
   const test::CommandResult ok = test::runCommand(bin + " --steps 3 --controller 0 --quiet --json " + json_path);
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
-  FILE* f = std::fopen(json_path.c_str(), "r");
-  ASSERT_NE(f, nullptr);
-  std::string doc(1 << 16, '\0');
-  doc.resize(std::fread(doc.data(), 1, doc.size(), f));
-  std::fclose(f);
-  EXPECT_EQ(test::jsonNumbers(doc, "steps_completed").at(0), 3.0);
-  EXPECT_NE(doc.find("\"fell\": false"), std::string::npos);
-  EXPECT_EQ(test::jsonNumbers(doc, "energy_J").size(), 1u);  // first step's (the probe reads one)
+  nlohmann::json doc;
+  std::string error;
+  ASSERT_TRUE(json::readFile(json_path, doc, error)) << error;
+  EXPECT_EQ(doc.at("steps_completed").get<int>(), 3);
+  EXPECT_FALSE(doc.at("fell").get<bool>());
+  ASSERT_EQ(doc.at("steps").size(), 3u);
+  for (const auto& step : doc.at("steps")) EXPECT_GT(step.at("energy_J").get<double>(), 0.0);
   for (const char* bad : {" --steps 0", " --controller 99", " --plant nowhere", " --payload-kg nan", " --bogus",
                           " --payload-schedule 3:0.1,2:0.2", " --control-mode magic", " --friction -1",
                           " --supervisor nope", " --supervisor bracket --random-switching 3"}) {
