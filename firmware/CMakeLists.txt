@@ -50,10 +50,13 @@ add_library(firmware_app STATIC
   transport/command_sender.cpp
   app/firmware_options.cpp
   app/firmware_loop.cpp)
+# The exit statistics: the firmware binary, and tests that read them.
+add_library(firmware_stats STATIC app/firmware_stats.cpp)
+target_link_libraries(firmware_stats PUBLIC firmware_app PRIVATE gain_library project_warnings)
 target_include_directories(firmware_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(firmware_app PUBLIC biped_control robot_file firmware_platform lcmtypes_cpp message_auth Threads::Threads PRIVATE project_warnings)
 
 add_executable(firmware app/firmware_main.cpp)
-target_link_libraries(firmware PRIVATE firmware_app gain_library project_warnings)
+target_link_libraries(firmware PRIVATE firmware_app firmware_stats gain_library project_warnings)
 
 # The operator tools (firmware-arm, firmware-keygen) are in tools/operator/.

@@ -8,6 +8,7 @@
 
 #include "app/firmware_loop.h"
 #include "app/firmware_options.h"
+#include "app/firmware_stats.h"
 #include "channels.h"
 #include "commander/robot_file.h"
 #include "common/cli_args.h"
@@ -58,110 +59,6 @@ int loadOperatorKeys(biped::cli::Args& args, biped::LoopConfig& cfg, bool quiet)
     std::cerr << "\n";
   }
   return 0;
-}
-
-void writeDecisions(std::ostream& o, const biped::FirmwareLoop& loop) {
-  const auto& ds = loop.telemetry().decisions();
-  o << "[";
-  for (std::size_t i = 0; i < ds.size(); ++i) {
-    const auto& d = ds[i];
-    o << (i ? ",\n    " : "\n    ") << "{\"step\": " << d.step << ", \"sensor_time_s\": " << d.sensor_time_s
-      << ", \"window_closed\": " << (d.window_closed ? "true" : "false")
-      << ", \"candidate_count\": " << d.candidate_count << ", \"p_hat_kg\": " << d.p_hat_kg
-      << ", \"previous_controller\": " << +d.previous_controller << ", \"chosen_controller\": " << +d.chosen_controller
-      << ", \"restarts\": " << d.restarts << ", \"candidates_kg\": [";
-    for (int k = 0; k < 9; ++k) o << (k ? ", " : "") << d.candidates_kg[k];
-    o << "], \"monitoring\": [";
-    for (int k = 0; k < 9; ++k) o << (k ? ", " : "") << d.monitoring[k];
-    o << "]}";
-  }
-  o << (ds.empty() ? "]" : "\n  ]");
-}
-
-void writeStats(std::ostream& o, const biped::FirmwareLoop& loop, const biped::LoopConfig& cfg, const char* rt,
-                const biped::StackWatermark& stack) {
-  using namespace biped;
-  const LoopTiming& t = loop.timing();
-  const FirmwareCore& core = loop.core();
-  const TripMargins& m = core.monitor().margins();
-  char hash[20];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(gains::kLibraryHash));
-  o.precision(10);
-  o << "{\n  \"rate_hz\": " << cfg.rate_hz << ",\n  \"clock\": \""
-    << (cfg.clock == ClockMode::kTimed ? "timed" : "lockstep") << "\",\n  \"library_hash\": \"" << hash
-    << "\",\n  \"library_revision\": \"" << gains::kLibrarySourceRevision << "\",\n";
-  if (cfg.firmware.robot)
-    o << "  \"robot_file_hash\": \"" << hexHash(cfg.firmware.robot->file_hash)
-      << "\",\n  \"robot_file_mismatch\": " << (core.walking().robotMismatch() ? "true" : "false") << ",\n";
-  o << "  \"realtime\": \"" << rt << "\",\n  \"stale_ms\": " << cfg.firmware.stale_ms << ",\n  \"ticks\": " << t.ticks()
-    << ",\n  \"missed_deadlines\": " << t.missed() << ",\n  \"overruns\": " << t.overruns()
-    << ",\n  \"clock_errors\": " << loop.clockErrors() << ",\n  \"receive_errors\": " << loop.receiveErrors()
-    << ",\n  \"wakeup_latency_us\": {\"min\": " << t.latency().min << ", \"avg\": " << t.latency().avg()
-    << ", \"p50\": " << t.latencyHistogram().percentile(50) << ", \"p99\": " << t.latencyHistogram().percentile(99)
-    << ", \"max\": " << t.latency().max << "},\n  \"exec_time_us\": {\"min\": " << t.execution().min
-    << ", \"avg\": " << t.execution().avg() << ", \"p50\": " << t.executionHistogram().percentile(50)
-    << ", \"p99\": " << t.executionHistogram().percentile(99) << ", \"max\": " << t.execution().max
-    << "},\n  \"exec_phases_us\": {";
-  for (int p = 0; p < kNumTickPhases; ++p) {
-    const TickPhase ph = static_cast<TickPhase>(p);
-    const TickProfile& prof = loop.profile();
-    o << (p ? ", " : "") << "\"" << tickPhaseName(ph) << "\": {\"avg\": " << prof.stat(ph).avg()
-      << ", \"p50\": " << prof.histogram(ph).percentile(50) << ", \"p99\": " << prof.histogram(ph).percentile(99)
-      << ", \"max\": " << prof.stat(ph).max << "}";
-  }
-  auto stat = [&o](const char* name, const LoopTiming::Stat& st, const Histogram& h) {
-    o << ",\n  \"" << name << "\": {\"avg\": " << st.avg() << ", \"p50\": " << h.percentile(50)
-      << ", \"p99\": " << h.percentile(99) << ", \"max\": " << st.max << ", \"n\": " << st.n << "}";
-  };
-  o << "},\n  \"command_send\": \"" << commandSendName(cfg.command_send) << "\"";
-  // Wake-up to the end of the command's send, and the send (encode + lcm_publish), either thread.
-  const CommandTiming& command = loop.commandTiming();
-  stat("command_latency_us", command.latency, command.latency_hist);
-  stat("command_send_us", command.send, command.send_hist);
-  o << ",\n  \"commands_sent\": " << loop.commandsSent()
-    << ",\n  \"commands_superseded\": " << loop.commandsSuperseded();
-  o << ",\n  \"states_received\": " << loop.statesReceived() << ",\n  \"valid_states\": " << loop.validator().accepted()
-    << ",\n  \"ticks_with_new_state\": " << loop.ticksWithNewState()
-    << ",\n  \"ticks_without_new_state\": " << loop.ticks() - loop.ticksWithNewState()
-    << ",\n  \"states_superseded\": " << loop.statesSuperseded() << ",\n  \"resyncs\": " << loop.validator().resyncs()
-    << ",\n  \"loop_stack_high_water_bytes\": " << stack.highWaterBytes() << ",\n  \"drops\": {";
-  for (int r = 0; r < kNumDropReasons; ++r)
-    o << (r ? ", " : "") << "\"" << dropReasonName(static_cast<DropReason>(r))
-      << "\": " << loop.validator().drops(static_cast<DropReason>(r));
-  o << "},\n  \"trips\": {";
-  for (int r = 1; r < kNumTrips; ++r)
-    o << (r > 1 ? ", " : "") << "\"" << tripName(static_cast<Trip>(r)) << "\": " << core.trips(static_cast<Trip>(r));
-  o << "},\n  \"last_trip\": \"" << tripName(core.lastTrip()) << "\",\n  \"first_trip\": \""
-    << tripName(core.firstTrip()) << "\",\n  \"first_trip_sensor_time_s\": " << core.firstTripSensorTime()
-    << ",\n  \"last_trip_sensor_time_s\": " << core.lastTripSensorTime() << ",\n  \"armings\": " << core.armings()
-    << ",\n  \"arm_requests\": " << loop.armRequests() << ",\n  \"arms_expired\": " << core.armsExpired()
-    << ",\n  \"arms_without_pitch_reference\": " << core.armsWithoutPitchReference()
-    << ",\n  \"arms_ignored\": " << core.armsIgnored() << ",\n  \"operator_commands\": {";
-  for (int a = 0; a < kNumAuthOutcomes; ++a)
-    o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a))
-      << "\": " << loop.operatorCommands().count(static_cast<AuthOutcome>(a));
-  o << "},\n  \"states_signed\": " << (loop.stateAuth().keyCount() > 0 ? "true" : "false") << ",\n  \"state_auth\": {";
-  for (int a = 0; a < kNumAuthOutcomes; ++a)
-    o << (a ? ", " : "") << "\"" << authOutcomeName(static_cast<AuthOutcome>(a))
-      << "\": " << loop.stateAuth().count(static_cast<AuthOutcome>(a));
-  o << "},\n  \"trip_margins\": {\"max_torso_pitch_rad\": " << m.max_torso_pitch_rad
-    << ", \"min_hip_height_m\": " << m.min_hip_height_m << ", \"max_phase\": " << m.max_phase
-    << ", \"max_step_time_factor\": " << m.max_step_time_factor
-    << ", \"max_joint_excess_rad\": " << m.max_joint_excess_rad
-    << ", \"max_joint_rate_rad_s\": " << m.max_joint_rate_rad_s << ", \"max_saturated_ms\": " << m.max_saturated_ms
-    << "},\n  \"safe_mode_entries\": " << core.safeModeEntries()
-    << ",\n  \"safe_mode_entry_after_ms\": {\"last\": " << core.lastSafeEntryAfterMs()
-    << ", \"max\": " << core.maxSafeEntryAfterMs() << "},\n  \"final_mode\": " << static_cast<int>(core.mode())
-    << ",\n  \"final_mode_name\": \"" << firmwareModeName(core.mode())
-    << "\",\n  \"steps\": " << core.walking().stepsCompleted()
-    << ",\n  \"p_hat_kg\": " << core.walking().supervisor().pHat()
-    << ",\n  \"publish_failures\": " << loop.publishFailures()
-    << ",\n  \"telemetry_published\": " << loop.telemetry().published()
-    << ",\n  \"decisions_posted\": " << loop.decisionsPosted()
-    << ",\n  \"decisions_dropped\": " << loop.decisionsDropped()
-    << ",\n  \"decisions_not_kept\": " << loop.telemetry().decisionsNotKept() << ",\n  \"decisions\": ";
-  writeDecisions(o, loop);
-  o << "\n}\n";
 }
 
 }  // namespace
@@ -245,14 +142,14 @@ int main(int argc, char** argv) {
   loop.run(g_running);
   loop.stop();
 
-  writeStats(std::cout, loop, cfg, rt.text.c_str(), stack);
+  writeFirmwareStats(std::cout, loop, cfg, rt.text.c_str(), stack);
   if (args.has("stats-json")) {
     std::ofstream out;
     if (!openForWriting(out, args.string("stats-json"), error)) {
       std::cerr << "firmware: " << error << "\n";
       return 1;
     }
-    writeStats(out, loop, cfg, rt.text.c_str(), stack);
+    writeFirmwareStats(out, loop, cfg, rt.text.c_str(), stack);
     if (!finishWriting(out, args.string("stats-json"), error)) {
       std::cerr << "firmware: " << error << "\n";
       return 1;
