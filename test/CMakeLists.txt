@@ -61,6 +61,9 @@ project_gtest(test_supervisor_walks integration supervisor/test_supervisor_walks
 
 add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layering.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(layering PROPERTIES LABELS unit)
+# The README's layout table and docs/architecture.md's rooms name every source folder, in the layering order.
+add_test(NAME docs_layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_layout.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs_layout PROPERTIES LABELS unit)
 
 project_gtest(test_ode_plant sil sil/test_ode_plant.cpp LIBS ode_plant biped_control gain_library)
 project_gtest(test_harsh_plant unit sil/test_harsh_plant.cpp LIBS ode_plant sil_sensors gain_library)
