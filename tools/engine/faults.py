@@ -7,27 +7,17 @@ cover a gait cycle), the steps and the plant mode. The merge keeps only what the
 (wall time, log paths, loop timing), so it is the same bytes whatever ran where, when the
 runs themselves repeat (lockstep). Real-time runs depend on the machine's timing: there the
 rates over seeds are the result, not any single run."""
-import math
 import statistics
+
+from pylib.stats import wilson
 
 Z95 = 1.959963984540054
 CONVERGED_CONTROLLER = 5  # the 250 g controller of the library
 GLITCH_TICK0, GLITCH_TICK_STRIDE = 3000, 113
 
 
-def wilson(successes, n, z=Z95):
-    """95% Wilson score interval of a binomial rate."""
-    if n == 0:
-        return (0.0, 1.0)
-    p = successes / n
-    d = 1 + z * z / n
-    centre = (p + z * z / (2 * n)) / d
-    half = z / d * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return (max(0.0, centre - half), min(1.0, centre + half))
-
-
 def rate_text(successes, n):
-    lo, hi = wilson(successes, n)
+    lo, hi = wilson(successes, n, Z95)
     return f"{successes}/{n} [{lo:.2f}, {hi:.2f}]"
 
 
@@ -132,8 +122,8 @@ class Faults:
         both = sum(r["exit_code"] == 0 and not r["fell"] and r["steps"] == self.steps and r["converged_within_3"] for r in runs)
         distinct = len({repr({k: v for k, v in r.items() if k != "seed"}) for r in runs})
         return {"n": n, "walked": walked, "converged": conv, "walked_and_converged": both,
-                "walked_ci95": list(wilson(walked, n)), "converged_ci95": list(wilson(conv, n)),
-                "walked_and_converged_ci95": list(wilson(both, n)), "distinct_outcomes": distinct}
+                "walked_ci95": list(wilson(walked, n, Z95)), "converged_ci95": list(wilson(conv, n, Z95)),
+                "walked_and_converged_ci95": list(wilson(both, n, Z95)), "distinct_outcomes": distinct}
 
     def steps_walked(self, result):
         return result.get("steps_completed", 0)
