@@ -59,7 +59,7 @@ def run_info(out):
 def test_workers(tmp):
     one = engine(f"{tmp}/one", "--workers", "1")
     check(one.returncode in (0, 3), "1 worker")
-    two = engine(f"{tmp}/two", "--workers", "2", "--walks-per-shard", "1", "--shuffle", "7")
+    engine(f"{tmp}/two", "--workers", "2", "--walks-per-shard", "1", "--shuffle", "7")
     check(len(run_info(f"{tmp}/two")["workers"]) == 2, f"2 workers did not both run shards: {run_info(f'{tmp}/two')['workers']}")
     check(merged_bytes(f"{tmp}/one") == merged_bytes(f"{tmp}/two"),
           "1 worker (4 masses a shard) and 2 workers (1 a shard, shuffled) merged different bytes")

@@ -7,7 +7,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(sys.argv[1], "tools"))
-from engine.run import Progress  # noqa: E402
+from engine.run import Progress
 
 
 class Terminal(io.StringIO):

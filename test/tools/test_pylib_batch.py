@@ -10,7 +10,7 @@ import threading
 import time
 
 sys.path.insert(0, os.path.join(sys.argv[1] if len(sys.argv) > 1 else ".", "tools"))
-from pylib import batch  # noqa: E402
+from pylib import batch
 
 running, peak, lock = [0], [0], threading.Lock()
 

@@ -7,7 +7,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(sys.argv[1] if len(sys.argv) > 1 else ".", "tools"))
-from pylib import stats  # noqa: E402
+from pylib import stats
 
 
 def close(a, b, tol=5e-4):

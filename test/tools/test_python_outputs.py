@@ -10,7 +10,7 @@ import tempfile
 
 ROOT = sys.argv[1]
 sys.path.insert(0, os.path.join(ROOT, "tools"))
-from pylib import outputs  # noqa: E402
+from pylib import outputs
 
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "new", "folder", "x.json")

@@ -87,6 +87,7 @@ def shard_function():
     """engine.shard.run_shard as a function of a module that no worker can import, so that Dask
     sends its code (cloudpickle by value): workers need the build and Dask, not tools/."""
     import types
+
     from . import shard
     with open(shard.__file__, encoding="utf-8") as f:
         source = f.read()
@@ -97,6 +98,7 @@ def shard_function():
 
 def start_client(scheduler, workers):
     import logging
+
     from dask.distributed import Client, LocalCluster
     if scheduler:
         try:

@@ -16,7 +16,7 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from pylib import outputs  # noqa: E402
+from pylib import outputs
 
 GROUP, PORT = "239.255.76.99", 7699
 
