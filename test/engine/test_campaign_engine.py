@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Integration tests of tools/campaign-engine on real, tiny dwell campaigns (reference plant).
 Usage: test_campaign_engine.py ROOT BUILD_DIR workers|kinds|resume|kill|external"""
+
 import json
 import os
 import signal
@@ -60,12 +61,20 @@ def test_workers(tmp):
     one = engine(f"{tmp}/one", "--workers", "1")
     check(one.returncode in (0, 3), "1 worker")
     engine(f"{tmp}/two", "--workers", "2", "--walks-per-shard", "1", "--shuffle", "7")
-    check(len(run_info(f"{tmp}/two")["workers"]) == 2, f"2 workers did not both run shards: {run_info(f'{tmp}/two')['workers']}")
-    check(merged_bytes(f"{tmp}/one") == merged_bytes(f"{tmp}/two"),
-          "1 worker (4 masses a shard) and 2 workers (1 a shard, shuffled) merged different bytes")
+    check(
+        len(run_info(f"{tmp}/two")["workers"]) == 2,
+        f"2 workers did not both run shards: {run_info(f'{tmp}/two')['workers']}",
+    )
+    check(
+        merged_bytes(f"{tmp}/one") == merged_bytes(f"{tmp}/two"),
+        "1 worker (4 masses a shard) and 2 workers (1 a shard, shuffled) merged different bytes",
+    )
     merged = json.loads(merged_bytes(f"{tmp}/one"))
     check(merged["controller_switches"] > 0, "no random switches: the seeds are not exercised")
-    check([w["seed"] for w in merged["walks"]] == [999 + g for g in (7, 63, 150, 222, 305, 391)], "dwell seeds are not 999 + grams")
+    check(
+        [w["seed"] for w in merged["walks"]] == [999 + g for g in (7, 63, 150, 222, 305, 391)],
+        "dwell seeds are not 999 + grams",
+    )
     # The same walks in one process of build/bin/campaign, all masses together.
     direct = os.path.join(tmp, "direct.json")
     subprocess.run([CAMPAIGN, *TINY, "--jobs", "2", "--json", direct], stdout=subprocess.DEVNULL, check=False)
@@ -76,10 +85,26 @@ def test_workers(tmp):
 
 def test_kinds(tmp):
     """Convergence and energy: shards merged from 2 workers, shuffled, equal one campaign process."""
-    for kind, args in (("convergence", ["--masses-g", "0,160,330", "--steps", "4", "--modes", "bracket,binary"]),
-                       ("energy", ["--masses-g", "120,310", "--steps", "3", "--modes", "bracket,bank9"])):
+    for kind, args in (
+        ("convergence", ["--masses-g", "0,160,330", "--steps", "4", "--modes", "bracket,binary"]),
+        ("energy", ["--masses-g", "120,310", "--steps", "3", "--modes", "bracket,bank9"]),
+    ):
         out = f"{tmp}/{kind}"
-        cmd = [ENGINE, kind, *args, "--build-dir", BUILD, "--out", out, "--workers", "2", "--walks-per-shard", "1", "--shuffle", "3"]
+        cmd = [
+            ENGINE,
+            kind,
+            *args,
+            "--build-dir",
+            BUILD,
+            "--out",
+            out,
+            "--workers",
+            "2",
+            "--walks-per-shard",
+            "1",
+            "--shuffle",
+            "3",
+        ]
         print("+ " + " ".join(cmd), flush=True)
         p = subprocess.run(cmd, capture_output=True, text=True, check=False)
         print(p.stdout, end="")
@@ -114,7 +139,20 @@ def test_resume(tmp):
 def test_kill(tmp):
     engine(f"{tmp}/ref", "--workers", "1", "--steps", "30")
     out = f"{tmp}/k"
-    cmd = [ENGINE, *TINY, "--steps", "30", "--walks-per-shard", "1", "--workers", "2", "--build-dir", BUILD, "--out", out]
+    cmd = [
+        ENGINE,
+        *TINY,
+        "--steps",
+        "30",
+        "--walks-per-shard",
+        "1",
+        "--workers",
+        "2",
+        "--build-dir",
+        BUILD,
+        "--out",
+        out,
+    ]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     me = psutil.Process(proc.pid)
     victim = walk = None
@@ -147,7 +185,9 @@ def test_kill(tmp):
             with open(os.path.join(d, name), encoding="utf-8") as f:
                 rec = json.load(f)
             if rec["args"][rec["args"].index("--masses-g") + 1] == masses:
-                check(not rec["worker"].endswith(f":{victim.pid}"), "the killed shard is recorded from the killed worker")
+                check(
+                    not rec["worker"].endswith(f":{victim.pid}"), "the killed shard is recorded from the killed worker"
+                )
                 return
     fail(f"no shard file for {masses} g")
 
@@ -168,13 +208,24 @@ def test_external(tmp):
     address = f"tcp://127.0.0.1:{port}"
     # The Dask CLI through this python3's own modules: pip may put no `dask` command on PATH
     # (pyenv without a rehash), and a `dask` on PATH may belong to another Python.
-    procs = [subprocess.Popen([*DASK_SCHEDULER, "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    procs = [
+        subprocess.Popen(
+            [*DASK_SCHEDULER, "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+    ]
     try:
         for _ in range(2):
-            procs.append(subprocess.Popen([*DASK_WORKER, address, "--host", "127.0.0.1", "--nthreads", "1", "--no-dashboard"],
-                                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+            procs.append(
+                subprocess.Popen(
+                    [*DASK_WORKER, address, "--host", "127.0.0.1", "--nthreads", "1", "--no-dashboard"],
+                    stdout=subprocess.DEVNULL,
+                    stderr=subprocess.DEVNULL,
+                )
+            )
         from dask.distributed import Client
+
         with Client(address, timeout="60s") as c:
             c.wait_for_workers(2, timeout=60)
         engine(f"{tmp}/ext", "--scheduler", address, "--walks-per-shard", "1")
@@ -183,7 +234,10 @@ def test_external(tmp):
         ran = {int(w.rsplit(":", 1)[1]) for w in info["workers"]}
         check(ran and ran <= worker_pids, f"shards ran on {ran}, not on the started workers {worker_pids}")
         check(info["scheduler"] == address, f"not run on the scheduler: {info}")
-        check(merged_bytes(f"{tmp}/ext") == merged_bytes(f"{tmp}/local"), "external cluster and local run merged different bytes")
+        check(
+            merged_bytes(f"{tmp}/ext") == merged_bytes(f"{tmp}/local"),
+            "external cluster and local run merged different bytes",
+        )
     finally:
         for p in reversed(procs):
             p.terminate()
@@ -194,7 +248,13 @@ def test_external(tmp):
                 p.kill()
 
 
-TESTS = {"workers": test_workers, "kinds": test_kinds, "resume": test_resume, "kill": test_kill, "external": test_external}
+TESTS = {
+    "workers": test_workers,
+    "kinds": test_kinds,
+    "resume": test_resume,
+    "kill": test_kill,
+    "external": test_external,
+}
 
 if __name__ == "__main__":
     with tempfile.TemporaryDirectory(prefix="engine-test-") as tmp:

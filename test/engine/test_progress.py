@@ -2,6 +2,7 @@
 """The campaign engine's progress: on a terminal a tqdm bar that ends at the total with the rate,
 the time left and the shards; on a log one line a shard at most every 2 s, newline-separated
 (no carriage returns in the file), ending with the total."""
+
 import io
 import os
 import sys

@@ -2,6 +2,7 @@
 """The Python tools write files through tools/pylib/outputs.py: folders are created and a failed
 write raises (exit code 1). A file left to the garbage collector, open(p, "w").write(t) or
 json.dump(x, open(p, "w")), loses a failed flush with exit code 0: no script in tools/ may do it."""
+
 import os
 import re
 import subprocess
@@ -44,7 +45,12 @@ for dirpath, _, files in os.walk(os.path.join(ROOT, "tools")):
 bad = []
 for p in scripts:
     for n, line in enumerate(open(p, encoding="utf-8"), 1):
-        if "open(" in line and '"w"' in line and not line.lstrip().startswith(("with ", "#", "f = open")) and "pylib" not in p:
+        if (
+            "open(" in line
+            and '"w"' in line
+            and not line.lstrip().startswith(("with ", "#", "f = open"))
+            and "pylib" not in p
+        ):
             if re.search(r'open\(.*"w".*\)\.write\(|json\.dump\(.*open\(.*"w"', line):
                 bad.append(f"{os.path.relpath(p, ROOT)}:{n}: {line.strip()}")
 assert len(scripts) >= 15, scripts

@@ -8,6 +8,7 @@ the XML and sets Pinocchio's model.armature = N^2 J on those joints (it says so 
 parser fills armature itself); CRBA adds the armature to M's diagonal and the kinetic energy
 counts it. Friction (URDF <dynamics>) is read by the parser but used by none of these
 algorithms; the model's friction is checked by the model's own tests."""
+
 import json
 import subprocess
 import sys
@@ -50,8 +51,9 @@ def main(bin_dir):
     worst = 0.0
     for trial in range(20):
         payload = float(rng.uniform(0.0, 0.4))
-        urdf = subprocess.run([f"{bin_dir}/export-urdf", "--payload-kg", repr(payload)],
-                              check=True, capture_output=True, text=True).stdout
+        urdf = subprocess.run(
+            [f"{bin_dir}/export-urdf", "--payload-kg", repr(payload)], check=True, capture_output=True, text=True
+        ).stdout
         model = pin.buildModelFromXML(urdf)
         set_armature(model, urdf, trial > 0)
         data = model.createData()
@@ -63,10 +65,20 @@ def main(bin_dir):
         v = np.zeros(7)
         q[order] = q_file
         v[order] = v_file
-        out = subprocess.run([f"{bin_dir}/model-eval", "--payload-kg", repr(payload),
-                              "--q", ",".join(repr(float(x)) for x in q_file),
-                              "--qd", ",".join(repr(float(x)) for x in v_file)],
-                             check=True, capture_output=True, text=True).stdout
+        out = subprocess.run(
+            [
+                f"{bin_dir}/model-eval",
+                "--payload-kg",
+                repr(payload),
+                "--q",
+                ",".join(repr(float(x)) for x in q_file),
+                "--qd",
+                ",".join(repr(float(x)) for x in v_file),
+            ],
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stdout
         ours = json.loads(out)
         M = pin.crba(model, data, q)
         M = np.triu(M) + np.triu(M, 1).T
@@ -82,8 +94,9 @@ def main(bin_dir):
             "T": abs(pin.computeKineticEnergy(model, data, q, v) - ours["kinetic_energy"]),
             "V": abs(pin.computePotentialEnergy(model, data, q) - ours["potential_energy"]),
             "hand": np.abs(data.oMf[model.getFrameId("payload")].translation - ours["hand_position"]).max(),
-            "swing_toe": np.abs(data.oMf[model.getFrameId("swing_toe")].translation
-                                - ours["swing_foot_position"]).max(),
+            "swing_toe": np.abs(
+                data.oMf[model.getFrameId("swing_toe")].translation - ours["swing_foot_position"]
+            ).max(),
         }
         worst = max(worst, max(errors.values()))
         for name, err in errors.items():

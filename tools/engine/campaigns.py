@@ -4,6 +4,7 @@ A shard's result depends only on its own arguments (the dwell walk's switching s
 mass in build/bin/campaign), and the merge walks the shards in index order, so the merged JSON
 is the same bytes whatever ran where or when. A new kind (faults, realistic sweeps) adds a class
 with shards() and merge()."""
+
 import json
 
 # Fields of a shard's JSON that say how it ran, not what it found: left out of the merged result.
@@ -36,7 +37,7 @@ def grams(g):
 
 
 def chunks(items, size):
-    return [items[i:i + size] for i in range(0, len(items), size)]
+    return [items[i : i + size] for i in range(0, len(items), size)]
 
 
 def stripped(result):
@@ -89,14 +90,22 @@ class Dwell(Campaign):
     default_steps = 100
 
     def shards(self):
-        return [(["dwell", *self.common_args(), *self.mass_arg(c)], len(c)) for c in chunks(self.masses_g, self.walks_per_shard)]
+        return [
+            (["dwell", *self.common_args(), *self.mass_arg(c)], len(c))
+            for c in chunks(self.masses_g, self.walks_per_shard)
+        ]
 
     def merge(self, results):
         same(results, ("campaign", "plant", "plant_dt_s", "steps_per_mass", "library_hash"), "dwell")
         walks = [w for r in results for w in r["walks"]]
         merged = stripped(results[0])
-        merged.update(masses=len(walks), total_steps=sum(w["steps"] for w in walks),
-                      controller_switches=sum(w["switches"] for w in walks), falls=sum(w["fell"] for w in walks), walks=walks)
+        merged.update(
+            masses=len(walks),
+            total_steps=sum(w["steps"] for w in walks),
+            controller_switches=sum(w["switches"] for w in walks),
+            falls=sum(w["fell"] for w in walks),
+            walks=walks,
+        )
         return merged
 
     def steps_walked(self, result):
@@ -104,8 +113,10 @@ class Dwell(Campaign):
 
     def summary(self, m):
         falls = ", ".join(f"{w['mass_kg'] * 1000:g} g ({w['fall_reason']})" for w in m["walks"] if w["fell"])
-        return (f"dwell on the {m['plant']} plant: {m['masses']} masses x {m['steps_per_mass']} steps, {m['total_steps']} steps walked, "
-                f"{m['controller_switches']} controller switches, {m['falls']} falls" + (f": {falls}" if falls else ""))
+        return (
+            f"dwell on the {m['plant']} plant: {m['masses']} masses x {m['steps_per_mass']} steps, {m['total_steps']} steps walked, "
+            f"{m['controller_switches']} controller switches, {m['falls']} falls" + (f": {falls}" if falls else "")
+        )
 
     def exit_code(self, merged):
         return 3 if merged["falls"] else 0
@@ -117,8 +128,11 @@ class Convergence(Campaign):
     default_steps = 10
 
     def shards(self):
-        return [(["convergence", *self.common_args(), "--modes", mode, *self.mass_arg(c)], len(c))
-                for mode in self.modes for c in chunks(self.masses_g, self.walks_per_shard)]
+        return [
+            (["convergence", *self.common_args(), "--modes", mode, *self.mass_arg(c)], len(c))
+            for mode in self.modes
+            for c in chunks(self.masses_g, self.walks_per_shard)
+        ]
 
     def merge(self, results):
         same(results, ("campaign", "plant", "plant_dt_s", "steps", "library_hash"), "convergence")
@@ -137,7 +151,9 @@ class Convergence(Campaign):
         parts = []
         for mode, runs in m["modes"].items():
             good = sum(1 <= r["settle_step"] <= 4 and r["final_error_kg"] <= 0.025 + 1e-9 for r in runs)
-            parts.append(f"{mode}: {good}/{len(runs)} settled by step 4 within 25 g, {sum(r['fell'] for r in runs)} falls")
+            parts.append(
+                f"{mode}: {good}/{len(runs)} settled by step 4 within 25 g, {sum(r['fell'] for r in runs)} falls"
+            )
         return f"convergence on the {m['plant']} plant ({m['steps']} steps): " + "; ".join(parts)
 
     def exit_code(self, merged):
@@ -150,8 +166,13 @@ class Energy(Campaign):
     default_steps = 30
 
     def shards(self):
-        return [(["energy", *self.common_args(), "--modes", ",".join(self.modes), *self.mass_arg(c)], len(c) * (len(self.modes) + 2))
-                for c in chunks(self.masses_g, self.walks_per_shard)]
+        return [
+            (
+                ["energy", *self.common_args(), "--modes", ",".join(self.modes), *self.mass_arg(c)],
+                len(c) * (len(self.modes) + 2),
+            )
+            for c in chunks(self.masses_g, self.walks_per_shard)
+        ]
 
     def merge(self, results):
         same(results, ("campaign", "plant", "plant_dt_s", "steps", "library_hash"), "energy")
@@ -169,8 +190,10 @@ class Energy(Campaign):
         return sum(len(run["energy_J"]) for run in result["runs"])
 
     def summary(self, m):
-        return (f"energy on the {m['plant']} plant ({m['steps']} steps): {len(m['runs'])} walks, "
-                f"{sum(r['fell'] for r in m['runs'])} falls")
+        return (
+            f"energy on the {m['plant']} plant ({m['steps']} steps): {len(m['runs'])} walks, "
+            f"{sum(r['fell'] for r in m['runs'])} falls"
+        )
 
     def exit_code(self, merged):
         return 0

@@ -7,6 +7,7 @@ cover a gait cycle), the steps and the plant mode. The merge keeps only what the
 (wall time, log paths, loop timing), so it is the same bytes whatever ran where, when the
 runs themselves repeat (lockstep). Real-time runs depend on the machine's timing: there the
 rates over seeds are the result, not any single run."""
+
 import statistics
 
 from pylib.stats import wilson
@@ -23,8 +24,20 @@ def rate_text(successes, n):
 
 def random_input(plant_args):
     """Whether the level draws anything from its seed (else the seeds repeat one run)."""
-    return any(o in plant_args for o in ("--loss", "--duplicate", "--reorder", "--delay-spike", "--nan-dropout",
-                                         "--imu-noise", "--angle-noise", "--rate-noise", "--glitch-tick"))
+    return any(
+        o in plant_args
+        for o in (
+            "--loss",
+            "--duplicate",
+            "--reorder",
+            "--delay-spike",
+            "--nan-dropout",
+            "--imu-noise",
+            "--angle-noise",
+            "--rate-noise",
+            "--glitch-tick",
+        )
+    )
 
 
 def fault_drops(drops, resent):
@@ -45,6 +58,7 @@ def fault_fields(fault):
 
 class Faults:
     """Shards: (kind, level) x seeds 1..N, in the order of the fault list, seeds ascending."""
+
     kind = "faults"
     ok_exit_codes = (0, 3, 4)  # walked, fell, a process failed: each is a finding (the JSON must exist)
 
@@ -69,8 +83,17 @@ class Faults:
         for fault in self.faults:
             _, _, plant_args, mode, firmware_args = fault_fields(fault)
             for seed in range(1, self.seeds + 1):
-                args = ["--no-build", "--steps", str(self.steps), "--mode", mode, "--log-dir", "{shard_dir}",
-                        "--plant-args", self.plant_args(plant_args, mode, seed)]
+                args = [
+                    "--no-build",
+                    "--steps",
+                    str(self.steps),
+                    "--mode",
+                    mode,
+                    "--log-dir",
+                    "{shard_dir}",
+                    "--plant-args",
+                    self.plant_args(plant_args, mode, seed),
+                ]
                 if firmware_args:
                     args += ["--firmware-args", firmware_args]
                 if mode == "realtime":
@@ -88,18 +111,25 @@ class Faults:
         fw = r.get("firmware_stats", {})
         ctrl = [s["controller_index"] for s in r.get("steps", [])]
         f = r.get("faults", {})
-        return {"exit_code": record["exit_code"], "steps": r.get("steps_completed", 0), "fell": bool(r.get("fell", True)),
-                "fall_reason": r.get("fall_reason"), "failure": r.get("failure"),
-                "converged_within_3": len(ctrl) >= 4 and ctrl[3] == CONVERGED_CONTROLLER,
-                "later_steps_off": sum(1 for c in ctrl[4:] if c != CONVERGED_CONTROLLER), "controllers": ctrl,
-                "faulted_ticks": f.get("faulted_ticks", 0), "unanswered": f.get("unanswered", 0),
-                "drops": fault_drops(fw.get("drops", {}), r.get("states_republished", 0) or 0),
-                "trips": {k: v for k, v in sorted(fw.get("trips", {}).items()) if v},
-                "safe_mode_entries": fw.get("safe_mode_entries"),
-                # How the machine kept up (real time only; 0 in lockstep): the plant's ticks on a
-                # command older than 10 ms, and the firmware's missed deadlines.
-                "zero_torque_ticks": r.get("stale_command_ticks", 0) or 0,
-                "missed_deadlines": fw.get("missed_deadlines", 0) or 0}
+        return {
+            "exit_code": record["exit_code"],
+            "steps": r.get("steps_completed", 0),
+            "fell": bool(r.get("fell", True)),
+            "fall_reason": r.get("fall_reason"),
+            "failure": r.get("failure"),
+            "converged_within_3": len(ctrl) >= 4 and ctrl[3] == CONVERGED_CONTROLLER,
+            "later_steps_off": sum(1 for c in ctrl[4:] if c != CONVERGED_CONTROLLER),
+            "controllers": ctrl,
+            "faulted_ticks": f.get("faulted_ticks", 0),
+            "unanswered": f.get("unanswered", 0),
+            "drops": fault_drops(fw.get("drops", {}), r.get("states_republished", 0) or 0),
+            "trips": {k: v for k, v in sorted(fw.get("trips", {}).items()) if v},
+            "safe_mode_entries": fw.get("safe_mode_entries"),
+            # How the machine kept up (real time only; 0 in lockstep): the plant's ticks on a
+            # command older than 10 ms, and the firmware's missed deadlines.
+            "zero_torque_ticks": r.get("stale_command_ticks", 0) or 0,
+            "missed_deadlines": fw.get("missed_deadlines", 0) or 0,
+        }
 
     def merge_records(self, records):
         levels, k = [], 0
@@ -110,29 +140,58 @@ class Faults:
                 runs.append(dict(seed=seed, **self.run_result(records[k])))
                 k += 1
             firmware = {"firmware_args": firmware_args} if firmware_args else {}
-            levels.append({"kind": kind, "level": level, "mode": mode, "plant_args": plant_args, **firmware,
-                           "random_input": random_input(plant_args), **self.level_summary(runs), "runs": runs})
-        return {"campaign": "faults", "steps": self.steps, "seeds": self.seeds, "unanswered_ms_lockstep": self.unanswered_ms,
-                "levels": levels}
+            levels.append(
+                {
+                    "kind": kind,
+                    "level": level,
+                    "mode": mode,
+                    "plant_args": plant_args,
+                    **firmware,
+                    "random_input": random_input(plant_args),
+                    **self.level_summary(runs),
+                    "runs": runs,
+                }
+            )
+        return {
+            "campaign": "faults",
+            "steps": self.steps,
+            "seeds": self.seeds,
+            "unanswered_ms_lockstep": self.unanswered_ms,
+            "levels": levels,
+        }
 
     def level_summary(self, runs):
         n = len(runs)
         walked = sum(r["exit_code"] == 0 and not r["fell"] and r["steps"] == self.steps for r in runs)
         conv = sum(r["converged_within_3"] for r in runs)
-        both = sum(r["exit_code"] == 0 and not r["fell"] and r["steps"] == self.steps and r["converged_within_3"] for r in runs)
+        both = sum(
+            r["exit_code"] == 0 and not r["fell"] and r["steps"] == self.steps and r["converged_within_3"] for r in runs
+        )
         distinct = len({repr({k: v for k, v in r.items() if k != "seed"}) for r in runs})
-        return {"n": n, "walked": walked, "converged": conv, "walked_and_converged": both,
-                "walked_ci95": list(wilson(walked, n, Z95)), "converged_ci95": list(wilson(conv, n, Z95)),
-                "walked_and_converged_ci95": list(wilson(both, n, Z95)), "distinct_outcomes": distinct}
+        return {
+            "n": n,
+            "walked": walked,
+            "converged": conv,
+            "walked_and_converged": both,
+            "walked_ci95": list(wilson(walked, n, Z95)),
+            "converged_ci95": list(wilson(conv, n, Z95)),
+            "walked_and_converged_ci95": list(wilson(both, n, Z95)),
+            "distinct_outcomes": distinct,
+        }
 
     def steps_walked(self, result):
         return result.get("steps_completed", 0)
 
     def summary(self, merged):
-        bad = [f"{x['kind']} {x['level']} ({x['walked_and_converged']}/{x['n']})" for x in merged["levels"]
-               if x["walked_and_converged"] < x["n"]]
-        return (f"faults: {len(merged['levels'])} levels x {merged['seeds']} seeds, {merged['steps']} steps each; "
-                f"levels with a run that fell or did not converge: {', '.join(bad) or 'none'}")
+        bad = [
+            f"{x['kind']} {x['level']} ({x['walked_and_converged']}/{x['n']})"
+            for x in merged["levels"]
+            if x["walked_and_converged"] < x["n"]
+        ]
+        return (
+            f"faults: {len(merged['levels'])} levels x {merged['seeds']} seeds, {merged['steps']} steps each; "
+            f"levels with a run that fell or did not converge: {', '.join(bad) or 'none'}"
+        )
 
     def exit_code(self, merged):
         return 0
@@ -141,8 +200,13 @@ class Faults:
 def counts_text(dicts):
     """'name median (runs with it)' over the runs' count dicts, e.g. drops by reason."""
     names = sorted({k for d in dicts for k in d})
-    return ", ".join(f"{k} {statistics.median(d.get(k, 0) for d in dicts):g} ({sum(1 for d in dicts if d.get(k))})"
-                     for k in names) or "-"
+    return (
+        ", ".join(
+            f"{k} {statistics.median(d.get(k, 0) for d in dicts):g} ({sum(1 for d in dicts if d.get(k))})"
+            for k in names
+        )
+        or "-"
+    )
 
 
 def table_rows(merged):
@@ -154,7 +218,9 @@ def table_rows(merged):
             if r["fell"]:
                 reasons[r["fall_reason"]] = reasons.get(r["fall_reason"], 0) + 1
             elif r["exit_code"] not in (0, 3):
-                reasons[r["failure"] or f"exit {r['exit_code']}"] = reasons.get(r["failure"] or f"exit {r['exit_code']}", 0) + 1
+                reasons[r["failure"] or f"exit {r['exit_code']}"] = (
+                    reasons.get(r["failure"] or f"exit {r['exit_code']}", 0) + 1
+                )
         rows.append(
             f"| {x['kind']} | {x['level']} | {x['mode']} | {'yes' if x['random_input'] else 'no'} | "
             f"{rate_text(x['walked'], x['n'])} | {rate_text(x['converged'], x['n'])} | "
@@ -164,7 +230,8 @@ def table_rows(merged):
             f"{'; '.join(f'{k} ({v})' for k, v in sorted(reasons.items())) or '-'} | "
             f"{statistics.mean(r['later_steps_off'] for r in runs):.1f} | "
             f"{statistics.median(r['missed_deadlines'] for r in runs):g} / {max(r['missed_deadlines'] for r in runs)} | "
-            f"{sum(1 for r in runs if r['zero_torque_ticks'])} |")
+            f"{sum(1 for r in runs if r['zero_torque_ticks'])} |"
+        )
     return rows
 
 
@@ -180,6 +247,8 @@ def breaking_lines(merged):
         first = next((x["level"] for x in levels if x["walked_and_converged"] < x["n"]), None)
         most = next((x["level"] for x in levels if 2 * x["walked_and_converged"] < x["n"]), None)
         off = next((x["level"] for x in levels if any(r["later_steps_off"] for r in x["runs"])), None)
-        lines.append(f"- {kind}: a run failed from {first or '(none at the levels tried)'}; most runs failed from "
-                     f"{most or '(none at the levels tried)'}; later steps off 250 g from {off or '(none)'}")
+        lines.append(
+            f"- {kind}: a run failed from {first or '(none at the levels tried)'}; most runs failed from "
+            f"{most or '(none at the levels tried)'}; later steps off 250 g from {off or '(none)'}"
+        )
     return lines

@@ -1,4 +1,5 @@
 """Runs a campaign's shards on a Dask cluster, keeps each finished shard on disk, merges."""
+
 import hashlib
 import json
 import os
@@ -55,6 +56,7 @@ class Progress:
         self.bar = None
         if getattr(out, "isatty", lambda: False)():
             from tqdm import tqdm
+
             self.bar = tqdm(total=total_walks, desc=name, unit="walk", file=out, mininterval=0.5, dynamic_ncols=True)
 
     def add(self, walks, steps, force=False):
@@ -64,8 +66,9 @@ class Progress:
         now = time.time()
         t = now - self.start
         if self.bar is not None:
-            self.bar.set_postfix_str(f"{self.shards}/{self.total_shards} shards, {self.steps / t if t > 0 else 0:.1f} steps/s",
-                                     refresh=False)
+            self.bar.set_postfix_str(
+                f"{self.shards}/{self.total_shards} shards, {self.steps / t if t > 0 else 0:.1f} steps/s", refresh=False
+            )
             self.bar.update(walks)
             if self.shards == self.total_shards:
                 self.close()
@@ -74,8 +77,12 @@ class Progress:
             self.last = now
             rate = self.walks / t if t > 0 else 0.0
             left = (self.total_walks - self.walks) / rate if rate > 0 else float("nan")
-            print(f"{self.name}: {self.shards}/{self.total_shards} shards, {self.walks}/{self.total_walks} walks, "
-                  f"{self.steps / t if t > 0 else 0:.1f} steps/s, {t:.0f} s elapsed, ~{left:.0f} s left", file=self.out, flush=True)
+            print(
+                f"{self.name}: {self.shards}/{self.total_shards} shards, {self.walks}/{self.total_walks} walks, "
+                f"{self.steps / t if t > 0 else 0:.1f} steps/s, {t:.0f} s elapsed, ~{left:.0f} s left",
+                file=self.out,
+                flush=True,
+            )
 
     def close(self):
         if self.bar is not None:
@@ -89,6 +96,7 @@ def shard_function():
     import types
 
     from . import shard
+
     with open(shard.__file__, encoding="utf-8") as f:
         source = f.read()
     module = types.ModuleType("campaign_engine_shard")
@@ -100,14 +108,23 @@ def start_client(scheduler, workers):
     import logging
 
     from dask.distributed import Client, LocalCluster
+
     if scheduler:
         try:
             return Client(scheduler, timeout="20s"), None
         except (OSError, TimeoutError) as e:
             raise EngineError(f"cannot reach the Dask scheduler at {scheduler}: {e}") from None
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, host="127.0.0.1", protocol="tcp",
-                           dashboard_address=None, worker_dashboard_address=None, memory_limit=0,
-                           silence_logs=logging.ERROR)
+    cluster = LocalCluster(
+        n_workers=workers,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        protocol="tcp",
+        dashboard_address=None,
+        worker_dashboard_address=None,
+        memory_limit=0,
+        silence_logs=logging.ERROR,
+    )
     return Client(cluster), cluster
 
 
@@ -130,8 +147,11 @@ def run_campaign(campaign, binary, out_root, name, scheduler=None, workers=1, sh
     if shuffle is not None:
         random.Random(shuffle).shuffle(todo)
     total_walks = sum(w for _, w in shards)
-    print(f"{name}: {len(shards)} shards ({total_walks} walks) in {directory}; {len(done)} already done, {len(todo)} to run",
-          file=log, flush=True)
+    print(
+        f"{name}: {len(shards)} shards ({total_walks} walks) in {directory}; {len(done)} already done, {len(todo)} to run",
+        file=log,
+        flush=True,
+    )
 
     started = time.time()
     cluster_seconds = 0.0
@@ -143,19 +163,40 @@ def run_campaign(campaign, binary, out_root, name, scheduler=None, workers=1, sh
         cluster_seconds = time.time() - started
         try:
             n_workers = len(client.scheduler_info()["workers"])
-            print(f"{name}: {'scheduler ' + scheduler if scheduler else 'local cluster'}, {n_workers} workers", file=log, flush=True)
+            print(
+                f"{name}: {'scheduler ' + scheduler if scheduler else 'local cluster'}, {n_workers} workers",
+                file=log,
+                flush=True,
+            )
             progress = Progress(name, len(todo), sum(shards[i][1] for i in todo), log)
-            futures = {client.submit(run_shard, binary, shards[i][0], key=f"shard-{os.path.basename(directory)}-{i}",
-                                     pure=False, priority=-k): i for k, i in enumerate(todo)}
+            futures = {
+                client.submit(
+                    run_shard,
+                    binary,
+                    shards[i][0],
+                    key=f"shard-{os.path.basename(directory)}-{i}",
+                    pure=False,
+                    priority=-k,
+                ): i
+                for k, i in enumerate(todo)
+            }
             for future in as_completed(futures):
                 i = futures[future]
                 r = future.result()
                 if r["exit_code"] not in campaign.ok_exit_codes or not r["text"]:
-                    raise EngineError(f"shard {i} failed (exit {r['exit_code']}) on {r['worker']}: "
-                                      f"{' '.join(shards[i][0])}\n{r['error'].strip()}")
+                    raise EngineError(
+                        f"shard {i} failed (exit {r['exit_code']}) on {r['worker']}: "
+                        f"{' '.join(shards[i][0])}\n{r['error'].strip()}"
+                    )
                 result = json.loads(r["text"])
-                record = {"shard": i, "args": shards[i][0], "exit_code": r["exit_code"], "worker": r["worker"],
-                          "seconds": r["seconds"], "result": result}
+                record = {
+                    "shard": i,
+                    "args": shards[i][0],
+                    "exit_code": r["exit_code"],
+                    "worker": r["worker"],
+                    "seconds": r["seconds"],
+                    "result": result,
+                }
                 write_atomic(paths[i], json.dumps(record, indent=1) + "\n")
                 done[i] = record
                 workers_used[r["worker"]] = workers_used.get(r["worker"], 0) + 1
@@ -169,12 +210,27 @@ def run_campaign(campaign, binary, out_root, name, scheduler=None, workers=1, sh
     wall = time.time() - started
 
     records = [done[i] for i in range(len(shards))]
-    merged = campaign.merge_records(records) if hasattr(campaign, "merge_records") else campaign.merge([r["result"] for r in records])
+    merged = (
+        campaign.merge_records(records)
+        if hasattr(campaign, "merge_records")
+        else campaign.merge([r["result"] for r in records])
+    )
     text = json.dumps(merged, indent=2) + "\n"
     write_atomic(os.path.join(directory, "result.json"), text)
     steps_run = sum(campaign.steps_walked(done[i]["result"]) for i in todo)
-    run = {"name": name, "directory": directory, "shards": len(shards), "shards_run": len(todo), "shards_skipped": len(shards) - len(todo),
-           "wall_seconds": wall, "cluster_start_seconds": cluster_seconds, "steps_run": steps_run, "steps_per_second": steps_run / wall if todo and wall > 0 else None,
-           "workers": workers_used, "scheduler": scheduler or "local", "local_workers": None if scheduler else workers}
+    run = {
+        "name": name,
+        "directory": directory,
+        "shards": len(shards),
+        "shards_run": len(todo),
+        "shards_skipped": len(shards) - len(todo),
+        "wall_seconds": wall,
+        "cluster_start_seconds": cluster_seconds,
+        "steps_run": steps_run,
+        "steps_per_second": steps_run / wall if todo and wall > 0 else None,
+        "workers": workers_used,
+        "scheduler": scheduler or "local",
+        "local_workers": None if scheduler else workers,
+    }
     write_atomic(os.path.join(directory, "run.json"), json.dumps(run, indent=2) + "\n")
     return merged, text, run

@@ -8,6 +8,7 @@ send wakes them) or sleep and drain their socket every 10 ms (delivery without a
 CPU 0 (a wake-up there is a cross-CPU interrupt; in a VM, a vCPU kick) or CPU 1 (the sender's).
 Run it inside a private network namespace: tools/netns-run tools/machine/multicast_cost.py
 Prints a markdown table (p50 / p99 / max us per case) with the load average, and --json FILE."""
+
 import argparse
 import os
 import socket
@@ -35,7 +36,11 @@ def receiver(cpu, waiting):
     s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM, socket.IPPROTO_UDP)
     s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     s.bind(("", PORT))
-    s.setsockopt(socket.IPPROTO_IP, socket.IP_ADD_MEMBERSHIP, struct.pack("4s4s", socket.inet_aton(GROUP), socket.inet_aton("0.0.0.0")))
+    s.setsockopt(
+        socket.IPPROTO_IP,
+        socket.IP_ADD_MEMBERSHIP,
+        struct.pack("4s4s", socket.inet_aton(GROUP), socket.inet_aton("0.0.0.0")),
+    )
     os.write(1, b"r")  # ready
     if waiting:
         while True:
@@ -92,17 +97,21 @@ def main():
     ap.add_argument("--count", type=int, default=5000)
     ap.add_argument("--bytes", type=int, default=120, help="datagram size (an LCM motor_command_t is ~120 B)")
     ap.add_argument("--rate-hz", type=float, default=1000)
-    ap.add_argument("--rounds", type=int, default=3, help="the cases run interleaved, --count / --rounds sends each round")
+    ap.add_argument(
+        "--rounds", type=int, default=3, help="the cases run interleaved, --count / --rounds sends each round"
+    )
     ap.add_argument("--json", default="")
     args = ap.parse_args()
     pin(1, 80)
-    cases = [("no receiver", []),
-             ("1 waiting, CPU 1 (the sender's)", [(1, True)]),
-             ("1 waiting, CPU 0", [(0, True)]),
-             ("1 not waiting (drains every 10 ms), CPU 0", [(0, False)]),
-             ("2 waiting, CPU 0 + CPU 1 (plant + firmware's own receive socket)", [(0, True), (1, True)]),
-             ("3 waiting, CPU 0 x2 + CPU 1 (plus lcm-logger)", [(0, True), (0, True), (1, True)]),
-             ("3 not waiting, CPU 0 x2 + CPU 1", [(0, False), (0, False), (1, False)])]
+    cases = [
+        ("no receiver", []),
+        ("1 waiting, CPU 1 (the sender's)", [(1, True)]),
+        ("1 waiting, CPU 0", [(0, True)]),
+        ("1 not waiting (drains every 10 ms), CPU 0", [(0, False)]),
+        ("2 waiting, CPU 0 + CPU 1 (plant + firmware's own receive socket)", [(0, True), (1, True)]),
+        ("3 waiting, CPU 0 x2 + CPU 1 (plus lcm-logger)", [(0, True), (0, True), (1, True)]),
+        ("3 not waiting, CPU 0 x2 + CPU 1", [(0, False), (0, False), (1, False)]),
+    ]
     load0 = os.getloadavg()
     out = []
     # Interleaved rounds: the machine's load drifts over a run; each case sees the same drift.
@@ -111,8 +120,10 @@ def main():
         for name, rec in cases:
             samples[name] += measure(rec, max(1, args.count // max(1, args.rounds)), args.bytes, args.rate_hz)
     load = os.getloadavg()
-    print(f"{args.count} sends of {args.bytes} B per case at {args.rate_hz:g} Hz, {args.rounds} interleaved rounds; "
-          f"load average at start {load0[0]:.2f}, {load0[1]:.2f}, at the end {load[0]:.2f}, {load[1]:.2f}")
+    print(
+        f"{args.count} sends of {args.bytes} B per case at {args.rate_hz:g} Hz, {args.rounds} interleaved rounds; "
+        f"load average at start {load0[0]:.2f}, {load0[1]:.2f}, at the end {load[0]:.2f}, {load[1]:.2f}"
+    )
     print("| receiving sockets | sendto p50 / p99 / max us | load (1, 5 min) |\n|---|---|---|", flush=True)
     for name, rec in cases:
         t = sorted(samples[name])
@@ -120,8 +131,17 @@ def main():
         out.append({"case": name, "p50_us": p(0.5), "p99_us": p(0.99), "max_us": t[-1], "load": load[:2]})
         print(f"| {name} | {p(0.5):.1f} / {p(0.99):.1f} / {t[-1]:.0f} | {load[0]:.2f}, {load[1]:.2f} |", flush=True)
     if args.json:
-        outputs.write_json(args.json, {"count": args.count, "bytes": args.bytes, "rate_hz": args.rate_hz, "load_start": load0,
-                   "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()), "cases": out})
+        outputs.write_json(
+            args.json,
+            {
+                "count": args.count,
+                "bytes": args.bytes,
+                "rate_hz": args.rate_hz,
+                "load_start": load0,
+                "finished": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+                "cases": out,
+            },
+        )
     return 0
 
 

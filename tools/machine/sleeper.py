@@ -2,6 +2,7 @@
 interval, SCHED_FIFO at the given priority, memory locked, a 1 us histogram to 2 ms. Its wake-up
 latency is what the machine does to any thread on that CPU in the same run (its maximum is the
 longest stall), so loop figures can be judged against it."""
+
 import json
 import shutil
 import signal
@@ -15,9 +16,28 @@ def start(seconds, cpus_priorities, tag):
     out = []
     for cpu, prio in cpus_priorities:
         path = f"/tmp/sleeper_{tag}_cpu{cpu}.json"
-        out.append((cpu, path, subprocess.Popen(
-            ["cyclictest", "-t1", f"-a{cpu}", "-i1000", f"-D{max(1, int(round(seconds)))}", f"-p{prio}", "-m", "-q",
-             "-h2000", f"--json={path}"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)))
+        out.append(
+            (
+                cpu,
+                path,
+                subprocess.Popen(
+                    [
+                        "cyclictest",
+                        "-t1",
+                        f"-a{cpu}",
+                        "-i1000",
+                        f"-D{max(1, int(round(seconds)))}",
+                        f"-p{prio}",
+                        "-m",
+                        "-q",
+                        "-h2000",
+                        f"--json={path}",
+                    ],
+                    stdout=subprocess.DEVNULL,
+                    stderr=subprocess.DEVNULL,
+                ),
+            )
+        )
     return out
 
 
@@ -45,6 +65,13 @@ def results(handles, timeout_s=30):
                 if total and seen >= q * total:
                     return k
             return None
-        res[f"cpu{cpu}"] = {"max_us": t["max"], "avg_us": t["avg"], "p50_us": pct(0.5), "p99_us": pct(0.99),
-                            "cycles": t["cycles"], "over_2ms": t["cycles"] - total}
+
+        res[f"cpu{cpu}"] = {
+            "max_us": t["max"],
+            "avg_us": t["avg"],
+            "p50_us": pct(0.5),
+            "p99_us": pct(0.99),
+            "cycles": t["cycles"],
+            "over_2ms": t["cycles"] - total,
+        }
     return res

@@ -40,8 +40,11 @@ class Progress:
             self.last = now
             t = now - self.start
             left = (self.total - self.done) * t / self.done if self.done else float("nan")
-            print(f"{self.desc}: {self.done}/{self.total} {self.unit}s, {t:.0f} s elapsed, ~{left:.0f} s left",
-                  file=self.out, flush=True)
+            print(
+                f"{self.desc}: {self.done}/{self.total} {self.unit}s, {t:.0f} s elapsed, ~{left:.0f} s left",
+                file=self.out,
+                flush=True,
+            )
 
     def close(self):
         if self.bar is not None:

@@ -2,6 +2,7 @@
 the call, so a failed write or flush raises (exit code 1). A file left to the garbage collector,
 as in open(p, "w").write(t) or json.dump(x, open(p, "w")), loses a failed flush (a full disk)
 with no error and exit code 0."""
+
 import json
 import os
 
