@@ -6,7 +6,14 @@ set -uo pipefail
 root=${1:?usage: tools_help.sh ROOT}
 fail=0
 n=0
-biped_help=$(grep -o '("[a-z-]*", "' "$root/tools/biped" | sed 's/("\([a-z-]*\)", "/\1/')
+# The scripts tools/biped dispatches to, one a line.
+biped_help=$(python3 - "$root/tools/biped" <<'PY'
+import importlib.machinery, sys
+biped = importlib.machinery.SourceFileLoader("biped", sys.argv[1]).load_module()
+for what, entry in biped.COMMANDS.values():
+    print("\n".join(script for script, _ in entry.values()) if isinstance(entry, dict) else what)
+PY
+)
 for f in "$root"/tools/*; do
   [[ -f "$f" && -x "$f" ]] || continue
   name=$(basename "$f")
