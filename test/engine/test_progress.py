@@ -2,12 +2,13 @@
 """The campaign engine's progress: on a terminal a tqdm bar that ends at the total with the rate,
 the time left and the shards; on a log one line a shard at most every 2 s, newline-separated
 (no carriage returns in the file), ending with the total."""
+
 import io
 import os
 import sys
 
 sys.path.insert(0, os.path.join(sys.argv[1], "tools"))
-from engine.run import Progress  # noqa: E402
+from engine.run import Progress
 
 
 class Terminal(io.StringIO):
