@@ -180,3 +180,15 @@ project_gtest(test_commission integration tools/test_commission.cpp LIBS commiss
 target_include_directories(test_commission PRIVATE ${CMAKE_SOURCE_DIR}/sil)
 add_test(NAME sil_robot_file COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_robot_file.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_robot_file PROPERTIES LABELS sil TIMEOUT 600)
+
+# The tools' shared Python modules, their --help and exit codes, and the style of all project code.
+add_test(NAME python_pylib_stats COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pylib_stats.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_pylib_stats PROPERTIES LABELS unit)
+add_test(NAME python_pylib_batch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pylib_batch.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(python_pylib_batch PROPERTIES LABELS unit)
+add_test(NAME tools_help COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_help.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools_help PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME tools_style_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/style_check_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(tools_style_check PROPERTIES LABELS unit TIMEOUT 300)
+add_test(NAME style COMMAND ${CMAKE_SOURCE_DIR}/tools/style-check)
+set_tests_properties(style PROPERTIES LABELS unit TIMEOUT 300)

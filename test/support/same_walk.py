@@ -2,6 +2,7 @@
 the same walk in one process (walk --json) are the same walk, bit for bit: the same robot draw,
 STEPS steps on both, no state dropped for any reason but a re-sent one, and every step's
 controller, energy, duration and length equal. Exit 1 (an assertion) on the first difference."""
+
 import json
 import sys
 
