@@ -15,7 +15,8 @@ bin=$1; out=$(mktemp -d)
 trap '[[ $BASHPID == $$ ]] || exit 0; kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$out"' EXIT
 "$bin/firmware-keygen" --out "$out/operator.key" > /dev/null
 "$bin/firmware-keygen" --out "$out/foreign.key" > /dev/null  # the same key id 1, another secret
-url="udpm://239.255.76.67:7667?ttl=0"
+. "$(dirname "${BASH_SOURCE[0]}")/../../tools/pylib/common.sh"  # default_lcm_url (lcmtypes/channels.h)
+url=$default_lcm_url
 
 run() {  # run MODE
   local mode=$1 fw_clock=()

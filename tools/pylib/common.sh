@@ -7,6 +7,8 @@
 #                     header comment (usage, what it does, exit codes) and exit 0
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 build_dir=${BUILD_DIR:-"$root/build"}
+# The default LCM bus, from the firmware's own definition (lcmtypes/channels.h, kDefaultUrl).
+default_lcm_url=$(sed -n 's/.*kDefaultUrl = "\([^"]*\)".*/\1/p' "$root/lcmtypes/channels.h")
 
 netns_available() { "$root/tools/netns-run" true 2>/dev/null; }
 
