@@ -7,6 +7,7 @@
 #include "common/json_read.h"
 #include "model/model.h"
 #include "support/random_state.h"
+#include "support/run_command.h"
 #include "urdf/urdf_coordinates.h"
 
 namespace biped {

@@ -5,6 +5,7 @@
 
 #include "common/json_read.h"
 #include "gait_library.h"
+#include "support/run_command.h"
 #include "support/sanitizer_scale.h"
 #include "walk/walk_session.h"
 
