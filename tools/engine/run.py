@@ -7,6 +7,8 @@ import random
 import sys
 import time
 
+from pylib import batch
+
 
 class EngineError(Exception):
     pass
@@ -43,51 +45,26 @@ def load_done(path, args):
         return None
 
 
-class Progress:
-    """A campaign's progress on stderr. On a terminal a tqdm bar (walks done, rate, elapsed and
-    time left, shards and steps/s beside it); on a log, where a bar's carriage returns garble the
-    file, one line every 2 s with the same numbers."""
+class Progress(batch.Progress):
+    """A campaign's progress on stderr (pylib/batch.Progress, counted in walks): the shards done
+    and the steps a second beside the walks, and finished when every shard is."""
 
     def __init__(self, name, total_shards, total_walks, out=sys.stderr):
-        self.name, self.total_shards, self.total_walks, self.out = name, total_shards, total_walks, out
-        self.start = time.time()
-        self.last = 0.0
-        self.shards = self.walks = self.steps = 0
-        self.bar = None
-        if getattr(out, "isatty", lambda: False)():
-            from tqdm import tqdm
+        self.total_shards, self.shards, self.steps = total_shards, 0, 0
+        super().__init__(name, total_walks, "walk", out)
+        self.last = 0.0  # the first shard's line at once
 
-            self.bar = tqdm(total=total_walks, desc=name, unit="walk", file=out, mininterval=0.5, dynamic_ncols=True)
+    def detail(self, elapsed_s):
+        rate = self.steps / elapsed_s if elapsed_s > 0 else 0
+        return f"{self.shards}/{self.total_shards} shards, ", f", {rate:.1f} steps/s"
+
+    def finished(self):
+        return self.shards == self.total_shards
 
     def add(self, walks, steps, force=False):
         self.shards += 1
-        self.walks += walks
         self.steps += steps
-        now = time.time()
-        t = now - self.start
-        if self.bar is not None:
-            self.bar.set_postfix_str(
-                f"{self.shards}/{self.total_shards} shards, {self.steps / t if t > 0 else 0:.1f} steps/s", refresh=False
-            )
-            self.bar.update(walks)
-            if self.shards == self.total_shards:
-                self.close()
-            return
-        if force or now - self.last >= 2.0 or self.shards == self.total_shards:
-            self.last = now
-            rate = self.walks / t if t > 0 else 0.0
-            left = (self.total_walks - self.walks) / rate if rate > 0 else float("nan")
-            print(
-                f"{self.name}: {self.shards}/{self.total_shards} shards, {self.walks}/{self.total_walks} walks, "
-                f"{self.steps / t if t > 0 else 0:.1f} steps/s, {t:.0f} s elapsed, ~{left:.0f} s left",
-                file=self.out,
-                flush=True,
-            )
-
-    def close(self):
-        if self.bar is not None:
-            self.bar.close()
-            self.bar = None
+        super().add(walks, force)
 
 
 def shard_function():

@@ -15,7 +15,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 
 class Progress:
-    """done/total of a batch on a stream (see the module's text)."""
+    """done/total of a batch on a stream (see the module's text). A subclass may say more on each
+    line (detail: text before and after "done/total units") and when the batch is finished."""
 
     def __init__(self, desc, total, unit="job", out=None, every_s=2.0):
         self.desc, self.total, self.unit, self.out, self.every_s = desc, total, unit, out or sys.stderr, every_s
@@ -28,20 +29,31 @@ class Progress:
 
             self.bar = tqdm(total=total, desc=desc, unit=unit, file=self.out, mininterval=0.5, dynamic_ncols=True)
 
-    def add(self, n=1):
+    def detail(self, elapsed_s):
+        """(text before, text after) done/total on a log line; both, joined, beside the bar."""
+        return "", ""
+
+    def finished(self):
+        return self.done >= self.total
+
+    def add(self, n=1, force=False):
         self.done += n
+        now = time.time()
+        t = now - self.start
+        before, after = self.detail(t)
         if self.bar is not None:
+            if before or after:
+                self.bar.set_postfix_str(before + after.lstrip(", "), refresh=False)
             self.bar.update(n)
-            if self.done >= self.total:
+            if self.finished():
                 self.close()
             return
-        now = time.time()
-        if now - self.last >= self.every_s or self.done >= self.total:
+        if force or now - self.last >= self.every_s or self.finished():
             self.last = now
-            t = now - self.start
             left = (self.total - self.done) * t / self.done if self.done else float("nan")
             print(
-                f"{self.desc}: {self.done}/{self.total} {self.unit}s, {t:.0f} s elapsed, ~{left:.0f} s left",
+                f"{self.desc}: {before}{self.done}/{self.total} {self.unit}s{after}, {t:.0f} s elapsed, "
+                f"~{left:.0f} s left",
                 file=self.out,
                 flush=True,
             )
