@@ -23,8 +23,8 @@ namespace biped::hzd {
 
 // clang-tidy 14 reports __i0/__i1 here: they are the loop indices clang itself makes up for the
 // implicit copy/move of alpha[][] when S is a Jet (not trivially copyable); llvm/llvm-project#50006.
-// NOLINTNEXTLINE(bugprone-reserved-identifier): false positive on compiler-generated names.
 template <typename S>
+// NOLINTNEXTLINE(bugprone-reserved-identifier): false positive on compiler-generated names.
 struct GaitShape {
   int degree = 5;
   S alpha[kNumActuated][kMaxBezierDegree + 1];
