@@ -8,3 +8,7 @@ target_link_libraries(bench-control PRIVATE biped_control gain_library message_a
 # The workloads whose instruction counts CI tracks (tools/instruction-counts, under callgrind).
 add_executable(tick-workload tick_workload.cpp)
 target_link_libraries(tick-workload PRIVATE biped_control gain_library project_warnings)
+
+# The bus's own cost beside each firmware run (tools/timing-report): a bare command over LCM.
+add_executable(lcm-bare-latency lcm_bare_latency.cpp)
+target_link_libraries(lcm-bare-latency PRIVATE firmware_app project_warnings)

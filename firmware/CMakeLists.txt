@@ -54,7 +54,7 @@ add_library(firmware_app STATIC
 add_library(firmware_stats STATIC app/firmware_stats.cpp)
 target_link_libraries(firmware_stats PUBLIC firmware_app PRIVATE gain_library project_warnings)
 target_include_directories(firmware_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(firmware_app PUBLIC biped_control robot_file firmware_platform lcmtypes_cpp message_auth Threads::Threads PRIVATE project_warnings)
+target_link_libraries(firmware_app PUBLIC biped_control robot_file firmware_platform lcmtypes_cpp message_auth Threads::Threads PRIVATE gain_library project_warnings)
 
 add_executable(firmware app/firmware_main.cpp)
 target_link_libraries(firmware PRIVATE firmware_app firmware_stats gain_library project_warnings)

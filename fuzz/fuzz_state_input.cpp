@@ -14,7 +14,10 @@
 //  3. as a raw message for LcmStateReceiver::handleArm();
 //  4. as the fields of an arm_command_t (action, seq, utime, key id, sender, timestamp offset)
 //     signed with that key, then with one bit flipped where the bytes say (or none): a flipped
-//     message must never be accepted, and every message must be counted exactly once.
+//     message must never be accepted, and every message must be counted exactly once;
+//  5. and 6. the same for the speed command (walk_command_t, LcmStateReceiver::handleWalk): raw,
+//     then its speed from the bytes, signed and maybe flipped; an accepted speed lies in the
+//     speed library's range and goes to the core, which walks that library.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -23,10 +26,12 @@
 
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "biped_lcm/walk_command_t.hpp"
 #include "commander/firmware_core.h"
 #include "commander/input_validator.h"
 #include "gait_library.h"
 #include "platform/state_mailbox.h"
+#include "speed/speed_library.h"
 #include "transport/lcm_io.h"
 #include "transport/message_auth.h"
 
@@ -38,6 +43,8 @@ using biped::ReceivedState;
 biped::FirmwareConfig fuzzConfig() {
   biped::FirmwareConfig c;
   c.arm_at_start = true;
+  c.speed_library = &biped::gains::kSpeedLibrary;
+  c.initial_speed_mps = 0.6;
   return c;
 }
 
@@ -56,6 +63,7 @@ struct Pieces {
 };
 
 constexpr const char* kArmChannel = "ARM";
+constexpr const char* kWalkChannel = "WALK_COMMAND";
 constexpr const char* kStateChannel = "STATE";
 constexpr std::int64_t kNowUs = 1'800'000'000'000'000;  // the receiver's CLOCK_REALTIME, fixed
 
@@ -79,6 +87,7 @@ Pieces& pieces() {
     ring.keys[0] = fuzzKey();
     ring.count = 1;
     q->keyed.configureAuth(ring, biped::AuthWindow{}, kArmChannel, kStateChannel);
+    q->keyed.configureSpeedCommands(kWalkChannel, q->core.minSpeed(), q->core.maxSpeed());
     return q;
   }();
   return *p;
@@ -100,6 +109,19 @@ void handleCommand(Pieces& p, const std::uint8_t* data, std::uint32_t size, bool
   const bool was_accepted = p.keyed.commands().count(biped::AuthOutcome::kAccepted) != accepted;
   if (must_reject && was_accepted) std::abort();  // a changed bit got through
   if (p.keyed.armRequests() + p.keyed.disarmRequests() != acted + (was_accepted ? 1 : 0)) std::abort();
+}
+
+// One speed command: counted exactly once; taken only if accepted, and then inside the range.
+void handleSpeed(Pieces& p, const std::uint8_t* data, std::uint32_t size, bool must_reject) {
+  const std::int64_t counted = commandsCounted(p.keyed);
+  const std::int64_t taken = p.keyed.speedCommands();
+  p.keyed.handleWalk(data, size, kNowUs);
+  if (commandsCounted(p.keyed) != counted + 1) std::abort();
+  if (p.keyed.speedCommands() == taken) return;
+  if (must_reject || p.keyed.speedCommands() != taken + 1) std::abort();
+  const double v = p.keyed.commandedSpeed();
+  if (!(v >= p.core.minSpeed() && v <= p.core.maxSpeed())) std::abort();
+  p.core.commandSpeed(v);
 }
 
 // Reads the mailbox; a new state runs one tick. Also checks what must hold for any input.
@@ -183,6 +205,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool flipped = flip < static_cast<unsigned>(n) * 8u;
     if (flipped) buf[flip / 8] ^= static_cast<std::uint8_t>(1u << (flip % 8));
     handleCommand(p, buf, static_cast<std::uint32_t>(n), flipped);
+  }
+  // 5. Raw bytes as a speed command; 6. the bytes as its fields, signed, maybe flipped.
+  handleSpeed(p, data, raw_size, false);
+  if (size >= 32) {
+    biped_lcm::walk_command_t w{};
+    w.seq = readInt64(data + 1);
+    w.speed_mps = readDouble(data + 9);
+    const std::int32_t sender = static_cast<std::int32_t>(data[17] % 20);
+    const std::int64_t offset = static_cast<std::int64_t>(static_cast<std::int32_t>(readInt64(data + 18))) / 1000;
+    std::uint8_t buf[256];
+    const int n =
+        biped::signMessage(w, fuzzKey(), sender, kNowUs + offset, kWalkChannel, buf, static_cast<int>(sizeof buf));
+    if (n <= 0) std::abort();
+    const unsigned flip = static_cast<unsigned>(data[28]) | (static_cast<unsigned>(data[29]) << 8u);
+    const bool flipped = flip < static_cast<unsigned>(n) * 8u;
+    if (flipped) buf[flip / 8] ^= static_cast<std::uint8_t>(1u << (flip % 8));
+    handleSpeed(p, buf, static_cast<std::uint32_t>(n), flipped);
   }
 
   // 2. The same bytes as field values, encoded properly.

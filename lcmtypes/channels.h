@@ -10,6 +10,7 @@ inline constexpr const char* kPlantTruth = "PLANT_TRUTH";              // plant_
 inline constexpr const char* kSupervisorStatus = "SUPERVISOR_STATUS";  // supervisor_status_t
 inline constexpr const char* kLoopTiming = "LOOP_TIMING";              // loop_timing_t
 inline constexpr const char* kArm = "ARM";                             // arm_command_t, operator -> firmware
+inline constexpr const char* kWalkCommand = "WALK_COMMAND";            // walk_command_t, operator -> firmware
 inline constexpr const char* kStepDecision = "STEP_DECISION";          // step_decision_t, firmware -> harness
 inline constexpr const char* kTickInput = "TICK_INPUT";                // tick_inputs_t, firmware -> replay
 inline constexpr const char* kFirmwareConfig = "FIRMWARE_CONFIG";      // firmware_config_t, firmware -> replay

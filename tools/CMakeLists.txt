@@ -68,7 +68,9 @@ target_link_libraries(replay PRIVATE replay_core project_warnings)
 
 # The operator's tools: arm/disarm a running firmware (signed), and make or rotate the key file.
 add_executable(firmware-arm operator/arm_main.cpp)
-target_link_libraries(firmware-arm PRIVATE lcmtypes_cpp message_auth project_warnings)
+target_link_libraries(firmware-arm PRIVATE tools_common lcmtypes_cpp message_auth project_warnings)
+add_executable(firmware-walk operator/walk_command_main.cpp)
+target_link_libraries(firmware-walk PRIVATE tools_common lcmtypes_cpp message_auth project_warnings)
 
 add_executable(firmware-keygen operator/keygen_main.cpp)
 target_link_libraries(firmware-keygen PRIVATE message_auth project_warnings)

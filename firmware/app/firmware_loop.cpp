@@ -28,6 +28,7 @@ FirmwareLoop::FirmwareLoop(const GaitParameters* library, int count, std::uint64
       command_channel_(config.channel_prefix + channels::kCommand),
       arm_channel_(config.channel_prefix + channels::kArm) {
   receiver_.configureAuth(config.operator_keys, config.auth_window, arm_channel_, state_channel_);
+  receiver_.configureSpeedCommands(config.channel_prefix + channels::kWalkCommand, core_.minSpeed(), core_.maxSpeed());
 }
 
 FirmwareLoop::~FirmwareLoop() { stop(); }
@@ -48,7 +49,7 @@ void FirmwareLoop::stop() {
   sender_.stop();
 }
 
-void FirmwareLoop::tickOnce(std::int64_t now_ns) {
+void FirmwareLoop::tickOnce(std::int64_t deadline_ns, std::int64_t now_ns) {
   const std::int64_t t_start = monotonicNs();
   const std::uint64_t v = mailbox_.readIfNewer(mailbox_version_, latest_);
   const bool fresh = v != 0;
@@ -66,6 +67,11 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
     disarms_seen_ = d;
     core_.requestDisarm();
   }
+  if (const std::int64_t w = receiver_.speedCommands(); w != speed_commands_seen_) {
+    speed_commands_seen_ = w;
+    speed_seen_mps_ = receiver_.commandedSpeed();
+    core_.commandSpeed(speed_seen_mps_);
+  }
   if (receiver_.consecutiveReceiveErrors() >= kReceiveErrorTrip) core_.reportFault(Trip::kReceiveError);
   const int controller_before = core_.walking().active();
   const bool walking_before = isWalking(core_.mode());
@@ -75,10 +81,21 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
   const std::int64_t t_core = monotonicNs();
 
   const biped_lcm::motor_command_t cmd = commandMessage(out, ++command_seq_, now_ns);
-  std::int64_t t_command;
+  auto telemetry = [&] {
+    if (startsStep(out, walking_before)) postDecision(now_ns, latest_, controller_before);
+    if (out.touchdown || out.mode_changed || now_ns - last_status_ns_ >= 100000000LL) postStatus(now_ns);
+    if (now_ns - last_timing_ns_ >= 100000000LL) postTiming(now_ns);
+    timing_.addTick();
+  };
+  std::int64_t t_command, t_end;
   if (threadSend()) {
-    sender_.post(cmd, now_ns);
-    t_command = monotonicNs();
+    // The sender runs when the tick ends (equal priority): the telemetry first, so that the command
+    // is the tick's last act and nothing of the loop's stands between it and its send.
+    telemetry();
+    const std::int64_t t_telemetry = monotonicNs();
+    sender_.post(cmd, deadline_ns, now_ns);
+    t_end = monotonicNs();
+    t_command = t_core + (t_end - t_telemetry);  // the phases keep their meaning: command, then telemetry
   } else {
     const bool sent = publisher_.publish(command_channel_.c_str(), cmd);
     t_command = monotonicNs();
@@ -87,14 +104,10 @@ void FirmwareLoop::tickOnce(std::int64_t now_ns) {
     else
       ++publish_failures_;
     // now_ns is the wake-up in the timed loop: the same latency the sender thread reports.
-    command_timing_.add(now_ns, t_core, t_command);
+    command_timing_.add(deadline_ns, now_ns, t_core, t_command);
+    telemetry();
+    t_end = monotonicNs();
   }
-
-  if (startsStep(out, walking_before)) postDecision(now_ns, latest_, controller_before);
-  if (out.touchdown || out.mode_changed || now_ns - last_status_ns_ >= 100000000LL) postStatus(now_ns);
-  if (now_ns - last_timing_ns_ >= 100000000LL) postTiming(now_ns);
-  timing_.addTick();
-  const std::int64_t t_end = monotonicNs();
   profile_.add(TickPhase::kInput, t_input - t_start);
   profile_.add(TickPhase::kCore, t_core - t_input);
   profile_.add(TickPhase::kCommand, t_command - t_core);
@@ -120,6 +133,8 @@ void FirmwareLoop::postTickInput(std::int64_t now_ns, bool fresh) {
   t.states_received = receiver_.received();
   t.arm_requests = arms_seen_;
   t.disarm_requests = disarms_seen_;
+  t.speed_commands = speed_commands_seen_;
+  t.speed_mps = speed_seen_mps_;
   t.fault = static_cast<std::int8_t>(core_.pendingFault());
   telemetry_.postTickInput(t);
 }
@@ -194,12 +209,13 @@ void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
     if (config_.clock == ClockMode::kLockstep) {
       receiver_.waitForArrival(static_cast<std::int64_t>(config_.firmware.stale_ms * 1e6));
       wake = monotonicNs();
+      deadline = wake;  // lockstep: the state's arrival is the tick's deadline
     } else {
       if (!sleepUntil(deadline, keep_running)) break;  // stopped: no tick, no latency sample
       wake = monotonicNs();
       timing_.addWakeup(static_cast<double>(wake - deadline) * 1e-3);
     }
-    tickOnce(wake);
+    tickOnce(deadline, wake);
     const std::int64_t done = monotonicNs();
     timing_.addExecution(static_cast<double>(done - wake) * 1e-3);
     if (config_.clock == ClockMode::kTimed) {

@@ -60,6 +60,9 @@ class FirmwareLoop {
   const TickProfile& profile() const { return profile_; }
   const InputValidator& validator() const { return validator_; }
   const FirmwareCore& core() const { return core_; }
+  // Speed commands the loop took (WALK_COMMANDs accepted by the receiver), and the newest speed.
+  std::int64_t speedCommands() const { return speed_commands_seen_; }
+  double lastCommandedSpeed() const { return speed_seen_mps_; }
   const TelemetryPublisher& telemetry() const { return telemetry_; }
   std::int64_t publishFailures() const { return publish_failures_ + telemetry_.publishFailures() + sender_.failures(); }
   // The command from the loop's wake-up to the end of its send, and the send itself (encode and
@@ -87,7 +90,7 @@ class FirmwareLoop {
   std::int64_t ticksWithNewState() const { return ticks_with_new_state_; }
   std::int64_t statesSuperseded() const { return states_superseded_; }
   // Runs one tick now (the tests drive the loop by hand).
-  void tickOnce(std::int64_t now_ns);
+  void tickOnce(std::int64_t deadline_ns, std::int64_t now_ns);
   // Where the test harness injects raw arm messages without a bus.
   LcmStateReceiver& receiver() { return receiver_; }
 
@@ -114,7 +117,8 @@ class FirmwareLoop {
   TickProfile profile_;
   std::uint64_t mailbox_version_ = 0;
   ReceivedState latest_{};
-  std::int64_t arms_seen_ = 0, disarms_seen_ = 0;
+  std::int64_t arms_seen_ = 0, disarms_seen_ = 0, speed_commands_seen_ = 0;
+  double speed_seen_mps_ = 0.0;  // the newest speed command taken (recorded for replay)
   std::int64_t command_seq_ = 0, status_seq_ = 0, timing_seq_ = 0, decision_seq_ = 0;
   std::int64_t last_status_ns_ = 0, last_timing_ns_ = 0;
   std::int64_t publish_failures_ = 0, clock_errors_ = 0, commands_sent_ = 0;

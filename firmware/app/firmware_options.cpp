@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "channels.h"
+#include "speed/speed_library.h"
 
 namespace biped {
 
@@ -71,6 +72,12 @@ std::vector<cli::OptionSpec> firmwareOptionSpecs() {
        "the robot file from tools/commission: this robot's IMU offset, estimate bias and (if identified) bodies "
        "(default: the nominal robot)",
        "FILE"},
+      {"speed", true,
+       "walk the speed x mass library (gains/speed/) from the first step at this speed (m/s, within its range) and "
+       "take the operator's signed speed commands (WALK_COMMAND; default: the mass library's one speed, commands "
+       "refused)",
+       "M/S"},
+      {"speed-regulator", true, "with --speed: the step-to-step speed regulator, on (default) or off", "ON|OFF"},
       {"controller", true, "initial library controller (default 0)", "R"},
       {"dwell-steps", true, "supervisor dwell time in steps (default 1)", "N"},
       {"duration", true, "stop after this many seconds (default: run until SIGINT/SIGTERM)", "S"},
@@ -150,6 +157,19 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
       latency != static_cast<int>(latency))
     return fail(error, "--sensor-latency-ticks must be an integer in [0, 3]");
   cfg.firmware.estimation.sensor_latency_ticks = static_cast<int>(latency);
+  if (args.has("speed")) {
+    const SpeedLibrary& lib = gains::kSpeedLibrary;
+    const double lo = lib.speeds[0], hi = lib.speeds[lib.speed_count - 1];
+    if (!args.number("speed", 0, cfg.firmware.initial_speed_mps)) return fail(error, args.error());
+    if (!(cfg.firmware.initial_speed_mps >= lo && cfg.firmware.initial_speed_mps <= hi))
+      return fail(error, "--speed must be within the speed library's range [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "] m/s");
+    cfg.firmware.speed_library = &lib;
+  }
+  const std::string regulator = args.string("speed-regulator", "on");
+  if (regulator != "on" && regulator != "off") return fail(error, "--speed-regulator must be on or off");
+  if (args.has("speed-regulator") && !args.has("speed")) return fail(error, "--speed-regulator needs --speed");
+  cfg.firmware.speed_regulator.enabled = regulator == "on";
   cfg.firmware.initial_controller = static_cast<int>(controller);
   cfg.firmware.supervisor.fixed_controller = cfg.firmware.initial_controller;
   cfg.firmware.supervisor.dwell_steps = static_cast<int>(dwell);

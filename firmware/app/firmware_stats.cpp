@@ -32,7 +32,9 @@ void writeDecisions(Writer& w, const FirmwareLoop& loop) {
         .field("p_hat_kg", d.p_hat_kg)
         .field("previous_controller", +d.previous_controller)
         .field("chosen_controller", +d.chosen_controller)
-        .field("restarts", d.restarts);
+        .field("restarts", d.restarts)
+        .field("gait_speed_mps", d.gait_speed_mps)
+        .field("commanded_speed_mps", d.commanded_speed_mps);
     w.key("candidates_kg").beginArray();
     for (double kg : d.candidates_kg) w.value(kg);
     w.endArray().key("monitoring").beginArray();
@@ -86,7 +88,11 @@ void writeFirmwareStats(std::ostream& out, const FirmwareLoop& loop, const LoopC
   // Wake-up to the end of the command's send, and the send (encode + lcm_publish), either thread.
   const CommandTiming& command = loop.commandTiming();
   histogramStat(w, "command_latency_us", command.latency, command.latency_hist, false, true);
+  histogramStat(w, "command_latency_from_deadline_us", command.from_deadline, command.from_deadline_hist, false, true);
   histogramStat(w, "command_send_us", command.send, command.send_hist, false, true);
+  w.field("speed_commands", loop.speedCommands())
+      .field("speed_library", loop.core().takesSpeedCommands())
+      .field("commanded_speed_mps", loop.core().walking().commandedSpeed());
   w.field("commands_sent", loop.commandsSent())
       .field("commands_superseded", loop.commandsSuperseded())
       .field("states_received", loop.statesReceived())

@@ -27,6 +27,11 @@ FirmwareCore::FirmwareCore(const GaitParameters* library, int count, const Firmw
       arm_pending_(config.arm_at_start),
       arm_standing_(config.arm_at_start) {
   walking_.setRobot(config.robot);
+  if (config.speed_library) {
+    walking_.setSpeedLibrary(config.speed_library);
+    walking_.setSpeedRegulator(config.speed_regulator);
+    walking_.commandSpeed(config.initial_speed_mps);
+  }
 }
 
 void FirmwareCore::requestArm(std::int64_t now_ns) {

@@ -56,6 +56,12 @@ struct FirmwareConfig {
   // The commissioned robot (--robot-file, commander/robot_file.h); nullptr: the nominal model. Must
   // outlive the core.
   const RobotIdentity* robot = nullptr;
+  // --speed: the speed x mass library (gains/speed/) walked from the first step at initial_speed_mps,
+  // and the operator's speed commands (WALK_COMMAND) taken; nullptr: the mass library's one speed,
+  // and speed commands are refused. Must outlive the core.
+  const SpeedLibrary* speed_library = nullptr;
+  double initial_speed_mps = 0.0;
+  SpeedRegulatorSettings speed_regulator;
 };
 
 class FirmwareCore {
@@ -79,6 +85,19 @@ class FirmwareCore {
   // Events from the loop and the bus, taken into account at the next tick.
   void requestArm(std::int64_t now_ns);
   void requestDisarm() { disarm_requested_ = true; }
+  // An operator's speed (m/s, already checked against the library's range by the receiver): the
+  // gaits' speed from the next step on, approached at the regulator's acceleration limit. Ignored
+  // without a speed library.
+  void commandSpeed(double speed_mps) {
+    if (config_.speed_library == nullptr) return;
+    walking_.commandSpeed(speed_mps);
+  }
+  bool takesSpeedCommands() const { return config_.speed_library != nullptr; }
+  // The speed range a command must lie in (0, 0 without a speed library).
+  double minSpeed() const { return takesSpeedCommands() ? config_.speed_library->speeds[0] : 0.0; }
+  double maxSpeed() const {
+    return takesSpeedCommands() ? config_.speed_library->speeds[config_.speed_library->speed_count - 1] : 0.0;
+  }
   void reportFault(Trip t) { pending_fault_ = t; }      // overruns, clock and receive errors
   Trip pendingFault() const { return pending_fault_; }  // what the next tick will take (recorded for replay)
 

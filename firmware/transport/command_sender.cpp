@@ -36,7 +36,7 @@ void CommandSender::sendNewest() {
   const bool ok = publisher_.publish(channel_.c_str(), copy_.message);
   const std::int64_t t1 = monotonicNs();
   (ok ? sent_ : failures_).fetch_add(1, std::memory_order_relaxed);
-  timing_.add(copy_.wake_ns, t0, t1);
+  timing_.add(copy_.deadline_ns, copy_.wake_ns, t0, t1);
 }
 
 }  // namespace biped

@@ -29,15 +29,20 @@
 namespace biped {
 
 // The command's timing, whichever thread sends it: from the loop's wake-up to the end of the send
-// (latency), and the send itself (encode and lcm_publish).
+// (latency), from the tick's deadline to the end of the send (what the plant waits for: the
+// wake-up's own latency included; the timed loop's only, lockstep has no deadline), and the send
+// itself (encode and lcm_publish).
 struct CommandTiming {
-  LoopTiming::Stat latency, send;
-  Histogram latency_hist, send_hist;
-  void add(std::int64_t wake_ns, std::int64_t send_start_ns, std::int64_t send_end_ns) {
+  LoopTiming::Stat latency, from_deadline, send;
+  Histogram latency_hist, from_deadline_hist, send_hist;
+  void add(std::int64_t deadline_ns, std::int64_t wake_ns, std::int64_t send_start_ns, std::int64_t send_end_ns) {
     const double latency_us = static_cast<double>(send_end_ns - wake_ns) * 1e-3;
+    const double from_deadline_us = static_cast<double>(send_end_ns - deadline_ns) * 1e-3;
     const double send_us = static_cast<double>(send_end_ns - send_start_ns) * 1e-3;
     latency.add(latency_us);
     latency_hist.add(latency_us);
+    from_deadline.add(from_deadline_us);
+    from_deadline_hist.add(from_deadline_us);
     send.add(send_us);
     send_hist.add(send_us);
   }
@@ -45,7 +50,8 @@ struct CommandTiming {
 
 struct PendingCommand {
   biped_lcm::motor_command_t message;
-  std::int64_t wake_ns = 0;  // the loop's wake-up for the tick that computed it
+  std::int64_t deadline_ns = 0;  // the deadline of the tick that computed it (its wake-up in lockstep)
+  std::int64_t wake_ns = 0;      // the loop's wake-up for that tick
 };
 
 class CommandSender {
@@ -61,8 +67,8 @@ class CommandSender {
 
   // Loop side: the slot's seqlock write (release), then one wake-up. The semaphore counts at
   // most one pending wake-up: the slot holds only the newest command anyway.
-  void post(const biped_lcm::motor_command_t& message, std::int64_t wake_ns) {
-    slot_.write(PendingCommand{message, wake_ns});
+  void post(const biped_lcm::motor_command_t& message, std::int64_t deadline_ns, std::int64_t wake_ns) {
+    slot_.write(PendingCommand{message, deadline_ns, wake_ns});
     posted_.fetch_add(1, std::memory_order_relaxed);
     int waiting = 0;
     if (sem_getvalue(&wake_, &waiting) == 0 && waiting == 0) sem_post(&wake_);

@@ -18,6 +18,14 @@ void bestNine(const WindowReport& w, double (&kg)[9], double (&monitoring)[9]) {
   }
 }
 
+// The speed the step walks (its gait's) and the operator's command; 0 when walking one speed.
+double gaitSpeed(const FirmwareCore& core) {
+  return core.takesSpeedCommands() ? core.walking().speedRegulator().gaitSpeed() : 0.0;
+}
+double commandedSpeed(const FirmwareCore& core) {
+  return core.takesSpeedCommands() ? core.walking().commandedSpeed() : 0.0;
+}
+
 }  // namespace
 
 biped_lcm::motor_command_t commandMessage(const FirmwareCore::Output& out, std::int64_t seq, std::int64_t now_ns) {
@@ -50,6 +58,8 @@ biped_lcm::step_decision_t decisionMessage(const FirmwareCore& core, std::int64_
   d.previous_controller = static_cast<std::int8_t>(previous_controller);
   d.chosen_controller = static_cast<std::int8_t>(core.walking().active());
   d.restarts = sup.restarts();
+  d.gait_speed_mps = gaitSpeed(core);
+  d.commanded_speed_mps = commandedSpeed(core);
   return d;
 }
 
@@ -78,6 +88,8 @@ biped_lcm::supervisor_status_t statusMessage(const FirmwareCore& core, std::int6
   s.last_trip = wire::code(core.lastTrip());
   for (int t = 0; t < kNumTrips; ++t) s.trips[t] = core.trips(static_cast<Trip>(t));
   s.armings = core.armings();
+  s.gait_speed_mps = gaitSpeed(core);
+  s.commanded_speed_mps = commandedSpeed(core);
   return s;
 }
 

@@ -8,6 +8,7 @@
 
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "biped_lcm/walk_command_t.hpp"
 #include "transport/lcm_bus.h"
 
 namespace biped {
@@ -46,6 +47,13 @@ bool LcmStateReceiver::start(const std::string& url, const std::string& state_ch
   state_channel_ = state_channel;
   if (lcm_subscribe(lcm_, arm_channel.c_str(), &LcmStateReceiver::onArm, this) == nullptr) {
     error = "cannot subscribe to " + arm_channel;
+    lcm_destroy(lcm_);
+    lcm_ = nullptr;
+    return false;
+  }
+  if (!walk_channel_.empty() &&
+      lcm_subscribe(lcm_, walk_channel_.c_str(), &LcmStateReceiver::onWalk, this) == nullptr) {
+    error = "cannot subscribe to " + walk_channel_;
     lcm_destroy(lcm_);
     lcm_ = nullptr;
     return false;
@@ -107,6 +115,22 @@ void LcmStateReceiver::handleArm(const void* data, std::uint32_t size, std::int6
   } else {
     commands_.reclassify(AuthOutcome::kAccepted, AuthOutcome::kBadAction);
   }
+}
+
+void LcmStateReceiver::onWalk(const lcm_recv_buf_t* rbuf, const char*, void* self) {
+  static_cast<LcmStateReceiver*>(self)->handleWalk(rbuf->data, rbuf->data_size);
+}
+
+void LcmStateReceiver::handleWalk(const void* data, std::uint32_t size, std::int64_t now_us) {
+  biped_lcm::walk_command_t msg{};
+  if (commands_.verify(data, size, walk_channel_.c_str(), now_us, msg) != AuthOutcome::kAccepted) return;
+  // Authentic, but a speed this firmware cannot walk (NaN fails both comparisons).
+  if (!(msg.speed_mps >= speed_lo_mps_ && msg.speed_mps <= speed_hi_mps_) || speed_hi_mps_ <= 0.0) {
+    commands_.reclassify(AuthOutcome::kAccepted, AuthOutcome::kBadAction);
+    return;
+  }
+  speed_mps_.store(msg.speed_mps, std::memory_order_relaxed);
+  speed_commands_.fetch_add(1, std::memory_order_release);
 }
 
 void LcmStateReceiver::handle(const void* data, std::uint32_t size, std::int64_t received_ns) {

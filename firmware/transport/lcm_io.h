@@ -2,11 +2,10 @@
 // own thread: decode, validate, hand the state to the loop through the mailbox and wake it;
 // a lockstep loop, which has nothing to do until a state arrives, receives on the loop's thread
 // instead (one hand-over fewer a tick: LCM's reading thread wakes the loop directly);
-// arm/disarm requests are verified (common/message_auth.h: signed with the operator's key, newer than
-// the sender's last, within the clock window) and only then counted into atomics the loop reads;
-// every rejection is counted by reason. A failing lcm_handle_timeout is
-// counted and backed off (10 ms), never retried hot.
-// Publishing uses a second instance owned by the loop, encoding into a fixed buffer (no heap).
+// arm/disarm requests and speed commands are verified (common/message_auth.h: signed with the operator's key, newer
+// than the sender's last, within the clock window) and only then counted into atomics the loop reads; every rejection
+// is counted by reason. A failing lcm_handle_timeout is counted and backed off (10 ms), never retried hot. Publishing
+// uses a second instance owned by the loop, encoding into a fixed buffer (no heap).
 #pragma once
 
 #include <lcm/lcm.h>
@@ -78,6 +77,19 @@ class LcmStateReceiver {
   void handleArm(const void* data, std::uint32_t size) { handleArm(data, size, realtimeUs()); }
   std::int64_t armRequests() const { return arm_requests_.load(std::memory_order_acquire); }
   std::int64_t disarmRequests() const { return disarm_requests_.load(std::memory_order_acquire); }
+  // Speed commands (walk_command_t on walk_channel, before start()): authentic ones inside
+  // [lo, hi] m/s are taken; outside it, or with no range (a firmware walking one speed: lo = hi = 0),
+  // they are counted as kBadAction. Received whether or not speeds are taken, so every one is counted.
+  void configureSpeedCommands(const std::string& walk_channel, double lo_mps, double hi_mps) {
+    walk_channel_ = walk_channel;
+    speed_lo_mps_ = lo_mps;
+    speed_hi_mps_ = hi_mps;
+  }
+  void handleWalk(const void* data, std::uint32_t size, std::int64_t now_us);
+  void handleWalk(const void* data, std::uint32_t size) { handleWalk(data, size, realtimeUs()); }
+  // Accepted speed commands so far, and the newest one's speed (read the count first).
+  std::int64_t speedCommands() const { return speed_commands_.load(std::memory_order_acquire); }
+  double commandedSpeed() const { return speed_mps_.load(std::memory_order_acquire); }
   // Every operator command by outcome (accepted, or why it was rejected).
   const MessageVerifier& commands() const { return commands_; }
   // Every state by its signature's outcome (all zero without keys: states are then not checked).
@@ -93,6 +105,7 @@ class LcmStateReceiver {
  private:
   static void onMessage(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
   static void onArm(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
+  static void onWalk(const lcm_recv_buf_t* rbuf, const char* channel, void* self);
   enum class Handled { kOk, kInterrupted, kFailed };
   // One lcm_handle_timeout; a failure is counted, an interrupted wait is not.
   Handled handleOnce(int timeout_ms);
@@ -105,8 +118,10 @@ class LcmStateReceiver {
   std::thread thread_;
   std::atomic<bool> running_{false};
   MessageVerifier commands_, states_;  // the thread that receives (their counts are atomic)
-  std::string arm_channel_, state_channel_;
-  std::atomic<std::int64_t> arm_requests_{0}, disarm_requests_{0}, receive_errors_{0};
+  std::string arm_channel_, state_channel_, walk_channel_;
+  double speed_lo_mps_ = 0.0, speed_hi_mps_ = 0.0;
+  std::atomic<std::int64_t> arm_requests_{0}, disarm_requests_{0}, receive_errors_{0}, speed_commands_{0};
+  std::atomic<double> speed_mps_{0.0};
   std::atomic<int> consecutive_errors_{0};
   sem_t arrivals_;
 };

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "biped_lcm/arm_command_t.hpp"
 #include "biped_lcm/robot_state_t.hpp"
+#include "biped_lcm/walk_command_t.hpp"
 #include "gait_library.h"
 #include "support/allocation_counter.h"
 #include "transport/lcm_io.h"
@@ -43,16 +45,33 @@ Bytes signedArm(const OperatorKey& key, std::int64_t ts, std::int8_t action = bi
   return b;
 }
 
+constexpr const char* kWalkChannel = "WALK_COMMAND";
+
+Bytes signedWalk(const OperatorKey& key, std::int64_t ts, double speed, std::int32_t sender = 1) {
+  biped_lcm::walk_command_t m{};
+  m.seq = 1;
+  m.speed_mps = speed;
+  Bytes b(256);
+  b.resize(
+      static_cast<std::size_t>(signMessage(m, key, sender, ts, kWalkChannel, b.data(), static_cast<int>(b.size()))));
+  return b;
+}
+
 struct Receiver {
   StateMailbox<ReceivedState> mailbox;
   InputValidator validator;
   LcmStateReceiver rx{mailbox, validator};
   explicit Receiver(const OperatorKeyRing& keys, AuthWindow w = {}) { rx.configureAuth(keys, w, kChannel, "STATE"); }
-  AuthOutcome feed(const Bytes& b, std::int64_t now = kNow) {
+  AuthOutcome feed(const Bytes& b, std::int64_t now = kNow) { return feedOn(false, b, now); }
+  AuthOutcome feedWalk(const Bytes& b, std::int64_t now = kNow) { return feedOn(true, b, now); }
+  AuthOutcome feedOn(bool walk, const Bytes& b, std::int64_t now) {
     const MessageVerifier& v = rx.commands();
     std::int64_t before[kNumAuthOutcomes];
     for (int a = 0; a < kNumAuthOutcomes; ++a) before[a] = v.count(static_cast<AuthOutcome>(a));
-    rx.handleArm(b.data(), static_cast<std::uint32_t>(b.size()), now);
+    if (walk)
+      rx.handleWalk(b.data(), static_cast<std::uint32_t>(b.size()), now);
+    else
+      rx.handleArm(b.data(), static_cast<std::uint32_t>(b.size()), now);
     for (int a = 0; a < kNumAuthOutcomes; ++a)
       if (v.count(static_cast<AuthOutcome>(a)) != before[a]) return static_cast<AuthOutcome>(a);
     ADD_FAILURE() << "no outcome counted";
@@ -65,6 +84,45 @@ class CommandAuthTest : public ::testing::Test {
   void SetUp() override { ASSERT_TRUE(initCrypto()); }
   OperatorKey key1_ = generateOperatorKey(1);
 };
+
+TEST_F(CommandAuthTest, SpeedCommandsAreTakenOnlySignedAndInsideTheLibrarysRange) {
+  Receiver r(ringOf({key1_}));
+  r.rx.configureSpeedCommands(kWalkChannel, 0.3, 0.9);
+  EXPECT_EQ(r.feedWalk(signedWalk(key1_, kNow, 0.8)), AuthOutcome::kAccepted);
+  EXPECT_EQ(r.rx.speedCommands(), 1);
+  EXPECT_EQ(r.rx.commandedSpeed(), 0.8);
+  // Authentic but not a speed this firmware walks: counted as bad action, the speed unchanged.
+  EXPECT_EQ(r.feedWalk(signedWalk(key1_, kNow + 1, 1.5)), AuthOutcome::kBadAction);
+  EXPECT_EQ(r.feedWalk(signedWalk(key1_, kNow + 2, 0.1)), AuthOutcome::kBadAction);
+  EXPECT_EQ(r.feedWalk(signedWalk(key1_, kNow + 3, std::nan(""))), AuthOutcome::kBadAction);
+  EXPECT_EQ(r.rx.speedCommands(), 1);
+  EXPECT_EQ(r.rx.commandedSpeed(), 0.8);
+  // A replay, a flipped speed bit, a foreign key, a command signed for ARM's channel: rejected.
+  const Bytes genuine = signedWalk(key1_, kNow + 4, 0.5);
+  EXPECT_EQ(r.feedWalk(genuine), AuthOutcome::kAccepted);
+  EXPECT_EQ(r.feedWalk(genuine), AuthOutcome::kReplay);
+  Bytes flipped = signedWalk(key1_, kNow + 5, 0.5);
+  flipped[25] ^= 0x01;  // the speed's exponent (after the fingerprint, seq and utime)
+  EXPECT_EQ(r.feedWalk(flipped), AuthOutcome::kBadSignature);
+  EXPECT_EQ(r.feedWalk(signedWalk(generateOperatorKey(1), kNow + 6, 0.7)), AuthOutcome::kBadSignature);
+  Bytes for_arm(256);
+  biped_lcm::walk_command_t m{};
+  m.speed_mps = 0.7;
+  for_arm.resize(static_cast<std::size_t>(
+      signMessage(m, key1_, 1, kNow + 7, kChannel, for_arm.data(), static_cast<int>(for_arm.size()))));
+  EXPECT_EQ(r.feedWalk(for_arm), AuthOutcome::kBadSignature);  // the MAC covers the channel's name
+  EXPECT_EQ(r.rx.speedCommands(), 2);
+  EXPECT_EQ(r.rx.commandedSpeed(), 0.5);
+  EXPECT_EQ(r.rx.armRequests() + r.rx.disarmRequests(), 0);
+}
+
+TEST_F(CommandAuthTest, AFirmwareWalkingOneSpeedRefusesEverySpeedCommand) {
+  Receiver r(ringOf({key1_}));
+  r.rx.configureSpeedCommands(kWalkChannel, 0.0, 0.0);  // no speed library
+  EXPECT_EQ(r.feedWalk(signedWalk(key1_, kNow, 0.6)), AuthOutcome::kBadAction);
+  EXPECT_EQ(r.feedWalk(signedWalk(key1_, kNow + 1, 0.0)), AuthOutcome::kBadAction);
+  EXPECT_EQ(r.rx.speedCommands(), 0);
+}
 
 TEST_F(CommandAuthTest, SignedArmAndDisarmAreActedOn) {
   Receiver r(ringOf({key1_}));

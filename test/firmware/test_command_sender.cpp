@@ -30,6 +30,8 @@ biped_lcm::motor_command_t command(std::int64_t seq) {
   return c;
 }
 
+constexpr std::int64_t kLateWakeNs = 200000;
+
 void sleepUs(int us) { std::this_thread::sleep_for(std::chrono::microseconds(us)); }
 
 TEST(CommandSender, SendsEveryCommandPostedAPeriodApartWithoutAllocating) {
@@ -38,7 +40,7 @@ TEST(CommandSender, SendsEveryCommandPostedAPeriodApartWithoutAllocating) {
   ASSERT_TRUE(sender.start(kUrl, "TEST_CMDSEND_COMMAND", error)) << error;
   // Start-up: the sender's first send (LCM sets up its transmit lock then). Waited for, not slept
   // for: on a loaded machine the sender may not run for tens of ms.
-  sender.post(command(1), monotonicNs());
+  sender.post(command(1), monotonicNs(), monotonicNs());
   for (int i = 0; i < 2000 && sender.sent() < 1; ++i) sleepUs(1000);
   ASSERT_EQ(sender.sent(), 1);
   sleepUs(1000);
@@ -49,7 +51,8 @@ TEST(CommandSender, SendsEveryCommandPostedAPeriodApartWithoutAllocating) {
   {
     test::AllocationScope scope;
     for (int i = 2; i <= 300; ++i) {
-      sender.post(command(i), monotonicNs());
+      const std::int64_t wake = monotonicNs();
+      sender.post(command(i), wake - kLateWakeNs, wake);  // a wake-up 200 us after its deadline
       sleepUs(1000);
     }
     posting_thread = scope.allocations();
@@ -68,14 +71,19 @@ TEST(CommandSender, SendsEveryCommandPostedAPeriodApartWithoutAllocating) {
   // The latency runs from the loop's wake-up (here: the post) to the end of the send.
   EXPECT_GE(sender.latency().min, sender.sendTime().min);
   EXPECT_GT(sender.sendTime().min, 0.0);
+  // From the deadline: the wake-up's lateness on top, for every command but the first.
+  EXPECT_EQ(sender.timing().from_deadline.n, sender.sent());
+  EXPECT_GE(sender.timing().from_deadline.min, sender.latency().min);
+  EXPECT_GE(sender.timing().from_deadline.max, sender.latency().max - 1e-9);
+  EXPECT_GE(sender.timing().from_deadline.avg(), sender.latency().avg() + 0.9 * kLateWakeNs * 1e-3 * 298 / 300);
 }
 
 TEST(CommandSender, CountsTheCommandsANewerOneOverwrote) {
   CommandSender sender;
   std::string error;
   ASSERT_TRUE(sender.start(kUrl, "TEST_CMDSEND_COMMAND", error)) << error;
-  for (int i = 1; i <= 2000; ++i) sender.post(command(i), monotonicNs());  // far faster than a send
-  sender.stop();                                                           // sends the newest one still in the slot
+  for (int i = 1; i <= 2000; ++i) sender.post(command(i), monotonicNs(), monotonicNs());  // far faster than a send
+  sender.stop();  // sends the newest one still in the slot
   EXPECT_EQ(sender.posted(), 2000);
   EXPECT_EQ(sender.sent() + sender.failures() + sender.superseded(), 2000);
   EXPECT_GE(sender.sent(), 1);

@@ -37,6 +37,8 @@ for ((i = 0; i < ${#order[@]}; ++i)); do
   allowed=$(IFS='|'; echo "${order[*]:0:i+1}")
   # The generated message types: only the floors that talk LCM.
   [[ $dir == transport || $dir == app ]] && allowed+="|biped_lcm"
+  # The generated gain tables of the speed library (gains/speed/): the process chooses them.
+  [[ $dir == app ]] && allowed+="|speed"
   if grep -rnE '#include\s*"[a-z_]+/' "$root/firmware/$dir" | grep -vE "#include\s*\"($allowed)/"; then
     broken "firmware/$dir includes a floor above it (order: ${order[*]})"
   fi

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Only the operator may arm or disarm (issue 25), inside a private network namespace, real time and
-# lockstep: the firmware (armed at start, with a fresh key) walks 20 steps (60 in lockstep) on the ODE plant. 1.5 s
-# in, foreign-command (no key) listens on ARM while the genuine firmware-arm sends 5 signed ARMs,
+# Only the operator may arm, disarm or steer (issue 25), inside a private network namespace, real time and
+# lockstep: the firmware (armed at start, with a fresh key, walking its speed library at 0.6 m/s) walks 20 steps
+# (60 in lockstep) on the ODE plant. 1.5 s in, foreign-command (no key) listens on ARM and WALK_COMMAND while the
+# genuine firmware-arm sends 5 signed ARMs and firmware-walk 5 signed speed commands of 0.6 m/s,
 # then publishes forged ARMs and DISARMs (unsigned, old format, zero MAC, its own key under the
-# genuine id and under its own id, far-future) and replays every captured genuine ARM as is and
-# with one bit flipped. The walk must go on to its last step: no disarm trip, never re-armed, the
-# 5 genuine ARMs accepted, and every forged or replayed message counted as rejected, by reason.
+# genuine id and under its own id, far-future) and forged 0.9 m/s speed commands (unsigned, its own key,
+# its own key id), and replays every captured genuine command as is and with one bit flipped. The walk
+# must go on to its last step: no disarm trip, never re-armed, the speed commanded never other than
+# 0.6 m/s, the 10 genuine commands accepted, and every forged or replayed message counted as rejected, by reason.
 # The plant signs its states with the same key; three forged states go in too (foreign-state): one
 # of its own (seq 2^62) and a plausible successor of a genuine state (seq + 1, utime + 1 ms, which
 # the validator alone would take), both unsigned, and that successor signed with a foreign key:
@@ -25,7 +27,7 @@ run() {  # run MODE
   # forgeries were sent (20 steps took 2.2 s), so it walks 60.
   [[ $mode == lockstep ]] && fw_clock=(--clock lockstep) steps=60 || fw_clock=(--stale-ms 300 --trip-overruns 50)
   # A 10 s window: the replays must be rejected as replays, not by the clock window (a unit test's).
-  "$bin/firmware" "${fw_clock[@]}" --arm-at-start --key-file "$out/operator.key" --command-window-ms 10000 --quiet \
+  "$bin/firmware" "${fw_clock[@]}" --arm-at-start --key-file "$out/operator.key" --command-window-ms 10000 --speed 0.6 --quiet \
     --stats-json "$out/$mode-fw.json" > /dev/null &
   local fw=$!
   sleep 0.3
@@ -36,6 +38,7 @@ run() {  # run MODE
   local foreign=$!
   sleep 0.2
   "$bin/firmware-arm" --key-file "$out/operator.key" --repeat 5 --interval-ms 20
+  "$bin/firmware-walk" --key-file "$out/operator.key" --sender-id 2 --speed 0.6 --repeat 5 --interval-ms 20
   wait $foreign
   "$bin/foreign-state" "$url" > /dev/null
   "$bin/foreign-state" "$url" --jump next > /dev/null
@@ -54,11 +57,14 @@ cmds = s["operator_commands"]
 view = {k: s.get(k) for k in ("trips", "armings", "arms_ignored", "operator_commands", "steps")}
 assert plant_rc == 0 and p["steps_completed"] == steps and not p["fell"], (plant_rc, p.get("steps_completed"), view)
 assert midwalk, "the forgeries ended after the walk: not a test of walking through them"
-assert f["captured"] == 5, f
+assert f["captured"] == 5 and f["captured_walk"] == 5, f
 assert s["trips"]["disarm"] == 0 and s["armings"] == 1, view
+# Never steered: the genuine 0.6 m/s taken 5 times, the forged 0.9 never, in no step's decision.
+assert s["speed_commands"] == 5 and s["commanded_speed_mps"] == 0.6, (s["speed_commands"], s["commanded_speed_mps"])
+assert all(d["commanded_speed_mps"] == 0.6 for d in s["decisions"]), [d["commanded_speed_mps"] for d in s["decisions"]]
 others = {k: v for k, v in s["trips"].items() if v and k != "stale"}
 assert not others and s["trips"]["stale"] <= 1, view  # one stale trip may follow the plant's last step
-assert cmds["accepted"] == 5 and s["arms_ignored"] == 5, view  # the genuine ARMs, while walking: ignored
+assert cmds["accepted"] == 10 and s["arms_ignored"] == 5, view  # the genuine ARMs, while walking: ignored
 rejected = sum(v for k, v in cmds.items() if k != "accepted")
 assert rejected == f["sent"], (rejected, f)
 for reason, n in f["expected"].items():
@@ -67,9 +73,10 @@ st = s["state_auth"]
 assert s["states_signed"] and st["unknown_key"] == 2 and st["bad_signature"] == 1, st
 assert sum(v for k, v in st.items() if k != "accepted") == 3 and s["drops"]["unauthenticated"] == 3, (st, s["drops"])
 assert st["accepted"] >= s["valid_states"] > 0, (st, s["valid_states"])
-print(f"{mode}: {steps}/{steps} steps, no fall, no disarm, armed once; {f['sent']} forged or replayed commands mid-walk, "
+print(f"{mode}: {steps}/{steps} steps, no fall, no disarm, armed once, speed never other than 0.6 m/s; "
+      f"{f['sent']} forged or replayed commands mid-walk, "
       f"all rejected: " + ", ".join(f"{k} {v}" for k, v in cmds.items() if v and k != "accepted") +
-      f"; the 5 genuine ARMs accepted (ignored: already walking); signed states: {st['accepted']} accepted, "
+      f"; the 5 genuine ARMs (ignored: already walking) and 5 speed commands accepted; signed states: {st['accepted']} accepted, "
       f"3 forged dropped (unknown_key {st['unknown_key']}, bad_signature {st['bad_signature']})")
 PY
 }

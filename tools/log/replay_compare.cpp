@@ -68,6 +68,8 @@ std::optional<FieldDiff> compareDecision(const biped_lcm::step_decision_t& a, co
   c.reals("candidates_kg", a.candidates_kg, b.candidates_kg);
   c.reals("monitoring", a.monitoring, b.monitoring);
   c.integer("restarts", a.restarts, b.restarts);
+  c.real("gait_speed_mps", a.gait_speed_mps, b.gait_speed_mps);
+  c.real("commanded_speed_mps", a.commanded_speed_mps, b.commanded_speed_mps);
   return c.result();
 }
 

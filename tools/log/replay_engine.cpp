@@ -17,6 +17,8 @@ struct TickInput {
   std::int64_t state_utime = -1;  // -1: unknown (inferred)
   std::int64_t received_ns = 0;
   std::int64_t arms = 0, disarms = 0;
+  std::int64_t speed_commands = 0;  // accepted WALK_COMMANDs so far (recorded only)
+  double speed_mps = 0.0;
   Trip fault = Trip::kNone;
 };
 
@@ -76,13 +78,8 @@ class Inputs {
   bool get(std::int64_t tick, const RecordedCommand* cmd, TickInput& in, bool& exact) {
     if (const auto it = run_.inputs.find(tick); !infer_ && it != run_.inputs.end()) {
       const biped_lcm::tick_input_t& t = it->second;
-      in = TickInput{t.now_ns,
-                     t.state_seq,
-                     t.state_utime,
-                     t.state_received_ns,
-                     t.arm_requests,
-                     t.disarm_requests,
-                     static_cast<Trip>(t.fault)};
+      in = TickInput{t.now_ns,          t.state_seq,      t.state_utime, t.state_received_ns,       t.arm_requests,
+                     t.disarm_requests, t.speed_commands, t.speed_mps,   static_cast<Trip>(t.fault)};
       exact = true;
       last_state_seq_ = t.state_seq != 0 ? t.state_seq : last_state_seq_;
       return true;
@@ -126,7 +123,7 @@ ReplayReport runReplay(const RecordedRun& run, const LoopConfig& config, bool in
   if (!run.inputs.empty())
     r.ticks_after_last_command = std::max<std::int64_t>(0, run.inputs.rbegin()->first - last_tick);
   std::size_t cmd_index = 0, decision_index = 0;
-  std::int64_t arms_seen = 0, disarms_seen = 0, decision_seq = 0;
+  std::int64_t arms_seen = 0, disarms_seen = 0, speed_commands_seen = 0, decision_seq = 0;
   ReceivedState latest{};
   auto diverged = [&](std::int64_t tick, const char* message, std::int64_t seq, const FieldDiff& d) {
     const Divergence div{tick, core->walking().stepsCompleted(), latest.state.time_s, message, seq, d};
@@ -157,6 +154,10 @@ ReplayReport runReplay(const RecordedRun& run, const LoopConfig& config, bool in
     if (in.disarms != disarms_seen) {
       disarms_seen = in.disarms;
       core->requestDisarm();
+    }
+    if (in.speed_commands != speed_commands_seen) {
+      speed_commands_seen = in.speed_commands;
+      core->commandSpeed(in.speed_mps);
     }
     if (in.fault != Trip::kNone) core->reportFault(in.fault);
     const int controller_before = core->walking().active();
