@@ -118,6 +118,9 @@ set_tests_properties(sil_recorder_complete PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME replay_bit_exact COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/replay_bit_exact.sh
                                        ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(replay_bit_exact PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME sil_speed_schedule COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_speed_schedule.sh
+                                         ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_speed_schedule PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME tools_write_failures COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_write_failures.sh
                                            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR})
 set_tests_properties(tools_write_failures PROPERTIES LABELS integration TIMEOUT 300)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/replay runs the firmware's core on a SIL log's recorded inputs and finds every COMMAND and
 # STEP_DECISION again, bit for bit: the main job's lockstep log, a realistic robot's, a real-time
-# run's, and (inputs inferred from COMMAND, as for an older log) the lockstep one. It fails where it
+# run's, one steered by the operator's speed commands (--speed-schedule: the commands are recorded
+# in TICK_INPUT), and (inputs inferred from COMMAND, as for an older log) the lockstep one. It fails where it
 # must: one bit flipped in one recorded torque is reported at that tick and field; a counterfactual
 # replay with the supervisor off first commands differently at the step where the recorded run
 # first switched controllers; a missing or non-LCM file, bad options and an unwritable --json exit 2.
@@ -12,6 +13,7 @@ sil() { "$root/tools/sil" --no-build --log-dir "$out/$1" "${@:2}" > "$out/$1.log
 sil ideal --steps 8
 sil realistic --steps 8 --robot realistic --robot-seed 2
 sil realtime --steps 4 --mode realtime
+sil speed --steps 8 --speed-schedule 0:0.5,3:0.8
 
 check() {  # LOG JSON [--realtime] [OPTIONS]: must replay identically, every tick from its recorded inputs unless inferred
   local log=$1 json=$2 lossy=0; shift 2
@@ -35,6 +37,14 @@ PY
 check "$out/ideal/run.lcmlog" "$out/ideal.json"
 check "$out/realistic/run.lcmlog" "$out/realistic.json"
 check "$out/realtime/run.lcmlog" "$out/realtime.json" --realtime
+check "$out/speed/run.lcmlog" "$out/speed.json"
+python3 - "$out/speed.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+commanded = [d["commanded_speed_mps"] for d in r["recorded_decisions"]]
+assert 0.5 in commanded and 0.8 in commanded, commanded  # the commands reached the firmware, and the replay
+print(f"speed-commanded log: decisions commanded {sorted(set(commanded))} m/s, replayed identically")
+PY
 check "$out/ideal/run.lcmlog" "$out/inferred.json" --infer-inputs
 
 # One bit of one recorded torque flipped (COMMAND seq 500, torque[2]): found at that tick and field.

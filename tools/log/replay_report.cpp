@@ -76,7 +76,9 @@ nlohmann::json decisionJson(const biped_lcm::step_decision_t& d) {
           {"candidate_count", d.candidate_count},
           {"best_candidate_kg", d.candidates_kg[0]},
           {"previous_controller", d.previous_controller},
-          {"chosen_controller", d.chosen_controller}};
+          {"chosen_controller", d.chosen_controller},
+          {"gait_speed_mps", d.gait_speed_mps},
+          {"commanded_speed_mps", d.commanded_speed_mps}};
 }
 
 nlohmann::json divergenceJson(const std::optional<Divergence>& d) {
