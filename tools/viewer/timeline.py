@@ -180,6 +180,22 @@ def draw(tl, path, width_in=7.0, cursor_t=None, dpi=90):
         ax2 = ax.twinx()
         ax2.plot(mids, [s["speed_mps"] for s in steps], "s-", color="tab:cyan", ms=4)
         ax2.set_ylabel("speed m/s", color="tab:cyan", fontsize=8)
+        # A firmware walking its speed library: the operator's command and each step's gait speed,
+        # held from the decision that set them (older logs have neither field).
+        steered = [(t, d) for t, d in zip(tl.dec_t, tl.decisions) if d.get("commanded_speed_mps", 0) > 0]
+        if steered:
+            ts = [t for t, _ in steered]
+            ax2.step(ts, [d["commanded_speed_mps"] for _, d in steered], where="post", color="k", lw=1, label="command")
+            ax2.step(
+                ts,
+                [d["gait_speed_mps"] for _, d in steered],
+                where="post",
+                color="tab:blue",
+                lw=0.8,
+                ls="--",
+                label="gait",
+            )
+            ax2.legend(loc="lower right", fontsize=7)
     ax.set_xlabel("plant time s")
     for a in axes:
         for t in tl.dec_t:
