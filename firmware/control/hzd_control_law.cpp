@@ -13,7 +13,8 @@ ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, cons
 }
 
 ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd,
-                         const DynamicsTerms<double>& terms, const Vec6<double>* motor_rate) {
+                         const DynamicsTerms<double>& terms, const Vec6<double>* motor_rate,
+                         double derivative_bound_fraction) {
   ControlOutput out{};
   const double theta = stanceLegAngle<double>(q);
   const double dtheta = stanceLegAngle<double>(qd);
@@ -43,8 +44,21 @@ ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, cons
   const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(decoupling);
   out.valid = llt.info() == Eigen::Success && std::abs(lu.determinant()) > 1e-12;
   out.friction = nominalJointFriction(qd);
-  out.u_unsaturated = out.valid ? Vec6<double>(lu.solve(v - lf2) + out.friction) : Vec6<double>::Zero();
   const Vec6<double> limit = torqueLimits();
+  out.damping_bounded = false;
+  if (!out.valid) {
+    out.u_unsaturated = Vec6<double>::Zero();
+  } else if (motor_rate && derivative_bound_fraction > 0.0) {
+    // The derivative term's torque apart, bounded per joint (bounded collocated damping, above).
+    const Vec6<double> dy_motor = out.dy + (*motor_rate - qd.head<kNumActuated>());
+    const Vec6<double> damping = lu.solve(-gait.kd * dy_motor);
+    const Vec6<double> bound = derivative_bound_fraction * limit;
+    const Vec6<double> bounded = damping.cwiseMax(-bound).cwiseMin(bound);
+    out.damping_bounded = (bounded != damping);
+    out.u_unsaturated = lu.solve(-gait.kp * out.y - lf2) + bounded + out.friction;
+  } else {
+    out.u_unsaturated = lu.solve(v - lf2) + out.friction;
+  }
   out.u = out.u_unsaturated.cwiseMax(-limit).cwiseMin(limit);
   out.saturated = (out.u != out.u_unsaturated);
   return out;

@@ -11,6 +11,16 @@
 // felled every harsh walk); a torque on the rotor against the rotor's own rate always takes energy
 // out of it. The phase term (dhd/dtheta times the stance leg's rate), the model terms and the
 // friction compensation stay on the links. With a rigid gear the two rates are the same.
+//
+// Bounded collocated damping: an impact makes the links' rates jump while the rotors, behind
+// their gear springs, keep theirs, and the gear mode then rings with the rotors 1-3 rad/s off the
+// gait's rates. The derivative term at the law's gain (81-194 N m s/rad on the legs' rotors) asks
+// 150 N m and more for that, every touchdown. With derivative_bound_fraction > 0 the derivative
+// term's torque on each joint, (LgLf h)^-1 (-kd ydot), is bounded at that fraction of the joint's
+// torque limit, the rest of the law unchanged: a linear damper for the small errors of a step, a
+// constant-torque one against the impact's ringing. Either way its torque opposes the rotor's
+// error rate, so it still takes energy out of the gear mode, more slowly; the gear's own
+// damping does the rest (docs/estimation.md, "Collocated damping").
 #pragma once
 
 #include "control/gait.h"
@@ -26,13 +36,17 @@ struct ControlOutput {
   Vec6<double> y, dy;     // outputs and their rates
   double s;               // normalized phase
   bool saturated;
-  bool valid;  // false when the decoupling matrix is singular (u is then zero)
+  bool damping_bounded;  // the derivative term's torque was at its bound on some joint
+  bool valid;            // false when the decoupling matrix is singular (u is then zero)
 };
 
 ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd);
 // The same with the model terms at (q, qd) already computed (shared with the estimators).
 // motor_rate: the actuated coordinates' motor-side rates (model order, joint side), or nullptr.
+// derivative_bound_fraction: with motor_rate, the bound of the derivative term's torque per joint
+// as a fraction of its torque limit (above); 0: unbounded.
 ControlOutput hzdControl(const GaitParameters& gait, const Vec7<double>& q, const Vec7<double>& qd,
-                         const DynamicsTerms<double>& terms, const Vec6<double>* motor_rate = nullptr);
+                         const DynamicsTerms<double>& terms, const Vec6<double>* motor_rate = nullptr,
+                         double derivative_bound_fraction = 0.0);
 
 }  // namespace biped

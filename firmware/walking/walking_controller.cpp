@@ -143,7 +143,8 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed, doubl
   Vec6<double> motor_rate = Vec6<double>::Zero();
   if (motor)
     for (int c = 0; c < kNumActuated; ++c) motor_rate[c] = motor[physicalIndex(c, tracker_.stance())];
-  t.control = hzdControl(gait_, t.q, t.qd, terms, motor ? &motor_rate : nullptr);
+  t.control = hzdControl(gait_, t.q, t.qd, terms, motor ? &motor_rate : nullptr,
+                         estimator_.settings().motor_damping_bound_fraction);
   if (torque_scale < 1.0) t.control.u *= std::isfinite(torque_scale) && torque_scale > 0.0 ? torque_scale : 0.0;
   // The estimators predict with the joint torque: the motor command less the friction it compensates.
   // With filtered joint velocities, the pitch rate the estimators compare is delayed alike.
