@@ -80,6 +80,9 @@ project_gtest(test_harsh_plant unit sil/test_harsh_plant.cpp LIBS ode_plant sil_
 project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_sensors biped_control gain_library allocation_counter)
 project_gtest(test_startup_pitch sil estimation/test_startup_pitch.cpp LIBS ode_plant sil_sensors biped_control gain_library)
 project_gtest(test_touchdown_torque sil sil/test_touchdown_torque.cpp LIBS walk_session sil_sensors gain_library)
+# Tests of the slope-td helper (issue 20, points 2 and 3): `ctest -R slope-td`.
+project_gtest_plain(test_compliant_touchdown sil/test_compliant_touchdown.cpp LIBS walk_session sil_sensors gain_library)
+gtest_discover_tests(test_compliant_touchdown TEST_PREFIX slope-td. PROPERTIES LABELS sil DISCOVERY_TIMEOUT 60)
 project_gtest(test_gear_compliance sil sil/test_gear_compliance.cpp LIBS walk_session sil_sensors gain_library)
 project_gtest(test_motor_encoders unit sil/test_motor_encoders.cpp LIBS ode_plant sil_sensors biped_control gain_library)
 project_gtest(test_ode_agreement sil sil/test_ode_agreement.cpp LIBS ode_plant reference_plant biped_control gain_library)
