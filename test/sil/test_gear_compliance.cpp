@@ -41,16 +41,13 @@ TEST(GearCompliance, ActuatorDynamicsWalksWithMotorEncoders) {
                 payload * 1e3, r.steps_completed, r.fell ? ", fell: " : "", r.fell ? r.fall_reason.c_str() : "");
     EXPECT_FALSE(r.fell) << seed << ": " << r.fall_reason;
     EXPECT_GE(r.steps_completed, 20) << seed;
-    // The supervisor sees the rotors' momentum (walking_controller.cpp): from step 6 within one
-    // slot of the nearest library controller, p_hat within 8 g in median. Measured: 6.1 and 6.5 g
-    // with bounded collocated damping (hzd_control_law.h), which puts 7311 (170 g, 5 g below the
-    // 150/200 g boundary) on the 200 g controller; with unbounded damping 3.6 and 1.8 g, every
-    // step nearest; with the rigid model's momentum (before that) 15 and 12 g, and 7342 on the
-    // 300 g controller throughout.
+    // The supervisor sees the rotors' momentum (walking_controller.cpp): from step 6 the nearest
+    // library controller, p_hat within 8 g in median. Measured: 3.6 and 1.8 g; with the rigid
+    // model's momentum (before) 15 and 12 g, and 7342 on the 300 g controller throughout.
     std::vector<double> errors;
     for (const walk::StepReport& s : r.steps) {
       if (s.k < 5) continue;
-      EXPECT_NEAR(s.controller_payload_kg, std::round(payload / 0.05) * 0.05, 0.05 + 1e-9) << seed << " step " << s.k;
+      EXPECT_NEAR(s.controller_payload_kg, std::round(payload / 0.05) * 0.05, 1e-9) << seed << " step " << s.k;
       if (s.p_hat_kg >= 0) errors.push_back(std::abs(s.p_hat_kg - payload));
     }
     ASSERT_FALSE(errors.empty());
