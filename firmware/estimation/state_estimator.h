@@ -40,10 +40,12 @@ struct EstimationSettings {
   // it by a few ticks, which the control law's derivative term turns into a torque spike).
   bool impact_map_velocities = true;
   // With motor-side encoders (compliant gears): the control law's derivative term, on the motors'
-  // rates, is bounded per joint at this fraction of the joint's torque limit (7.5 N m on the legs,
-  // 1.5 N m on the arm), so the impact's ringing of the gears does not put every touchdown at the
-  // torque limit (docs/estimation.md, "Collocated damping"). 0: unbounded, the law before.
-  double motor_damping_bound_fraction = 0.05;
+  // rates, bounded per joint at this fraction of the joint's torque limit (0.05: 7.5 N m on the
+  // legs, 1.5 N m on the arm), so the impact's ringing of the gears does not put every touchdown
+  // at the torque limit (docs/estimation.md, "Collocated damping"). Off (0, unbounded) by default:
+  // on harsh robots downhill the bound takes the braking the walk needs, and they fall.
+  double motor_damping_bound_fraction = 0.0;
+  static constexpr double kBoundedMotorDampingFraction = 0.05;  // the measured level
   // The toe line's ground: level (default) or a slope estimated once the IMU offset is known.
   GroundSlopeSettings slope;
 };

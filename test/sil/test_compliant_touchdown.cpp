@@ -3,8 +3,8 @@
 // motor-side encoders). Through a gear spring the rotors keep their rates while the impact makes
 // the links' jump, the gear mode rings, and the derivative term on the motors' rates asked 150 N m
 // for it at every touchdown (every peak 5-7.6 times the ideal robot's). Bounded collocated damping
-// (EstimationSettings::motor_damping_bound_fraction) keeps the touchdowns well below the limit;
-// the law before (fraction 0) still shows the spike.
+// (EstimationSettings::motor_damping_bound_fraction, off by default: harsh robots fall downhill
+// with it) keeps the touchdowns well below the limit; the law before (fraction 0) shows the spike.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,11 +43,10 @@ double median(std::vector<double> v) {
 // 170 g, median 1.28, worst 1.38 (unbounded 7.45, 7.67); 14022 at 290 g, median 1.88, worst 2.45,
 // every other touchdown above 2 (one leg's gears; unbounded 7.55, 7.61). Not yet issue 20's 1.5.
 TEST(CompliantTouchdown, BoundedDampingKeepsTouchdownsOffTheTorqueLimit) {
-  const EstimationSettings defaults;
-  ASSERT_GT(defaults.motor_damping_bound_fraction, 0.0) << "bounded by default with motor encoders";
+  const double bound = EstimationSettings::kBoundedMotorDampingFraction;
   for (const auto& [seed, payload] : {std::pair<std::uint64_t, double>{14021, 0.17}, {14022, 0.29}}) {
-    const walk::WalkResult ideal = walkOde(payload, 0, false, defaults.motor_damping_bound_fraction);
-    const walk::WalkResult bounded = walkOde(payload, seed, true, defaults.motor_damping_bound_fraction);
+    const walk::WalkResult ideal = walkOde(payload, 0, false, bound);
+    const walk::WalkResult bounded = walkOde(payload, seed, true, bound);
     const walk::WalkResult unbounded = walkOde(payload, seed, true, 0.0);
     ASSERT_FALSE(ideal.fell || bounded.fell || unbounded.fell) << seed;
     std::vector<double> ratio, ratio_before;
