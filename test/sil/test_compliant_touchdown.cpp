@@ -66,5 +66,37 @@ TEST(CompliantTouchdown, BoundedDampingKeepsTouchdownsOffTheTorqueLimit) {
   }
 }
 
+// Why the bound is off by default: the first part of a step is where a robot walking downhill
+// brakes, and the bounded derivative term cannot. Harsh robot 13168 at 396 g on -3 degrees (the
+// robot of docs/estimation.md, "Collocated damping"): unbounded it walks (163.6 J/step), bounded
+// it fell at step 1.
+TEST(CompliantTouchdown, BoundedDampingFallsDownhillWhereTheLinearLawWalks) {
+  auto walk = [](double bound) {
+    walk::WalkOptions o;
+    o.plant = "ode";
+    o.payload = plant::PayloadSchedule(0.396);
+    o.steps = 12;
+    o.supervisor.mode = SupervisorMode::kBracket;
+    sim::RobotProfileOptions robot;
+    robot.profile = "harsh";
+    robot.groups = sim::kAllGroups | sim::kHarshGroups;
+    robot.seed = 13168;
+    robot.levels.ground_slope_fixed = true;
+    robot.levels.ground_slope_deg = -3.0;
+    robot.levels.ground_step_given = true;
+    robot.levels.ground_step_m = 0.0;
+    o.robot = sim::drawRobotProfile(robot);
+    o.estimation.motor_damping_bound_fraction = bound;
+    return walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+  };
+  EXPECT_EQ(EstimationSettings{}.motor_damping_bound_fraction, 0.0) << "off by default";
+  const walk::WalkResult linear = walk(0.0);
+  const walk::WalkResult bounded = walk(EstimationSettings::kBoundedMotorDampingFraction);
+  std::printf("harsh 13168 at 396 g, -3 deg: unbounded %d steps%s, bounded %d steps%s\n", linear.steps_completed,
+              linear.fell ? " (fell)" : "", bounded.steps_completed, bounded.fell ? " (fell)" : "");
+  EXPECT_FALSE(linear.fell) << linear.fall_reason;
+  EXPECT_TRUE(bounded.fell) << "the bound now walks downhill: docs/estimation.md's reason to keep it off is gone";
+}
+
 }  // namespace
 }  // namespace biped
