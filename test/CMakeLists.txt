@@ -80,9 +80,7 @@ project_gtest(test_harsh_plant unit sil/test_harsh_plant.cpp LIBS ode_plant sil_
 project_gtest(test_state_estimation sil sil/test_state_estimation.cpp LIBS ode_plant sil_sensors biped_control gain_library allocation_counter)
 project_gtest(test_startup_pitch sil estimation/test_startup_pitch.cpp LIBS ode_plant sil_sensors biped_control gain_library)
 project_gtest(test_touchdown_torque sil sil/test_touchdown_torque.cpp LIBS walk_session sil_sensors gain_library)
-# Tests of the slope-td helper (issue 20, points 2 and 3): `ctest -R slope-td`.
-project_gtest_plain(test_compliant_touchdown sil/test_compliant_touchdown.cpp LIBS walk_session sil_sensors gain_library)
-gtest_discover_tests(test_compliant_touchdown TEST_PREFIX slope-td. PROPERTIES LABELS sil DISCOVERY_TIMEOUT 60)
+project_gtest(test_compliant_touchdown sil sil/test_compliant_touchdown.cpp LIBS walk_session sil_sensors gain_library)
 project_gtest(test_gear_compliance sil sil/test_gear_compliance.cpp LIBS walk_session sil_sensors gain_library)
 project_gtest(test_motor_encoders unit sil/test_motor_encoders.cpp LIBS ode_plant sil_sensors biped_control gain_library)
 project_gtest(test_ode_agreement sil sil/test_ode_agreement.cpp LIBS ode_plant reference_plant biped_control gain_library)
@@ -126,7 +124,7 @@ add_test(NAME sil_speed_schedule COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR
 set_tests_properties(sil_speed_schedule PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME tools_write_failures COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/tools/tools_write_failures.sh
                                            ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR})
-set_tests_properties(tools_write_failures PROPERTIES LABELS integration TIMEOUT 300)
+set_tests_properties(tools_write_failures PROPERTIES LABELS integration TIMEOUT 900)  # ASan on a loaded machine: 300 s was not enough
 add_test(NAME python_tools_outputs COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_python_outputs.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(python_tools_outputs PROPERTIES LABELS unit)
 add_test(NAME sil_realistic_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/realistic_walk.sh ${CMAKE_BINARY_DIR}/bin)

@@ -60,6 +60,10 @@ std::vector<cli::OptionSpec> firmwareOptionSpecs() {
        "joint velocities at a touchdown when filtering them: impact-map (default: the model's impact map of the "
        "pre-impact estimate) or filter (the filter follows the jump alone, a torque spike)",
        "HOW"},
+      {"motor-damping", true,
+       "with motor-side encoders: the collocated damping linear (default) or bounded (its torque at 5% of each joint's "
+       "limit: no torque spike at touchdown on compliant gears, but harsh robots fall downhill; docs/estimation.md)",
+       "HOW"},
       {"ground-slope", true,
        "the toe line's ground when estimating: level (default) or estimate (a slope, once the IMU offset is known: "
        "docs/estimation.md, Slopes)",
@@ -150,6 +154,10 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
   if (!parseTouchdownVelocity(args.string("touchdown-velocity", "impact-map"),
                               cfg.firmware.estimation.impact_map_velocities))
     return fail(error, "--touchdown-velocity must be impact-map or filter");
+  const std::string damping = args.string("motor-damping", "linear");
+  if (damping != "linear" && damping != "bounded") return fail(error, "--motor-damping must be linear or bounded");
+  cfg.firmware.estimation.motor_damping_bound_fraction =
+      damping == "bounded" ? EstimationSettings::kBoundedMotorDampingFraction : 0.0;
   if (!parseGroundSlope(args.string("ground-slope", "level").c_str(), cfg.firmware.estimation.slope.enabled))
     return fail(error, "--ground-slope must be level or estimate");
   double latency = cfg.firmware.estimation.sensor_latency_ticks;

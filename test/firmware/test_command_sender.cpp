@@ -40,7 +40,8 @@ TEST(CommandSender, SendsEveryCommandPostedAPeriodApartWithoutAllocating) {
   ASSERT_TRUE(sender.start(kUrl, "TEST_CMDSEND_COMMAND", error)) << error;
   // Start-up: the sender's first send (LCM sets up its transmit lock then). Waited for, not slept
   // for: on a loaded machine the sender may not run for tens of ms.
-  sender.post(command(1), monotonicNs(), monotonicNs());
+  const std::int64_t first = monotonicNs();
+  sender.post(command(1), first, first);  // on time: its deadline is its wake-up
   for (int i = 0; i < 2000 && sender.sent() < 1; ++i) sleepUs(1000);
   ASSERT_EQ(sender.sent(), 1);
   sleepUs(1000);
@@ -82,7 +83,10 @@ TEST(CommandSender, CountsTheCommandsANewerOneOverwrote) {
   CommandSender sender;
   std::string error;
   ASSERT_TRUE(sender.start(kUrl, "TEST_CMDSEND_COMMAND", error)) << error;
-  for (int i = 1; i <= 2000; ++i) sender.post(command(i), monotonicNs(), monotonicNs());  // far faster than a send
+  for (int i = 1; i <= 2000; ++i) {
+    const std::int64_t now = monotonicNs();
+    sender.post(command(i), now, now);
+  }               // far faster than a send
   sender.stop();  // sends the newest one still in the slot
   EXPECT_EQ(sender.posted(), 2000);
   EXPECT_EQ(sender.sent() + sender.failures() + sender.superseded(), 2000);
