@@ -86,9 +86,163 @@ bool parseGroups(const std::string& text, unsigned& groups, std::string& error) 
   return true;
 }
 
-void drawHarsh(const RobotProfileOptions& o, std::uint64_t seed, RobotProfile& p);
+int groupIndex(unsigned bit) {
+  for (int i = 0; i < kGroupCount; ++i)
+    if (bit == (1u << i)) return i;
+  return -1;
+}
+
+const char* groupName(unsigned bit) {
+  for (const GroupName& g : kGroups)
+    if (g.bit == bit) return g.name;
+  return "?";
+}
+
+// The groups whose factor is 0: left out of the draw.
+unsigned zeroScaled(const RobotProfileOptions& o) {
+  unsigned out = 0;
+  for (int i = 0; i < kGroupCount; ++i)
+    if ((o.groups & (1u << i)) && o.scale[i] == 0.0) out |= 1u << i;
+  return out;
+}
+
+// A draw of 1 + error, its error times k (exactly the draw at k = 1).
+double scaledRatio(double drawn, double k) { return k == 1.0 ? drawn : 1.0 + k * (drawn - 1.0); }
+
+// --robot-scale K (every group of the profile) or GROUP=K,... (those groups, each on).
+bool parseScale(const std::string& text, RobotProfileOptions& o, std::string& error) {
+  auto factor = [&](const std::string& item, double& k) {
+    if (!cli::Args::parseNumber(item, k) || k < 0 || k > 1000)
+      return (error = "--robot-scale: '" + item + "' is not a factor in [0, 1000]"), false;
+    return true;
+  };
+  if (text.find('=') == std::string::npos) {
+    double k = 1;
+    if (!factor(text, k)) return false;
+    if (o.groups == 0) return (error = "--robot-scale needs a profile with error groups (--robot realistic)"), false;
+    for (int i = 0; i < kGroupCount; ++i)
+      if (o.groups & (1u << i)) o.scale[i] = (1u << i) == kGroupLatency && k != 0 ? 1.0 : k;
+    return true;
+  }
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const std::size_t eq = item.find('=');
+    unsigned bit = 0;
+    if (eq == std::string::npos || !parseGroups(item.substr(0, eq), bit, error) || bit == 0 || (bit & (bit - 1)))
+      return (error = "--robot-scale: '" + item + "' is not GROUP=K (" + kGroupList + ")"), false;
+    double k = 1;
+    if (!factor(item.substr(eq + 1), k)) return false;
+    if ((o.groups & bit) == 0)
+      return (error = std::string("--robot-scale: group ") + groupName(bit) + " is not on"), false;
+    if (bit == kGroupLatency && k != 0 && k != 1)
+      return (error = "--robot-scale: latency is one tick or none: 0 or 1"), false;
+    o.scale[groupIndex(bit)] = k;
+  }
+  return true;
+}
+
+// The levels after --robot-scale must still describe a robot.
+bool checkScaledLevels(const RobotProfileOptions& o, std::string& error) {
+  const RobotLevels l = scaledLevels(o);
+  const char* why = nullptr;
+  if (l.friction_error >= 1 || l.torque_constant_error >= 1 || l.body_error >= 1)
+    why = "friction, torque constant and body errors must stay below 1 (nothing negative)";
+  else if (l.encoder_bits < 8 || l.encoder_bits > 30 || l.motor_encoder_bits < 8 || l.motor_encoder_bits > 30)
+    why = "encoder bits must stay in [8, 30] (encoders: a factor 2 is one bit fewer)";
+  else if (l.imu_offset_max > 0.5 || std::abs(l.imu_offset_rad) > 0.5)
+    why = "IMU offsets must stay within 0.5 rad";
+  else if (l.contact_bounce_ms > 50 || l.contact_lag_max_ms > 50)
+    why = "the switches' bounce and lag must stay within 50 ms";
+  else if (l.ground_slope_max_deg > 15 || std::abs(l.ground_slope_deg) > 15 || l.ground_step_m > 0.1)
+    why = "ground slopes must stay within 15 degrees and steps within 0.1 m";
+  else if (l.contact_miss_prob > 1)
+    why = "the missed-touchdown probability must stay within 1";
+  else if (l.link_length_error_m > 0.05 || l.encoder_offset_max_rad > 0.5 || l.imu_misalignment_max_rad > 0.5 ||
+           l.backlash_max_deg > 5)
+    why = "link lengths must stay within 0.05 m, offsets and misalignments within 0.5 rad, backlash within 5 degrees";
+  if (why) error = std::string("--robot-scale: ") + why;
+  return why == nullptr;
+}
+
+void drawHarsh(const RobotProfileOptions& o, const RobotProfileOptions& scales, std::uint64_t seed, RobotProfile& p);
 
 }  // namespace
+
+double RobotProfileOptions::scaleOf(unsigned group_bit) const {
+  const int i = groupIndex(group_bit);
+  return i < 0 ? 1.0 : scale[i];
+}
+
+bool RobotProfileOptions::scaled() const {
+  for (double k : scale)
+    if (k != 1.0) return true;
+  return false;
+}
+
+RobotLevels scaledLevels(const RobotProfileOptions& o) {
+  RobotLevels l = o.levels;
+  // A factor of 0 leaves its group out of the draw instead (but the IMU offset is imu's too).
+  auto k = [&](unsigned bit) {
+    const double f = o.scaleOf(bit);
+    return (o.groups & bit) && f != 0.0 ? f : 1.0;
+  };
+  const double actuators = k(kGroupActuators), bodies = k(kGroupBodies), encoders = k(kGroupEncoders);
+  l.friction_error *= actuators;
+  l.torque_constant_error *= actuators;
+  l.body_error *= bodies;
+  if (encoders != 1.0) {  // the count's size times the factor: 2 is one bit fewer (rounded to whole bits)
+    const int fewer = static_cast<int>(std::lround(std::log2(encoders)));
+    l.encoder_bits -= fewer;
+    l.motor_encoder_bits -= fewer;
+  }
+  const double imu = k(kGroupImu);
+  l.gyro_noise_density *= imu;
+  l.gyro_bias_max *= imu;
+  l.gyro_bias_walk *= imu;
+  l.accel_noise_density *= imu;
+  l.accel_bias_max *= imu;
+  l.imu_pitch_noise *= imu;
+  // The mounting offset is imu-offset's when that group is on, else imu's.
+  const bool offset_group = o.groups & kGroupImuOffset;
+  const double offset = offset_group ? o.scaleOf(kGroupImuOffset) : imu;
+  l.imu_offset_max *= offset;
+  l.imu_offset_rad *= offset;
+  if (offset == 0.0) l.imu_offset_rad = 0.0;  // not -0
+  l.contact_bounce_ms *= k(kGroupContacts);
+  const double ground = k(kGroupGround);
+  l.ground_slope_max_deg *= ground;
+  if (o.groups & kGroupGround) {  // the set slope and steps are the ground group's when it is on
+    l.ground_slope_deg *= ground;
+    l.ground_step_m *= ground;
+  }
+  const double kinematics = k(kGroupKinematics);
+  l.link_length_error_m *= kinematics;
+  l.encoder_offset_max_rad *= kinematics;
+  const double payload = k(kGroupPayloadGeometry);
+  l.grasp_along_max_m *= payload;
+  l.grasp_across_max_m *= payload;
+  // actuator-dynamics: backlash x K, the gears' compliance x K (stiffness / K, the damping ratio
+  // kept), the torque lost per rad/s x K (no-load speed / K); the stiction above Coulomb in the draw.
+  const double dynamics = k(kGroupActuatorDynamics);
+  l.backlash_max_deg *= dynamics;
+  if (dynamics != 1.0) {
+    l.gear_stiffness_scale /= dynamics;
+    l.no_load_speed_radps /= dynamics;
+  }
+  const double imu_harsh = k(kGroupImuHarsh);
+  l.imu_vibration_gyro_radps *= imu_harsh;
+  l.imu_vibration_accel_mps2 *= imu_harsh;
+  l.imu_misalignment_max_rad *= imu_harsh;
+  l.imu_drift_gyro_radps *= imu_harsh;
+  l.imu_drift_accel_mps2 *= imu_harsh;
+  const double contacts_harsh = k(kGroupContactsHarsh);
+  l.contact_threshold_max_N *= contacts_harsh;
+  l.contact_lag_max_ms *= contacts_harsh;
+  l.contact_miss_prob *= contacts_harsh;
+  if (k(kGroupSoftGround) != 1.0) l.soft_ground_stiffness_min_N_per_m /= k(kGroupSoftGround);  // compliance x K
+  return l;
+}
 
 std::vector<cli::OptionSpec> robotProfileOptionSpecs() {
   return {
@@ -101,6 +255,10 @@ std::vector<cli::OptionSpec> robotProfileOptionSpecs() {
        "payload-geometry,actuator-dynamics,imu-harsh,contacts-harsh,soft-ground or none",
        "LIST"},
       {"robot-seed", true, "seed of every draw of the profile (default 1)", "N"},
+      {"robot-scale", true,
+       "every error of the profile's groups x K, or GROUP=K,... those groups' (0: the group left out, 1: as drawn; "
+       "sil/ode/README.md, \"Scaling an error\")",
+       "K|SPEC"},
       {"friction-error", true, "actuators: true friction = nominal x U[1-e, 1+e] (default 0.3)", "E"},
       {"torque-constant-error", true, "actuators: torque constant x U[1-e, 1+e] (default 0.05)", "E"},
       {"body-error", true, "bodies: mass, inertia, COM distance x U[1-e, 1+e] (default 0.03)", "E"},
@@ -303,16 +461,23 @@ bool parseRobotProfileOptions(cli::Args& args, RobotProfileOptions& o, std::stri
         !(std::string(n.option) == "ground-step-every-m" && l.ground_step_given))
       return (error = std::string("--") + n.option + " needs its group on (--robot realistic or --robot-groups)"),
              false;
+  if (args.has("robot-scale") && (!parseScale(args.string("robot-scale"), o, error) || !checkScaledLevels(o, error)))
+    return false;
   return true;
 }
 
 RobotProfile drawRobotProfile(const RobotProfileOptions& o) { return drawRobotProfile(o, o.seed); }
 
-RobotProfile drawRobotProfile(const RobotProfileOptions& o, std::uint64_t seed) {
+RobotProfile drawRobotProfile(const RobotProfileOptions& given, std::uint64_t seed) {
   RobotProfile p;
-  p.options = o;
+  p.options = given;
   p.options.seed = seed;
   p.sensor_seed = seed;
+  // What is drawn: the groups whose factor is not 0, at their scaled levels (the options
+  // themselves when nothing is scaled).
+  RobotProfileOptions o = given;
+  o.groups &= ~zeroScaled(given);
+  o.levels = scaledLevels(given);
   const RobotLevels& l = o.levels;
   if (o.groups & kGroupActuators) {
     drawScales(p.truth.friction_scale, kNumPhysicalJoints, l.friction_error, seed, kFrictionStream);
@@ -345,7 +510,7 @@ RobotProfile drawRobotProfile(const RobotProfileOptions& o, std::uint64_t seed) 
   }
   if (o.groups & kGroupContacts) s.contact_bounce_s = l.contact_bounce_ms * 1e-3;
   if (o.groups & kGroupLatency) s.latency_ticks = l.latency_ticks;
-  drawHarsh(o, seed, p);
+  drawHarsh(o, given, seed, p);
   return p;
 }
 
@@ -357,8 +522,8 @@ bool groundShaped(const RobotProfileOptions& o) {
 namespace {
 // The harsh groups, each from its own stream (sil/ode/README.md, "Robot profiles": the ranges and
 // their reasons). Nothing here touches what the realistic groups drew.
-void drawHarsh(const RobotProfileOptions& o, std::uint64_t seed, RobotProfile& p) {
-  const RobotLevels& l = o.levels;
+void drawHarsh(const RobotProfileOptions& o, const RobotProfileOptions& scales, std::uint64_t seed, RobotProfile& p) {
+  const RobotLevels& l = o.levels;  // already scaled; what a level cannot say, scaled here
   PlantTruthErrors& t = p.truth;
   SensorSettings& s = p.sensors;
   if (groundShaped(o)) {
@@ -391,12 +556,14 @@ void drawHarsh(const RobotProfileOptions& o, std::uint64_t seed, RobotProfile& p
     t.grasp_across_m = uniform(rng, -l.grasp_across_max_m, l.grasp_across_max_m);
     const double a = uniform(rng, 0.05, l.payload_box_max_m), b = uniform(rng, 0.05, l.payload_box_max_m);
     t.payload_inertia_per_kg_m2 = (a * a + b * b) / 12.0;  // a box of sides a, b about its centre, in the plane
+    t.payload_inertia_per_kg_m2 *= scales.scaleOf(kGroupPayloadGeometry);  // the model's payload has none
   }
   if (o.groups & kGroupActuatorDynamics) {
     std::mt19937_64 rng(streamSeed(seed, kActuatorDynamicsStream));
     for (int j = 0; j < kNumPhysicalJoints; ++j) {
       const bool arm = j >= 4;  // physical joints 4, 5: shoulder, elbow
-      t.breakaway_ratio[j] = uniform(rng, 1.2, l.breakaway_ratio_max);
+      t.breakaway_ratio[j] = scaledRatio(uniform(rng, 1.2, l.breakaway_ratio_max),
+                                         scales.scaleOf(kGroupActuatorDynamics));  // stiction above Coulomb x K
       t.stribeck_velocity_radps[j] = uniform(rng, 0.02, 0.1);
       const double backlash = uniform(rng, l.backlash_max_deg / 3.0, l.backlash_max_deg) * kDeg;
       const double stiffness = (arm ? uniform(rng, 2e3, 6e3) : uniform(rng, 1e4, 3e4)) * l.gear_stiffness_scale;
@@ -420,7 +587,7 @@ void drawHarsh(const RobotProfileOptions& o, std::uint64_t seed, RobotProfile& p
   if (o.groups & kGroupImuHarsh) {
     std::mt19937_64 rng(streamSeed(seed, kImuHarshStream));
     // The true noise above the datasheet's the firmware's filter assumes (the imu group's levels).
-    const double f = uniform(rng, 1.5, l.imu_noise_factor_max);
+    const double f = scaledRatio(uniform(rng, 1.5, l.imu_noise_factor_max), scales.scaleOf(kGroupImuHarsh));
     s.gyro_noise_density = l.gyro_noise_density * f;
     s.gyro_bias_walk = l.gyro_bias_walk * f;
     s.accel_noise_density = l.accel_noise_density * f;
@@ -462,8 +629,18 @@ std::string robotProfileJson(const RobotProfile& p) {
   auto arr = [](const double* v, int n) { return json::array(std::vector<double>(v, v + n)); };
   std::ostringstream o;
   o << "{\"profile\": " << json::quoted(p.options.profile)
-    << ", \"groups\": " << json::quoted(groupNames(p.options.groups)) << ", \"seed\": " << p.options.seed
-    << ", \"friction_scale\": " << arr(p.truth.friction_scale, 6)
+    << ", \"groups\": " << json::quoted(groupNames(p.options.groups)) << ", \"seed\": " << p.options.seed;
+  if (p.options.scaled()) {  // only then: an unscaled profile's JSON stays what it was
+    o << ", \"scale\": {";
+    bool first = true;
+    for (const GroupName& g : kGroups)
+      if ((p.options.groups & g.bit) && p.options.scaleOf(g.bit) != 1.0) {
+        o << (first ? "" : ", ") << json::quoted(g.name) << ": " << json::number(p.options.scaleOf(g.bit));
+        first = false;
+      }
+    o << "}";
+  }
+  o << ", \"friction_scale\": " << arr(p.truth.friction_scale, 6)
     << ", \"torque_constant_scale\": " << arr(p.truth.torque_constant_scale, 6)
     << ", \"mass_scale\": " << arr(p.truth.mass_scale, 7) << ", \"inertia_scale\": " << arr(p.truth.inertia_scale, 7)
     << ", \"com_scale\": " << arr(p.truth.com_scale, 7) << ", \"encoder_bits\": " << s.encoder_bits

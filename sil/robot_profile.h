@@ -42,6 +42,7 @@ enum HarshGroup : unsigned {
 inline constexpr unsigned kHarshGroups = kGroupGround | kGroupKinematics | kGroupPayloadGeometry |
                                          kGroupActuatorDynamics | kGroupImuHarsh | kGroupContactsHarsh |
                                          kGroupSoftGround;
+inline constexpr int kGroupCount = 14;  // bits 0 ... 13 above
 
 // Levels, defaulting to the numbers for this class of robot and IMU.
 struct RobotLevels {
@@ -104,6 +105,12 @@ struct RobotProfileOptions {
   unsigned groups = 0;
   std::uint64_t seed = 1;
   RobotLevels levels;
+  // --robot-scale: each group's errors times its factor, by the group's bit index (sil/ode/README.md,
+  // "Scaling an error"): 1 draws exactly what the group draws (bit for bit), 0 leaves the group out
+  // of the draw (as --robot-groups without it), K the drawn errors' sizes times K.
+  double scale[kGroupCount] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1};
+  double scaleOf(unsigned group_bit) const;  // 1 for a bit that is no group
+  bool scaled() const;                       // any factor but 1
 };
 
 struct RobotProfile {
@@ -123,6 +130,9 @@ RobotProfile drawRobotProfile(const RobotProfileOptions& options);
 RobotProfile drawRobotProfile(const RobotProfileOptions& options, std::uint64_t seed);
 
 std::string groupNames(unsigned groups);  // "actuators,bodies,..." or "none"
+// The levels a draw uses: options.levels with every scaled group's levels times its factor
+// (--robot-scale; the levels themselves when nothing is scaled).
+RobotLevels scaledLevels(const RobotProfileOptions& o);
 // Is the ground anything but the plane z = 0 (the ground group, --ground-slope-deg, --ground-step-m)?
 bool groundShaped(const RobotProfileOptions& o);
 // The profile as a JSON object (profile, groups, seed, levels in use, the draws).

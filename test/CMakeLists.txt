@@ -177,6 +177,7 @@ endif()
 # The robot as it is: sensor models, robot profiles, finite-difference velocities.
 project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_sensors)
 project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_sensors)
+project_gtest(test_robot_scale unit sil/test_robot_scale.cpp LIBS sil_sensors)
 project_gtest(test_payload_schedule unit sil/test_payload_schedule.cpp LIBS sil_sensors)
 project_gtest(test_robot_walks sil sil/test_robot_walks.cpp LIBS walk_session gain_library)
 project_gtest(test_midstep_pickup sil sil/test_midstep_pickup.cpp LIBS walk_session gain_library)

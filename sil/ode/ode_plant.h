@@ -41,6 +41,8 @@ class OdePlant final : public Plant {
   // Diagnostics.
   Leg stance() const { return stance_; }
   const OdePlantOptions& options() const { return options_; }
+  // A push or hole set during the walk (walk --push-at-step): in force from the next world step.
+  void setDisturbances(const PlantDisturbances& d) { options_.disturbances = d; }
   const ode::OdeRobot& robot() const { return *robot_; }
   Vec2<double> toePosition(Leg leg) const;
   Vec2<double> hipPosition() const;

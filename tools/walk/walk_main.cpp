@@ -54,6 +54,15 @@ int main(int argc, char** argv) {
        "MODE"},
       {"window-fraction", true, "monitoring window T_h / nominal step duration (default 0.8)", "F"},
       {"lambda", true, "estimator pole, A_p = -lambda I (default 10)", "1/S"},
+      {"push-at-s", true, "push the torso horizontally from this simulated time (ODE plant; default: no push)", "S"},
+      {"push-at-step", true,
+       "instead: push during this 0-based step (>= 1; --payload-schedule's numbering), --push-phase into it", "K"},
+      {"push-phase", true,
+       "with --push-at-step: the push starts this fraction of the step before's duration in "
+       "(default 0.5: mid-step)",
+       "F"},
+      {"push-N", true, "the push's force, N, forward (+) or backward (-) (impulse = force x duration)", "N"},
+      {"push-ms", true, "the push's duration (default 100 ms)", "MS"},
       {"trace", true, "CSV time series of every active estimator's |e_p| and l_p", "FILE"},
       {"json", true, "write the per-step report here", "FILE"},
       {"quiet", false, "no per-step output", ""},
@@ -147,6 +156,27 @@ int main(int argc, char** argv) {
   o.speed_regulator.enabled = regulator == "on";
   o.steps = static_cast<int>(steps);
   o.controller = static_cast<int>(controller);
+  // A push on the torso (sil/ode/disturbances.h), as sil-plant's, or at a step.
+  double push_ms = 100, push_step = -1;
+  if (!args.number("push-at-s", -1, o.push.push_start_s) || !args.number("push-N", 0, o.push.push_force_N) ||
+      !args.number("push-ms", 100, push_ms) || !args.number("push-at-step", -1, push_step) ||
+      !args.number("push-phase", 0.5, o.push_phase))
+    return usageError(args.error());
+  const bool push_time = args.has("push-at-s"), push_at_step = args.has("push-at-step");
+  if (push_time && push_at_step) return usageError("give --push-at-s or --push-at-step, not both");
+  if ((push_time || push_at_step) != args.has("push-N") ||
+      ((args.has("push-ms") || args.has("push-phase")) && !(push_time || push_at_step)))
+    return usageError(
+        "--push-at-s or --push-at-step and --push-N go together (--push-ms, --push-phase only with them)");
+  if (args.has("push-phase") && !push_at_step) return usageError("--push-phase needs --push-at-step");
+  if (push_time && o.push.push_start_s < 0) return usageError("--push-at-s must be >= 0");
+  if (push_at_step && (push_step < 1 || push_step != static_cast<int>(push_step) || push_step >= steps))
+    return usageError("--push-at-step must be an integer in [1, --steps)");
+  if (push_ms <= 0 || push_ms > 10000) return usageError("--push-ms must be in (0, 10000]");
+  if (o.push_phase < 0 || o.push_phase > 2) return usageError("--push-phase must be in [0, 2]");
+  if ((push_time || push_at_step) && o.plant != "ode") return usageError("a push needs --plant ode");
+  o.push.push_duration_s = push_ms * 1e-3;
+  o.push_at_step = push_at_step ? static_cast<int>(push_step) : -1;
   sim::RobotProfileOptions robot;
   std::string profile_error;
   if (!sim::parseRobotProfileOptions(args, robot, profile_error)) return usageError(profile_error);

@@ -47,6 +47,8 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   if (o.plant_dt_s > 0.0) oopt.dt_s = o.plant_dt_s;
   oopt.friction_mu = o.friction_mu;
   oopt.truth_errors = o.robot.truth;  // the robot as it is (all 1 for the ideal profile)
+  const bool pushed = o.push.push_start_s >= 0.0 || o.push_at_step >= 1;
+  if (o.push_at_step < 1) oopt.disturbances = o.push;  // at a set time (or none)
   const plant::PayloadSchedule schedule = o.payload;
   std::unique_ptr<sim::OdePlant> ode;
   if (o.plant == "ode")
@@ -76,9 +78,16 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
 
   int step_controller = o.controller;  // the controller active during the plant's current step
   double step_speed = 0.0;             // that gait's speed: the firmware's first tick and each touchdown set both
+  if (pushed && !ode) throw std::invalid_argument("runWalk: a push needs the ODE plant");
   plant.onStep([&](const sim::StepRecord& r) {
     result.steps.push_back(sim::stepReport(r, step_gait, step_controller));
     result.steps.back().gait_speed_mps = step_speed;
+    if (o.push_at_step >= 1 && r.k == o.push_at_step - 1) {  // step push_at_step starts now
+      sim::PlantDisturbances d = o.push;
+      d.push_start_s = r.start_time_s + r.duration_s * (1.0 + o.push_phase);
+      ode->setDisturbances(d);
+      result.push_start_s = d.push_start_s;
+    }
   });
 
   const double tick = 1.0 / o.rate_hz;
@@ -166,6 +175,8 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
       plant.advanceHeld(t.command, tick);
     }
   }
+  if (o.push_at_step < 1 && o.push.push_start_s >= 0.0 && plant.time() > o.push.push_start_s)
+    result.push_start_s = o.push.push_start_s;
   result.steps_completed = plant.stepsCompleted();
   result.fell = plant.failure().failed;
   result.fall_reason = plant.failure().reason;
@@ -195,6 +206,13 @@ void writeWalkJson(std::ostream& out, const WalkOptions& o, const WalkResult& r)
   if (o.robot_identity)
     out << "  \"robot_file_hash\": " << json::quoted(hexHash(o.robot_identity->file_hash))
         << ",\n  \"robot_file_mismatch\": " << (r.robot_mismatch ? "true" : "false") << ",\n";
+  if (o.push_at_step >= 1 || o.push.push_start_s >= 0.0)  // only with a push: the JSON without stays as it was
+    out << "  \"push\": {\"at_step\": " << (o.push_at_step >= 1 ? std::to_string(o.push_at_step) : "null")
+        << ", \"phase\": " << (o.push_at_step >= 1 ? json::number(o.push_phase) : "null")
+        << ", \"force_N\": " << json::number(o.push.push_force_N)
+        << ", \"duration_s\": " << json::number(o.push.push_duration_s)
+        << ", \"impulse_Ns\": " << json::number(o.push.push_force_N * o.push.push_duration_s)
+        << ", \"start_s\": " << (r.push_start_s >= 0.0 ? json::number(r.push_start_s) : "null") << "},\n";
   out << "  \"control_mode\": " << json::quoted(o.mode == ControlMode::kIdeal ? "ideal" : "firmware") << ",\n"
       << "  \"rate_hz\": " << json::number(o.rate_hz) << ",\n"
       << "  \"steps_requested\": " << o.steps << ",\n"

@@ -8,6 +8,7 @@
 
 #include "control/gait.h"
 #include "estimation/state_estimator.h"
+#include "ode/ode_plant_options.h"
 #include "payload_schedule.h"
 #include "robot_profile.h"
 #include "step_report.h"
@@ -40,6 +41,12 @@ struct WalkOptions {
     c.mode = SupervisorMode::kOff;
     return c;
   }();
+  // A push on the torso (ODE plant only; sil/ode/disturbances.h): at push.push_start_s of simulated
+  // time, or, with push_at_step >= 1, starting push_phase x the step before's duration into 0-based
+  // step push_at_step (push_start_s is then set when that step starts).
+  sim::PlantDisturbances push;
+  int push_at_step = -1;
+  double push_phase = 0.5;
   // The commissioned robot (--robot-file): the firmware's model and IMU offset; nullptr: nominal.
   const RobotIdentity* robot_identity = nullptr;
   // The speed x mass library and the speeds commanded (firmware mode): each step walks the active
@@ -63,6 +70,7 @@ struct WalkResult {
   std::vector<StepReport> steps;
   double wall_seconds = 0.0;
   bool robot_mismatch = false;  // with a robot file: the firmware found it is another robot's
+  double push_start_s = -1.0;   // when the push started (< 0: none, or the walk ended first)
 };
 
 // trace (optional): CSV per tick of time, step, controller, theta and every active estimator's
