@@ -257,7 +257,7 @@ std::vector<cli::OptionSpec> robotProfileOptionSpecs() {
       {"robot-seed", true, "seed of every draw of the profile (default 1)", "N"},
       {"robot-scale", true,
        "every error of the profile's groups x K, or GROUP=K,... those groups' (0: the group left out, 1: as drawn; "
-       "sil/ode/README.md, \"Scaling an error\")",
+       "sil/ode/README.md: \"Scaling an error\")",
        "K|SPEC"},
       {"friction-error", true, "actuators: true friction = nominal x U[1-e, 1+e] (default 0.3)", "E"},
       {"torque-constant-error", true, "actuators: torque constant x U[1-e, 1+e] (default 0.05)", "E"},

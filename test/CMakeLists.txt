@@ -177,7 +177,9 @@ endif()
 # The robot as it is: sensor models, robot profiles, finite-difference velocities.
 project_gtest(test_sensor_models unit sil/test_sensor_models.cpp LIBS sil_sensors)
 project_gtest(test_robot_profile unit sil/test_robot_profile.cpp LIBS sil_sensors)
-project_gtest(test_robot_scale unit sil/test_robot_scale.cpp LIBS sil_sensors)
+# --robot-scale (prefix robmap_: the robustness map's tests run together, -R robmap).
+project_gtest_plain(test_robot_scale sil/test_robot_scale.cpp LIBS sil_sensors)
+gtest_discover_tests(test_robot_scale TEST_PREFIX robmap_ PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 project_gtest(test_payload_schedule unit sil/test_payload_schedule.cpp LIBS sil_sensors)
 project_gtest(test_robot_walks sil sil/test_robot_walks.cpp LIBS walk_session gain_library)
 project_gtest(test_midstep_pickup sil sil/test_midstep_pickup.cpp LIBS walk_session gain_library)
@@ -198,6 +200,14 @@ add_test(NAME engine_faults
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/engine/test_fault_campaign.py ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(engine_faults PROPERTIES LABELS campaign TIMEOUT 600)
+
+# tools/robustness-map at CI size on the engine (docs/robustness.md), and walk's push at a step.
+foreach(robmap_test quick push usage)
+  add_test(NAME robmap_${robmap_test}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_robustness_map.py ${CMAKE_SOURCE_DIR}
+                   ${CMAKE_BINARY_DIR} ${robmap_test})
+  set_tests_properties(robmap_${robmap_test} PROPERTIES LABELS campaign TIMEOUT 300)
+endforeach()
 
 # Commissioning: the robot file, and the identification held against the plant's truth.
 project_gtest(test_robot_file unit tools/test_robot_file.cpp LIBS robot_file gain_library)
