@@ -23,7 +23,9 @@ REALISTIC = "actuators,bodies,encoders,imu,imu-offset,contacts,latency"
 PUSH_MS = 100.0  # the push's duration: impulse = force x 0.1 s
 FIRST_STEP = 6  # issue 12: the nearest controller from step 6 on
 FALLS_BREAK = 0.5  # an axis breaks at its first level where half of the walks or more fall
-NEAREST_LOST = 0.5  # adaptation is lost at the first level where under half the steps have the nearest controller
+# Adaptation is lost at the first level where the median |p_hat - p| reaches the library's spacing
+# (50 g: the controller in the loop is then typically a slot off the nearest).
+ERROR_LOST_G = 50.0
 
 
 class Axis:
@@ -64,7 +66,7 @@ class Axis:
 # slope beyond 15 degrees, fewer than 8 encoder bits ...).
 AXES = [
     Axis("actuators", "scale", [0, 1, 2, 3], "x", "true friction ±30 %, torque constant ±5 % per joint", "actuators"),
-    Axis("bodies", "scale", [0, 1, 2, 4, 8, 16], "x", "link masses, inertias, COM distances ±3 %", "bodies"),
+    Axis("bodies", "scale", [0, 1, 2, 4, 8, 16, 32], "x", "link masses, inertias, COM distances ±3 %", "bodies"),
     Axis(
         "encoders",
         "scale",
@@ -88,7 +90,7 @@ AXES = [
     Axis(
         "kinematics",
         "harsh",
-        [0, 1, 4, 16, 50],
+        [0, 1, 2, 4, 8, 16],
         "x",
         "femur and tibia lengths ±1 mm, encoder zeros ±2 mrad",
         "kinematics",
@@ -112,7 +114,7 @@ AXES = [
     Axis(
         "imu-harsh",
         "harsh",
-        [0, 1, 4, 16],
+        [0, 1, 2, 4, 8, 16],
         "x",
         "IMU noise 1.5-2x the datasheet's, touchdown vibration, axis misalignment, bias drift",
         "imu-harsh",
@@ -133,11 +135,13 @@ AXES = [
         "ground contact stiffness 2e5-2e6 N/m (compliance x K)",
         "soft-ground",
     ),
-    Axis("push-forward", "push", [0, 5, 10, 15, 20, 30, 40], "N s", "a 100 ms push on the torso, forward, mid-step"),
+    Axis(
+        "push-forward", "push", [0, 5, 10, 15, 20, 25, 30, 40], "N s", "a 100 ms push on the torso, forward, mid-step"
+    ),
     Axis(
         "push-backward",
         "push",
-        [0, 5, 10, 15, 20, 30, 40],
+        [0, 5, 10, 15, 20, 25, 30, 40],
         "N s",
         "a 100 ms push on the torso, backward, mid-step",
         sign=-1,
@@ -146,7 +150,7 @@ AXES = [
     Axis(
         "downhill",
         "slope",
-        [0, 0.5, 1, 2, 4, 8],
+        [0, 1, 2, 3, 4, 5, 6, 8],
         "deg",
         "the ground falling ahead, the firmware assuming level",
         sign=-1,
@@ -225,8 +229,8 @@ def fall_reasons(runs):
 
 
 def breaks(points):
-    """(first level with a fall, first level with >= FALLS_BREAK falls, first level with nearest <
-    NEAREST_LOST); None where the axis never did."""
+    """(first level with a fall, first level with >= FALLS_BREAK falls, first level whose median
+    |p_hat - p| is ERROR_LOST_G or more); None where the axis never did."""
     first_fall = broke = lost = None
     for p in points:
         s = p["score"]
@@ -235,6 +239,6 @@ def breaks(points):
             first_fall = p["level"]
         if broke is None and rate >= FALLS_BREAK:
             broke = p["level"]
-        if lost is None and s["steps_scored"] and s["nearest_fraction"] < NEAREST_LOST:
+        if lost is None and s["median_error_g"] is not None and s["median_error_g"] >= ERROR_LOST_G:
             lost = p["level"]
     return first_fall, broke, lost

@@ -22,7 +22,7 @@ def unit_text(axis):
 
 def summary(result):
     lines = [
-        "| axis | unit | what 1× (or the unit) is | first falls at | breaks at (≥ 50 % falls) | adaptation lost at (nearest < 50 %) | walked up to |",
+        "| axis | unit | what 1× (or the unit) is | first falls at | breaks at (≥ 50 % falls) | adaptation lost at (median abs(p̂ − p) ≥ 50 g) | walked up to |",
         "|---|---|---|---|---|---|---|",
     ]
     for ax in result["axes"]:
@@ -100,15 +100,21 @@ def plot(result, folder):
                     xytext=(3, 0),
                     textcoords="offset points",
                 )
-            if ax["unit"] == "x" and max(x) > 4:
-                g.set_xscale("symlog", linthresh=1)
+            if ax["unit"] == "x":
+                g.axvline(1, color="0.5", lw=0.8, ls=":")  # the realistic robot
+                if max(x) > 4:
+                    g.set_xscale("symlog", linthresh=1)
+                    g.set_xticks(x)
+                    g.set_xticklabels([f"{v:g}" for v in x])
+                g.set_xlim(-0.1 * max(1, min(x[1:] or [1])), max(x) * 1.12)
             g.set_ylim(-3, 103)
             g.set_title(ax["name"], fontsize=9)
             g.set_xlabel(unit_text(ax), fontsize=8)
             g.tick_params(labelsize=7)
             g.grid(alpha=0.3)
-            if i == 0:
-                g.legend(fontsize=7, loc="center left")
+
+        handles, labels = grid[0][0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="upper right", fontsize=7)
         for j in range(len(axes), rows * cols):
             grid[j // cols][j % cols].axis("off")
         n = len(result["robot_seeds"]) * len(next(iter(result["payloads_kg"].values())))
