@@ -461,14 +461,13 @@ bool parseRobotProfileOptions(cli::Args& args, RobotProfileOptions& o, std::stri
         !(std::string(n.option) == "ground-step-every-m" && l.ground_step_given))
       return (error = std::string("--") + n.option + " needs its group on (--robot realistic or --robot-groups)"),
              false;
-  if (args.has("robot-scale") && (!parseScale(args.string("robot-scale"), o, error) || !checkScaledLevels(o, error)))
-    return false;
-  return true;
+  return !args.has("robot-scale") || (parseScale(args.string("robot-scale"), o, error) && checkScaledLevels(o, error));
 }
 
 RobotProfile drawRobotProfile(const RobotProfileOptions& o) { return drawRobotProfile(o, o.seed); }
 
-RobotProfile drawRobotProfile(const RobotProfileOptions& given, std::uint64_t seed) {
+RobotProfile drawRobotProfile(const RobotProfileOptions& options, std::uint64_t seed) {
+  const RobotProfileOptions& given = options;
   RobotProfile p;
   p.options = given;
   p.options.seed = seed;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -30,10 +31,18 @@ RobotProfileOptions parsed(std::vector<const char*> argv) {
   return o;
 }
 
+// The truth's doubles as bits (0 and -0 differ, as they would in a walk's JSON).
+std::vector<std::uint64_t> bits(const PlantTruthErrors& t) {
+  static_assert(sizeof(PlantTruthErrors) % sizeof(std::uint64_t) == 0, "doubles only");
+  std::vector<std::uint64_t> out(sizeof t / sizeof(std::uint64_t));
+  std::memcpy(out.data(), &t, sizeof t);
+  return out;
+}
+
 // Every draw, as bits: the truth (all doubles) and the sensors' JSON (%.17g round-trips), with the
 // options' own header (profile, groups, scale) taken from `as` so that only the draws differ.
 void expectSameDraws(RobotProfile a, const RobotProfile& b, const std::string& what) {
-  EXPECT_EQ(std::memcmp(&a.truth, &b.truth, sizeof a.truth), 0) << what;
+  EXPECT_EQ(bits(a.truth), bits(b.truth)) << what;
   a.options = b.options;
   EXPECT_EQ(robotProfileJson(a), robotProfileJson(b)) << what;
   EXPECT_EQ(a.sensors.encoder_bits, b.sensors.encoder_bits) << what;
