@@ -35,6 +35,8 @@ class Axis:
     def __init__(self, name, kind, levels, unit, what, group=None, sign=1):
         self.name, self.kind, self.levels, self.unit, self.what = name, kind, levels, unit, what
         self.group, self.sign = group, sign
+        # Bisecting a break: not where a level is whole bits or ticks (encoders: K = 3 is 4's 2 bits).
+        self.refine = group not in ("encoders", "latency")
 
     def walk_args(self, level, push_step):
         """The walk's options for this axis at this level (the realistic robot's at the start of a
@@ -242,3 +244,9 @@ def breaks(points):
         if lost is None and s["median_error_g"] is not None and s["median_error_g"] >= ERROR_LOST_G:
             lost = p["level"]
     return first_fall, broke, lost
+
+
+def survived(points, breaks_at):
+    """The largest level below the break (or of the axis, unbroken) at which no walk fell."""
+    held = [p["level"] for p in points if p["score"]["falls"] == 0 and (breaks_at is None or p["level"] < breaks_at)]
+    return max(held) if held else None

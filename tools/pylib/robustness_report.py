@@ -22,13 +22,14 @@ def unit_text(axis):
 
 def summary(result):
     lines = [
-        "| axis | unit | what 1× (or the unit) is | first falls at | breaks at (≥ 50 % falls) | adaptation lost at (median abs(p̂ − p) ≥ 50 g) | walked up to |",
-        "|---|---|---|---|---|---|---|",
+        "| axis | unit | what 1× (or the unit) is | no fall up to | first falls at | breaks at (≥ 50 % falls) | adaptation lost at (median abs(p̂ − p) ≥ 50 g) | walked up to |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     for ax in result["axes"]:
         top = ax["points"][-1]["level"] if ax["points"] else None
         lines.append(
-            f"| `{ax['name']}` | {unit_text(ax)} | {ax['what']} | {fmt(ax['first_fall'])} | {fmt(ax['breaks_at'])} | "
+            f"| `{ax['name']}` | {unit_text(ax)} | {ax['what']} | {fmt(ax['survived'])} | {fmt(ax['first_fall'])} | "
+            f"{fmt(ax['breaks_at'])} | "
             f"{fmt(ax['adaptation_lost_at'])} | {fmt(top)} ({ax['stopped']}) |"
         )
     return lines
