@@ -136,7 +136,7 @@ def write_doc(path, result, table_lines, figures):
     lines = [
         f"Made by `{result['command']}` at revision `{result['revision']}`: {result['walks_run']} walks in "
         f"{result['rounds']} rounds, **{result['wall_seconds']:.0f} s** wall ({result['engine_seconds']:.0f} s on the "
-        f"engine, {result['workers']} workers). Draw seed {result['draw_seed']}; robot seeds {seeds}; payloads {payloads}. "
+        f"engine, {result['workers']} worker{'' if result['workers'] == 1 else 's'}). Draw seed {result['draw_seed']}; robot seeds {seeds}; payloads {payloads}. "
         f"{result['steps']} steps a walk, pushes at step {result['push_step']}.",
         "",
         *summary(result),
