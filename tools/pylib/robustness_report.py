@@ -105,8 +105,9 @@ def plot(result, folder):
                 g.axvline(1, color="0.5", lw=0.8, ls=":")  # the realistic robot
                 if max(x) > 4:
                     g.set_xscale("symlog", linthresh=1)
-                    g.set_xticks(x)
-                    g.set_xticklabels([f"{v:g}" for v in x])
+                    ticks = [v for v in x if v in ax["ladder"]]  # not the bisections' (they would crowd)
+                    g.set_xticks(ticks)
+                    g.set_xticklabels([f"{v:g}" for v in ticks])
                 g.set_xlim(-0.1 * max(1, min(x[1:] or [1])), max(x) * 1.12)
             g.set_ylim(-3, 103)
             g.set_title(ax["name"], fontsize=9)
