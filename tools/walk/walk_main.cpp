@@ -46,6 +46,10 @@ int main(int argc, char** argv) {
        "joint velocities at a touchdown when filtering them: impact-map (default: the model's impact map of the "
        "pre-impact estimate) or filter (the filter follows the jump alone, a torque spike)",
        "HOW"},
+      {"motor-damping", true,
+       "with motor-side encoders: the collocated damping linear (default) or bounded (at 5% of each joint's torque "
+       "limit; docs/estimation.md)",
+       "HOW"},
       {"ground-slope", true,
        "the toe line's ground when estimating: level (default) or estimate (a slope, once the IMU offset is known)",
        "HOW"},
@@ -128,6 +132,10 @@ int main(int argc, char** argv) {
     return usageError("--estimation must be auto, measured or estimated");
   if (!parseTouchdownVelocity(args.string("touchdown-velocity", "impact-map"), o.estimation.impact_map_velocities))
     return usageError("--touchdown-velocity must be impact-map or filter");
+  const std::string damping = args.string("motor-damping", "linear");
+  if (damping != "linear" && damping != "bounded") return usageError("--motor-damping must be linear or bounded");
+  o.estimation.motor_damping_bound_fraction =
+      damping == "bounded" ? EstimationSettings::kBoundedMotorDampingFraction : 0.0;
   if (!parseGroundSlope(args.string("ground-slope", "level").c_str(), o.estimation.slope.enabled))
     return usageError("--ground-slope must be level or estimate");
   double firmware_latency = o.estimation.sensor_latency_ticks;
