@@ -23,7 +23,9 @@ constexpr double kRelativeTolerance = 0.30;
 constexpr double kFloorTolerance = 0.05;
 constexpr double kMaxImuOffset_rad = 0.2;
 constexpr double kMinImuOffsetSigma_rad = 2e-3;
-constexpr double kMaxPayloadBias_kg = 0.1;  // a quarter of the payload range: beyond it, not this robot
+constexpr double kMaxPayloadBias_kg = 0.2;  // half the payload range: beyond it, not this robot
+constexpr double kMinPayloadGain = 0.5, kMaxPayloadGain = 1.5;
+constexpr int kMaxAverageWindows = 16;  // Supervisor's ring
 
 void hashBytes(std::uint64_t& h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
@@ -146,6 +148,11 @@ class Reader {
     for (std::size_t i = 0; i < count; ++i) out[i] = it->numbers[i];
     return true;
   }
+  // A key the format has had from a later version on: absent keeps `out` (its default).
+  bool optionalNumber(const std::string& key, double& out) {
+    if (!t_.count(key)) return true;
+    return numbers(key, &out, 1);
+  }
   bool leftovers(std::string& error) const {
     for (const auto& [key, v] : t_)
       if (!used_.count(key)) return (error = "line " + std::to_string(v.line) + ": unknown key '" + key + "'"), false;
@@ -226,7 +233,14 @@ std::string formatRobotFile(const RobotFileContents& c) {
     << "offset_sigma_rad = " << number(c.identity.imu_offset_sigma_rad) << "\n\n"
     << "[supervisor]\n"
     << "payload_bias_kg = " << number(c.identity.payload_bias_kg) << "\n"
-    << "payload_bias_sigma_kg = " << number(c.identity.payload_bias_sigma_kg) << "\n\n"
+    << "payload_bias_sigma_kg = " << number(c.identity.payload_bias_sigma_kg) << "\n";
+  // Written only when not the defaults, so a file of one calibration load is as before.
+  if (c.identity.payload_gain != 1.0 || c.identity.payload_gain_sigma != 0.0)
+    o << "payload_gain = " << number(c.identity.payload_gain) << "\n"
+      << "payload_gain_sigma = " << number(c.identity.payload_gain_sigma) << "\n";
+  if (c.identity.estimate_average_windows != 1)
+    o << "average_windows = " << c.identity.estimate_average_windows << "\n";
+  o << "\n"
     << "[actuators]\n"
     << "torque_constant_scale = " << list(c.torque_constant_scale.begin(), c.torque_constant_scale.end()) << "\n"
     << "torque_constant_sigma = " << list(c.torque_constant_sigma.begin(), c.torque_constant_sigma.end()) << "\n"
@@ -286,7 +300,12 @@ bool checkPhysicalBounds(const RobotFileContents& c, std::string& error) {
     return (error = "[imu] offset_sigma_rad must be within [0, 0.2] rad"), false;
   if (!(std::abs(r.payload_bias_kg) <= kMaxPayloadBias_kg) ||
       !(r.payload_bias_sigma_kg >= 0.0 && r.payload_bias_sigma_kg <= kMaxPayloadBias_kg))
-    return (error = "[supervisor] payload_bias_kg and its sigma must be within 0.1 kg (the sigma >= 0)"), false;
+    return (error = "[supervisor] payload_bias_kg and its sigma must be within 0.2 kg (the sigma >= 0)"), false;
+  if (!(r.payload_gain > kMinPayloadGain && r.payload_gain < kMaxPayloadGain) ||
+      !(r.payload_gain_sigma >= 0.0 && r.payload_gain_sigma <= kMaxPayloadGain - kMinPayloadGain))
+    return (error = "[supervisor] payload_gain must be within (0.5, 1.5) and its sigma within [0, 1]"), false;
+  if (!(r.estimate_average_windows >= 1 && r.estimate_average_windows <= kMaxAverageWindows))
+    return (error = "[supervisor] average_windows must be a whole number in [1, 16]"), false;
   if (!(c.residual_rms_Nm >= 0.0 && std::isfinite(c.residual_rms_Nm)))
     return (error = "residual_rms_Nm must be finite and >= 0"), false;
   for (int j = 0; j < 6; ++j)
@@ -312,7 +331,7 @@ bool parseRobotFile(const std::string& text, RobotFileContents& c, std::string& 
   if (!readTable(text, table, error)) return false;
   Reader r(table);
   std::string format, hash;
-  double samples = 0, offset_known = 0;
+  double samples = 0, offset_known = 0, average_windows = 1;
   c = RobotFileContents{};
   const bool ok = r.string("format", format) && r.string("name", c.name) && r.string("model_hash", hash) &&
                   r.string("procedure", c.procedure) && r.numbers("samples", &samples, 1) &&
@@ -322,6 +341,9 @@ bool parseRobotFile(const std::string& text, RobotFileContents& c, std::string& 
                   r.numbers("imu.offset_sigma_rad", &c.identity.imu_offset_sigma_rad, 1) &&
                   r.numbers("supervisor.payload_bias_kg", &c.identity.payload_bias_kg, 1) &&
                   r.numbers("supervisor.payload_bias_sigma_kg", &c.identity.payload_bias_sigma_kg, 1) &&
+                  r.optionalNumber("supervisor.payload_gain", c.identity.payload_gain) &&
+                  r.optionalNumber("supervisor.payload_gain_sigma", c.identity.payload_gain_sigma) &&
+                  r.optionalNumber("supervisor.average_windows", average_windows) &&
                   r.numbers("actuators.torque_constant_scale", c.torque_constant_scale.data(), 6) &&
                   r.numbers("actuators.torque_constant_sigma", c.torque_constant_sigma.data(), 6) &&
                   r.numbers("actuators.friction_scale", c.friction_scale.data(), 6) &&
@@ -339,6 +361,10 @@ bool parseRobotFile(const std::string& text, RobotFileContents& c, std::string& 
   if (offset_known != 0 && offset_known != 1) return (error = "[imu] offset_known must be 0 or 1"), false;
   if (!(samples >= 0 && samples <= 2e9 && samples == std::floor(samples)))
     return (error = "samples must be a whole number >= 0"), false;
+  if (!(average_windows >= 1 && average_windows <= kMaxAverageWindows &&
+        average_windows == std::floor(average_windows)))
+    return (error = "[supervisor] average_windows must be a whole number in [1, 16]"), false;
+  c.identity.estimate_average_windows = static_cast<int>(average_windows);
   c.identity.imu_offset_known = offset_known == 1;
   c.samples = static_cast<int>(samples);
   c.identity.file_hash = fnv1a(text);
@@ -367,6 +393,11 @@ bool readRobotFileOption(cli::Args& args, RobotFileContents& out, bool& loaded, 
   if (!loadRobotFile(args.string("robot-file"), out, error)) return false;
   loaded = true;
   return true;
+}
+
+void applyRobotIdentity(const RobotIdentity& robot, SupervisorConfig& supervisor) {
+  supervisor.estimate_gain = robot.payload_gain;
+  supervisor.estimate_average_windows = robot.estimate_average_windows;
 }
 
 void applyRobotIdentity(const RobotIdentity& robot, EstimationSettings& estimation) {

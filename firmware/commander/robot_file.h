@@ -12,6 +12,7 @@
 #include "common/cli_args.h"
 #include "estimation/state_estimator.h"
 #include "model/robot_identity.h"
+#include "supervisor/supervisor_config.h"
 
 namespace biped {
 
@@ -51,5 +52,8 @@ bool readRobotFileOption(cli::Args& args, RobotFileContents& out, bool& loaded, 
 
 // What the robot file changes in the firmware's state estimate (the known mounting offset).
 void applyRobotIdentity(const RobotIdentity& robot, EstimationSettings& estimation);
+// And in the supervisor's configuration: the estimate's gain over the load and the mean over
+// settled windows (the bias itself reaches the supervisor with WalkingController::setRobot).
+void applyRobotIdentity(const RobotIdentity& robot, SupervisorConfig& supervisor);
 
 }  // namespace biped

@@ -24,6 +24,13 @@ struct RobotIdentity {
   // subtracts it from every estimate.
   double payload_bias_kg = 0.0;
   double payload_bias_sigma_kg = 0.0;
+  // When the bias changes with the load (calibrated at two loads): the estimate reads
+  // payload_bias_kg + payload_gain x p, payload_bias_kg then being its value at zero load.
+  double payload_gain = 1.0;
+  double payload_gain_sigma = 0.0;
+  // The supervisor decides on the mean of this many settled windows' estimates (1: each its own):
+  // commissioning sets it when the calibration's step-to-step spread is large.
+  int estimate_average_windows = 1;
   std::uint64_t file_hash = 0;  // FNV-1a of the robot file's bytes (telemetry names the file)
 
   const MassDistribution& forStance(int stance_leg) const { return pinned[stance_leg == 0 ? 0 : 1]; }

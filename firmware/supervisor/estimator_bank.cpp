@@ -4,10 +4,12 @@
 
 namespace biped {
 
-void EstimatorBank::reset(const double* candidates_kg, int count) {
+void EstimatorBank::reset(const double* candidates_kg, int count, double model_offset_kg, double model_gain) {
   count_ = count < 0 ? 0 : (count > kMaxCandidates ? kMaxCandidates : count);
+  const bool identity = model_offset_kg == 0.0 && model_gain == 1.0;
   for (int i = 0; i < count_; ++i) {
     candidates_[i] = candidates_kg[i];
+    model_kg_[i] = identity ? candidates_kg[i] : model_offset_kg + model_gain * candidates_kg[i];
     monitoring_[i] = 0.0;
     error_[i].setZero();
   }
@@ -41,7 +43,7 @@ void EstimatorBank::update(const DynamicsTerms<double>& terms, const Vec7<double
     solver_.prepare(terms, previous_u_);
     solver_ok_ = solver_.ok();
     if (solver_ok_) {
-      solver_.accelerations(candidates_.data(), count_, qdd_scratch_.begin());
+      solver_.accelerations(model_kg_.data(), count_, qdd_scratch_.begin());
       const double decay = std::exp(-lambda * dt);
       const double gain = lambda > 0.0 ? (1.0 - decay) / lambda : dt;
       const Vec7<double> measured = (qd - previous_qd_) / dt;
@@ -68,7 +70,7 @@ void EstimatorBank::update(const DynamicsTerms<double>& terms, const Vec7<double
   }
   solver_.prepare(terms, u);
   solver_ok_ = solver_.ok();
-  if (solver_ok_) solver_.accelerations(candidates_.data(), count_, qdd_start_.begin());
+  if (solver_ok_) solver_.accelerations(model_kg_.data(), count_, qdd_start_.begin());
   previous_qd_ = qd;
   previous_u_ = u;
   have_previous_ = solver_ok_;

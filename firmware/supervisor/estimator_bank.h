@@ -18,8 +18,11 @@ namespace biped {
 
 class EstimatorBank {
  public:
-  // Starts a new window: these candidates, every error and monitoring signal at zero.
-  void reset(const double* candidates_kg, int count);
+  // Starts a new window: these candidates, every error and monitoring signal at zero. The model
+  // predicts each candidate p with the payload model_offset_kg + model_gain x p: what the estimate
+  // reads when p is carried on a robot with that estimate bias and gain (its robot file; 0 and 1:
+  // the candidate itself, bit for bit).
+  void reset(const double* candidates_kg, int count, double model_offset_kg = 0.0, double model_gain = 1.0);
 
   // One tick at the measured state (terms computed there), with u the input applied from now
   // until the next tick. Accumulates the monitoring signals while `in_window`.
@@ -45,6 +48,7 @@ class EstimatorBank {
 
   int count() const { return count_; }
   double candidate(int i) const { return candidates_[i]; }
+  double modelPayload(int i) const { return model_kg_[i]; }
   double monitoring(int i) const { return monitoring_[i]; }
   double errorNorm(int i) const { return error_[i].norm(); }
   // Index of the smallest monitoring signal; ties go to the lighter candidate (deterministic).
@@ -60,6 +64,7 @@ class EstimatorBank {
   Vec7<double> previous_qd_ = Vec7<double>::Zero();
   Vec6<double> previous_u_ = Vec6<double>::Zero();
   std::array<double, kMaxCandidates> candidates_{};
+  std::array<double, kMaxCandidates> model_kg_{};  // the payload the model predicts each candidate with
   std::array<double, kMaxCandidates> monitoring_{};
   std::array<Vec7<double>, kMaxCandidates> error_{};
   std::array<Vec7<double>, kMaxCandidates> qdd_start_{};  // qdd_p at the start of the current tick

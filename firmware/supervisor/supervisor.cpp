@@ -106,6 +106,7 @@ SearchStrategy& Supervisor::strategy() {
 
 void Supervisor::startSearch() {
   strategy().start();
+  settled_estimates_count_ = 0;
   settled_ = false;
   settled_level_ = 0.0;
   settled_levels_.reset();
@@ -143,7 +144,7 @@ int Supervisor::onStepStart() {
   }
   double candidates[kMaxCandidates];
   const int n = strategy().candidates(candidates);
-  bank_.reset(candidates, n);
+  bank_.reset(candidates, n, estimate_bias_kg_, estimate_gain_);
   time_in_step_ = 0.0;
   window_s_ = config_.window_fraction * library_[active_].step_duration_s;
   window_closed_ = false;
@@ -198,11 +199,7 @@ double Supervisor::refineEstimate(int best) const {
   const double curvature = a - 2.0 * b + c;
   if (!(curvature > 0.0)) return m0;
   const double vertex = xm + 0.5 * h * (a - c) / curvature;
-  // A robot whose estimate reads below (above) the true load reaches a load at the range's end only
-  // below (above) it: the range the vertex may take is widened by the robot's estimate bias.
-  const double low = params::kPayloadMin_kg + std::min(estimate_bias_kg_, 0.0);
-  const double high = params::kPayloadMax_kg + std::max(estimate_bias_kg_, 0.0);
-  return std::clamp(std::clamp(vertex, m0 - 0.5 * h, m0 + 0.5 * h), low, high);
+  return std::clamp(std::clamp(vertex, m0 - 0.5 * h, m0 + 0.5 * h), params::kPayloadMin_kg, params::kPayloadMax_kg);
 }
 
 void Supervisor::closeWindow() {
@@ -214,8 +211,37 @@ void Supervisor::closeWindow() {
   p_hat_ = bank_.candidate(best);
   SearchStrategy& search = strategy();
   if (search.refinesEstimate()) p_hat_ = refineEstimate(best);
-  if (estimate_bias_kg_ != 0.0)
-    p_hat_ = std::clamp(p_hat_ - estimate_bias_kg_, params::kPayloadMin_kg, params::kPayloadMax_kg);
+  const double winner_level = bank_.monitoring(best);
+
+  bool restarted = false;
+  bool settled_window = false;  // this window's candidates were the settled search's
+  if (search.restarts()) {
+    if (settled_) {
+      if (restartDue(winner_level)) {
+        restart_pending_ = true;
+        restarted = true;
+      } else {
+        noteSettledLevel(winner_level);
+        settled_window = true;
+      }
+    }
+    if (!restarted && search.onWindow(bank_, best) && !settled_) {
+      settled_ = true;
+      settled_level_ = winner_level;
+      settled_levels_.add(winner_level);
+      settled_window = true;
+    }
+  }
+  // The robot file's mean over settled windows: the estimate of a payload the search has settled on
+  // is the mean of its last windows' (a restart starts again from this window's own).
+  if (average_windows_ > 1 && settled_window) {
+    settled_estimates_[settled_estimates_count_ % kMaxAveragedWindows] = p_hat_;
+    ++settled_estimates_count_;
+    const int used = std::min({settled_estimates_count_, average_windows_, kMaxAveragedWindows});
+    double sum = 0.0;
+    for (int i = 1; i <= used; ++i) sum += settled_estimates_[(settled_estimates_count_ - i) % kMaxAveragedWindows];
+    p_hat_ = sum / used;
+  }
   at_edge_ = sameMass(p_hat_, params::kPayloadMin_kg) || sameMass(p_hat_, params::kPayloadMax_kg);
   next_ = nearestController(p_hat_);
   // Hysteresis: a new controller must be closer to p_hat than the active one by a margin, so an
@@ -224,24 +250,6 @@ void Supervisor::closeWindow() {
       std::abs(p_hat_ - library_[active_].nominal_payload_kg) - std::abs(p_hat_ - library_[next_].nominal_payload_kg) <
           config_.switch_hysteresis_kg)
     next_ = active_;
-  const double winner_level = bank_.monitoring(best);
-
-  bool restarted = false;
-  if (search.restarts()) {
-    if (settled_) {
-      if (restartDue(winner_level)) {
-        restart_pending_ = true;
-        restarted = true;
-      } else {
-        noteSettledLevel(winner_level);
-      }
-    }
-    if (!restarted && search.onWindow(bank_, best) && !settled_) {
-      settled_ = true;
-      settled_level_ = winner_level;
-      settled_levels_.add(winner_level);
-    }
-  }
 
   WindowReport& w = last_window_;
   w.step = step_;

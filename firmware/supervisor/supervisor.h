@@ -53,10 +53,18 @@ class Supervisor {
     filtered_ = c != nullptr;
   }
   // The robot's own bias of the estimate (its robot file, from commissioning: what the estimate
-  // read above a known calibration load): subtracted from every window's estimate before the
-  // controller is chosen. The search itself runs unchanged on the model's candidates. 0: none.
-  void setEstimateBias(double kg) { estimate_bias_kg_ = kg; }
+  // reads above a known load, at zero load): the estimators predict each candidate payload p with
+  // bias + gain x p (the gain: SupervisorConfig::estimate_gain, the file's too), so the search,
+  // p_hat and the controller's choice are in the true payload's range. 0: none, and then neither
+  // the gain nor the mean over windows applies (no robot file, or another robot's).
+  void setEstimateBias(double kg) {
+    estimate_bias_kg_ = kg;
+    estimate_gain_ = kg != 0.0 ? config_.estimate_gain : 1.0;
+    average_windows_ = kg != 0.0 ? config_.estimate_average_windows : 1;
+  }
   double estimateBias() const { return estimate_bias_kg_; }
+  double estimateGain() const { return estimate_gain_; }
+  int averageWindows() const { return average_windows_; }
   // Fit unknown friction per candidate (EstimatorBank::setActuatorFit), from the next step on.
   void setActuatorFit(bool on) { bank_.setActuatorFit(on); }
   const SupervisorConfig& config() const { return config_; }
@@ -102,6 +110,12 @@ class Supervisor {
   bool window_open_step_ = false;  // a window was opened for the current step
   bool filtered_ = false;          // velocities through the estimate's filter: settle after impact
   double estimate_bias_kg_ = 0.0;
+  double estimate_gain_ = 1.0;
+  int average_windows_ = 1;
+  // The settled windows' estimates since the search (re)started, for the mean (a ring).
+  static constexpr int kMaxAveragedWindows = 16;
+  std::array<double, kMaxAveragedWindows> settled_estimates_{};
+  int settled_estimates_count_ = 0;
 
   // Search state: one strategy a mode (static memory), and the settle/restart bookkeeping.
   FixedControllerSearch fixed_search_;

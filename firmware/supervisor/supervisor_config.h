@@ -42,6 +42,13 @@ struct SupervisorConfig {
   // Fit unknown joint friction per candidate (actuator_fit.h) when the firmware estimates its
   // state from raw sensors; with the ideal SIL's exact state and model it stays off.
   bool fit_friction_when_estimating = true;
+  // The robot's own estimate correction beyond its bias (its robot file, from commissioning; both
+  // take effect only while an estimate bias is set, Supervisor::setEstimateBias): the estimate
+  // reads bias + estimate_gain x p on this robot, and the decision takes the mean of the last
+  // estimate_average_windows settled windows' estimates (1: each window's own; a restart of the
+  // search starts the mean again). Defaults: none (docs/commissioning.md, "The harsh robot").
+  double estimate_gain = 1.0;
+  int estimate_average_windows = 1;
 };
 
 }  // namespace biped

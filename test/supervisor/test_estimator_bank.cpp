@@ -43,6 +43,34 @@ TEST(EstimatorBank, TheTrueModelPredictsAHeldInputExactly) {
   EXPECT_LT(bank.monitoring(1), 1e-3 * bank.monitoring(2));
 }
 
+// Each candidate p is predicted with the payload offset + gain x p: a robot whose estimate reads
+// 0.05 + 1.5 p carrying 0.2 kg matches the candidate 0.1 kg, and offset 0, gain 1 is the candidate.
+TEST(EstimatorBank, CandidatesArePredictedWithTheRobotsOffsetAndGain) {
+  EstimatorBank bank;
+  const double c[3] = {0.0, 0.1, 0.2};
+  bank.reset(c, 3, 0.05, 1.5);
+  EXPECT_EQ(bank.candidate(1), 0.1);
+  EXPECT_NEAR(bank.modelPayload(1), 0.2, 1e-15);
+  Vec7<double> q = fixedQ(), qd = fixedQd();
+  const double dt = 1e-3, p_true = 0.2;
+  Vec6<double> u;
+  u << 5, -3, 2, 1, 0.5, -0.2;
+  for (int k = 0; k < 100; ++k) {
+    const DynamicsTerms<double> d = computeDynamicsTerms<double>(q, qd);
+    bank.update(d, qd, u, dt, 10.0, true);
+    for (int s = 0; s < 10; ++s) {
+      const StanceSolution<double> st = solveStance<double>(q, qd, u, p_true);
+      q += qd * 1e-4 + 0.5 * st.qdd * 1e-8;
+      qd += st.qdd * 1e-4;
+    }
+  }
+  EXPECT_EQ(bank.argmin(), 1);
+  EXPECT_LT(bank.monitoring(1), 1e-3 * bank.monitoring(0));
+  EstimatorBank plain;
+  plain.reset(c, 3, 0.0, 1.0);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(plain.modelPayload(i), c[i]);
+}
+
 TEST(Supervisor, MonitoringResetsAtEveryStep) {
   SupervisorConfig cfg;
   cfg.mode = SupervisorMode::kBank9;

@@ -98,5 +98,45 @@ TEST(SupervisorWalk, BracketReadaptsToPayloadChanges) {
   for (int k = 29; k < 34; ++k) EXPECT_EQ(r.steps[k].controller_index, 1) << "step " << k;
 }
 
+// A robot file's correction (commissioning): on the exact robot a file saying the estimate reads
+// 50 g + 1.25 p makes a carried 300 g read (0.3 - 0.05) / 1.25 = 200 g, and the controller follows.
+TEST(SupervisorWalk, RobotFileBiasAndGainMapTheEstimate) {
+  RobotIdentity robot;
+  robot.pinned[0] = robot.pinned[1] = pinnedMassDistribution();
+  robot.payload_bias_kg = 0.05;
+  robot.payload_gain = 1.25;
+  walk::WalkOptions o;
+  o.steps = 8;
+  o.payload = plant::PayloadSchedule(0.3);
+  o.supervisor.mode = SupervisorMode::kBracket;
+  o.robot_identity = &robot;
+  const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+  ASSERT_FALSE(r.fell) << r.fall_reason;
+  for (int k = 4; k < 8; ++k) {
+    EXPECT_NEAR(r.steps[k].p_hat_kg, 0.2, 3e-3) << "step " << k;  // the parabola between grid points
+    EXPECT_EQ(r.steps[k].controller_index, 4) << "step " << k;
+  }
+}
+
+// The mean over settled windows (a robot file's average_windows) starts again when the search
+// restarts: the payload changes of BracketReadaptsToPayloadChanges are followed as fast.
+TEST(SupervisorWalk, AveragedEstimateStillReadapts) {
+  RobotIdentity robot;
+  robot.pinned[0] = robot.pinned[1] = pinnedMassDistribution();
+  robot.payload_bias_kg = 0.01;  // the estimate reads 10 g heavy: 300 g reads 290, 50 g reads 40
+  robot.estimate_average_windows = 8;
+  walk::WalkOptions o;
+  o.steps = 34;
+  std::string error;
+  ASSERT_TRUE(plant::PayloadSchedule::parse("0:0,10:0.3,25:0.05", o.payload, error)) << error;
+  o.supervisor.mode = SupervisorMode::kBracket;
+  o.robot_identity = &robot;
+  const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
+  ASSERT_FALSE(r.fell) << r.fall_reason;
+  for (int k = 14; k < 25; ++k) EXPECT_EQ(r.steps[k].controller_index, 6) << "step " << k;
+  for (int k = 29; k < 34; ++k) EXPECT_EQ(r.steps[k].controller_index, 1) << "step " << k;
+  EXPECT_NEAR(r.steps[22].p_hat_kg, 0.29, 2e-3);
+}
+
 }  // namespace
 }  // namespace biped

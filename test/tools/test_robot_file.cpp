@@ -2,6 +2,8 @@
 // bounds, and a nominal identity changes nothing in the walking controller's tick.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "commander/robot_file.h"
 #include "gait_library.h"
 #include "walking/walking_controller.h"
@@ -70,6 +72,51 @@ TEST(RobotFile, RefusesValuesOutsidePhysicalBounds) {
   c = nominalContents();
   c.torque_constant_scale[2] = 3.0;
   EXPECT_FALSE(checkPhysicalBounds(c, error));
+}
+
+// The estimate's gain and the mean over windows (two calibration loads, the harsh robot): written
+// only when set, read back exactly; a file without them (one calibration load) reads the defaults.
+TEST(RobotFile, GainAndAverageWindowsAreOptionalKeys) {
+  RobotFileContents c = nominalContents();
+  const std::string plain = formatRobotFile(c);
+  EXPECT_EQ(plain.find("payload_gain"), std::string::npos);
+  EXPECT_EQ(plain.find("average_windows"), std::string::npos);
+  RobotFileContents back;
+  std::string error;
+  ASSERT_TRUE(parseRobotFile(plain, back, error)) << error;
+  EXPECT_EQ(back.identity.payload_gain, 1.0);
+  EXPECT_EQ(back.identity.estimate_average_windows, 1);
+  c.identity.payload_bias_kg = 0.15;  // within 0.2 kg since the harsh robot
+  c.identity.payload_gain = 1.2258537092221984;
+  c.identity.payload_gain_sigma = 0.0328;
+  c.identity.estimate_average_windows = 8;
+  const std::string text = formatRobotFile(c);
+  ASSERT_TRUE(parseRobotFile(text, back, error)) << error;
+  EXPECT_EQ(back.identity.payload_gain, c.identity.payload_gain);
+  EXPECT_EQ(back.identity.payload_gain_sigma, c.identity.payload_gain_sigma);
+  EXPECT_EQ(back.identity.estimate_average_windows, 8);
+  EXPECT_EQ(formatRobotFile(back), text);
+  SupervisorConfig sup;
+  applyRobotIdentity(back.identity, sup);
+  EXPECT_EQ(sup.estimate_gain, c.identity.payload_gain);
+  EXPECT_EQ(sup.estimate_average_windows, 8);
+  // Out of bounds.
+  for (double gain : {0.5, 1.5, std::nan("")}) {
+    c.identity.payload_gain = gain;
+    EXPECT_FALSE(checkPhysicalBounds(c, error)) << gain;
+  }
+  c.identity.payload_gain = 1.1;
+  c.identity.payload_bias_kg = 0.25;
+  EXPECT_FALSE(checkPhysicalBounds(c, error));
+  c.identity.payload_bias_kg = 0.0;
+  for (int n : {0, 17}) {
+    c.identity.estimate_average_windows = n;
+    EXPECT_FALSE(checkPhysicalBounds(c, error)) << n;
+  }
+  std::string half = plain;
+  half.replace(half.find("payload_bias_sigma_kg"), 0, "average_windows = 2.5\n");
+  EXPECT_FALSE(parseRobotFile(half, back, error));
+  EXPECT_NE(error.find("average_windows"), std::string::npos) << error;
 }
 
 TEST(RobotFile, RefusesMalformedText) {

@@ -61,7 +61,19 @@ int main(int argc, char** argv) {
       {"name", true, "the robot's name in the file (default: the profile and seed)", "TEXT"},
       {"loads-kg", true, "known loads of the identification walks, one walk each, fixed controller (default 0)",
        "LIST"},
-      {"calibration-kg", true, "known load of the calibration walk, supervisor in the loop (default 0.2)", "KG"},
+      {"calibration-kg", true,
+       "known load(s) of the calibration walk(s), supervisor in the loop (default 0.2); two or more loads, e.g. "
+       "0.1,0.3: the estimate's bias and its gain over the load (a robot whose bias changes with the load, e.g. "
+       "the harsh profile's)",
+       "KG[,KG...]"},
+      {"calibration-passes", true,
+       "walk the calibration loads this many times, each pass with the previous pass's fit (default 1 with one "
+       "load, 2 with more: the controller in the loop is then the load's)",
+       "N"},
+      {"average-windows", true,
+       "the supervisor decides on the mean of N settled windows' estimates (robot file; default 1), or auto: the "
+       "fewest (up to 8) whose mean spreads at most 4 g, from the calibration's step-to-step spread",
+       "N|auto"},
       {"supervisor", true, "the supervisor of the calibration walk: bracket (default), binary, bank9 or bank401",
        "MODE"},
       {"model", true,
@@ -69,6 +81,10 @@ int main(int argc, char** argv) {
        "and actuators, experimental)",
        "WHICH"},
       {"steps", true, "steps per commissioning walk (default 70)", "N"},
+      {"estimation", true,
+       "the firmware's state estimate in the walks, as walk's --estimation: auto (default), measured or estimated "
+       "(commission with the mode the robot will walk with)",
+       "MODE"},
       {"plant-dt", true, "plant integration step (default: the ODE plant's own)", "S"},
       {"log", true,
        "commission from recorded LCM logs instead of walking the simulated robot: identification walk(s) with "
@@ -83,7 +99,8 @@ int main(int argc, char** argv) {
       "(raw sensors and its own commands, never the plant's truth): 70 steps unloaded on the 0 g controller, then\n"
       "70 steps carrying a known calibration load with the supervisor in the loop. Writes a robot file with the\n"
       "IMU's mounting offset and the supervisor's estimate bias on this robot (what it read above the known\n"
-      "load), each with its 1-sigma uncertainty; the inertial fit of the bodies (base parameters), torque\n"
+      "load; with two loads its bias at zero load and its gain over the load), each with its 1-sigma\n"
+      "uncertainty; the inertial fit of the bodies (base parameters), torque\n"
       "constants and friction is printed, and written into the file only with --model identified\n"
       "(experimental: see docs/commissioning.md). firmware, walk, campaign, tools/sil and tools/replay load\n"
       "the file with --robot-file. Here the robot is the ODE plant with a robot profile (--robot, --robot-seed).\n"
@@ -114,19 +131,39 @@ int main(int argc, char** argv) {
   settings.steps = static_cast<int>(steps);
   if (!parseMasses(args.string("loads-kg", "0"), settings.loads_kg))
     return usageError("--loads-kg must be a comma-separated list of masses in [0, 0.4]");
-  if (!args.number("calibration-kg", 0.2, settings.calibration_kg)) return usageError(args.error());
-  if (!(settings.calibration_kg >= 0.05 && settings.calibration_kg <= 0.35))
-    return usageError("--calibration-kg must be within [0.05, 0.35] (the estimate clamps at the range's ends)");
+  if (!parseMasses(args.string("calibration-kg", "0.2"), settings.calibration_kg))
+    return usageError("--calibration-kg must be a comma-separated list of masses in [0.05, 0.35]");
+  for (double kg : settings.calibration_kg)
+    if (!(kg >= 0.05 && kg <= 0.35))
+      return usageError("--calibration-kg must be within [0.05, 0.35] (the estimate clamps at the range's ends)");
+  double passes = 0;
+  if (!args.number("calibration-passes", 0, passes)) return usageError(args.error());
+  if (args.has("calibration-passes") && !(passes >= 1 && passes <= 4 && passes == static_cast<int>(passes)))
+    return usageError("--calibration-passes must be a whole number in [1, 4]");
+  settings.calibration_passes = static_cast<int>(passes);
+  const std::string average = args.string("average-windows", "1");
+  if (average == "auto") {
+    settings.average_windows = 0;
+  } else {
+    char* end = nullptr;
+    const long n = std::strtol(average.c_str(), &end, 10);
+    if (average.empty() || *end != '\0' || n < 1 || n > 16)
+      return usageError("--average-windows must be auto or a whole number in [1, 16]");
+    settings.average_windows = static_cast<int>(n);
+  }
   if (args.has("log")) {
     if (args.has("robot") || args.has("robot-seed") || args.has("robot-groups") || args.has("loads-kg") ||
-        args.has("model") || args.has("steps"))
+        args.has("model") || args.has("steps") || args.has("average-windows") || args.has("calibration-passes") ||
+        args.has("estimation"))
       return usageError(
-          "--log fits from the logs: --robot, --robot-seed, --robot-groups, --loads-kg, --model and --steps "
-          "belong to the simulated walks");
+          "--log fits from the logs: --robot, --robot-seed, --robot-groups, --loads-kg, --model, --steps, "
+          "--average-windows, --calibration-passes and --estimation belong to the simulated walks");
+    if (settings.calibration_kg.size() != 1)
+      return usageError("--log: one calibration load (a gain over the load is fitted from simulated walks only)");
     commission::LogCommissionSettings ls;
     ls.logs = splitList(args.string("log"));
     ls.channel_prefix = args.string("channel-prefix");
-    ls.calibration_kg = settings.calibration_kg;
+    ls.calibration_kg = settings.calibration_kg.front();
     ls.progress = true;
     if (ls.logs.empty()) return usageError("--log needs at least one file");
     commission::LogCommissionResult lr;
@@ -151,6 +188,8 @@ int main(int argc, char** argv) {
     std::printf("  %.1f s walked in the logs\n", lr.walked_s);
     return 0;
   }
+  if (!parseEstimationMode(args.string("estimation", "auto").c_str(), settings.walk.estimation.mode))
+    return usageError("--estimation must be auto, measured or estimated");
   settings.walk.supervisor.mode = SupervisorMode::kBracket;
   if (!parseSupervisorMode(args.string("supervisor", "bracket").c_str(), settings.walk.supervisor.mode) ||
       settings.walk.supervisor.mode == SupervisorMode::kOff || settings.walk.supervisor.mode == SupervisorMode::kRandom)
@@ -203,9 +242,19 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < fit.residual_rms_per_coord.size(); ++i)
     std::printf(" %.3f->%.3f", fit.nominal_rms_per_coord[i], fit.residual_rms_per_coord[i]);
   std::printf("\n");
-  std::printf("  payload estimate bias %+.2f g (sigma %.2f g) from %zu calibration estimates\n",
-              c.identity.payload_bias_kg * 1e3, c.identity.payload_bias_sigma_kg * 1e3,
-              result.calibration_errors_kg.size());
+  for (const commission::CommissionResult::Calibration& k : result.calibrations)
+    std::printf("  calibration at %.0f g: the estimate read %+.2f g above it (sigma %.2f g, steps spread %.2f g)\n",
+                k.load_kg * 1e3, k.mean_error_kg * 1e3, k.sigma_kg * 1e3, k.spread_kg * 1e3);
+  if (result.calibrations.size() > 1)
+    std::printf("  payload estimate bias %+.2f g at zero load (sigma %.2f g), gain %.4f (sigma %.4f)\n",
+                c.identity.payload_bias_kg * 1e3, c.identity.payload_bias_sigma_kg * 1e3, c.identity.payload_gain,
+                c.identity.payload_gain_sigma);
+  else
+    std::printf("  payload estimate bias %+.2f g (sigma %.2f g) from %zu calibration estimates\n",
+                c.identity.payload_bias_kg * 1e3, c.identity.payload_bias_sigma_kg * 1e3,
+                result.calibration_errors_kg.size());
+  if (c.identity.estimate_average_windows != 1)
+    std::printf("  supervisor decides on the mean of %d settled windows\n", c.identity.estimate_average_windows);
   std::printf("  IMU mounting offset %+.5f rad (sigma %.5f)%s\n", c.identity.imu_offset_rad,
               c.identity.imu_offset_sigma_rad,
               c.identity.imu_offset_known ? "" : " (not estimated: the IMU gives the pitch exactly)");

@@ -92,6 +92,7 @@ WalkResult runWalk(const GaitParameters* library, int count, const WalkOptions& 
   } else {
     SupervisorConfig sup = o.supervisor;
     if (sup.mode == SupervisorMode::kOff) sup.fixed_controller = o.controller;
+    if (o.robot_identity) applyRobotIdentity(*o.robot_identity, sup);
     // The firmware's sensor latency is its own setting (--firmware-latency-ticks, default 1: the
     // robot's computer as designed), not the plant's: a real firmware is not told its robot's.
     EstimationSettings estimation = o.estimation;
