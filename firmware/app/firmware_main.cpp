@@ -97,6 +97,7 @@ int main(int argc, char** argv) {
   if (have_robot_file) {
     cfg.firmware.robot = &robot_file.identity;
     applyRobotIdentity(robot_file.identity, cfg.firmware.estimation);
+    applyRobotIdentity(robot_file.identity, cfg.firmware.supervisor);
   }
 
   // Start-up: the compiled gain library must be the one the generator wrote.

@@ -105,6 +105,7 @@ bool commissionFromLogs(const LogCommissionSettings& s, LogCommissionResult& out
   setup->robot_file.identity.payload_bias_kg = 0.0;
   setup->config.firmware.robot = &setup->robot_file.identity;
   applyRobotIdentity(setup->robot_file.identity, setup->config.firmware.estimation);
+  applyRobotIdentity(setup->robot_file.identity, setup->config.firmware.supervisor);
   std::int64_t safe_entries = 0;
   const replay::ReplayReport r =
       replay::runReplay(cal.run, setup->config, false,

@@ -55,6 +55,7 @@ bool setUpReplay(const RecordedRun& run, const std::string& firmware_args, const
   if (out.have_robot_file) {
     out.config.firmware.robot = &out.robot_file.identity;
     applyRobotIdentity(out.robot_file.identity, out.config.firmware.estimation);
+    applyRobotIdentity(out.robot_file.identity, out.config.firmware.supervisor);
   }
   // The file the options name may have changed since the run: the replay would then run another
   // robot than the log's without saying so. A counterfactual --robot-file is another robot on purpose.
