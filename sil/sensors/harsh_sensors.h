@@ -43,6 +43,12 @@ class ImpactVibration {
 // A contact switch in front of the bouncing one: closed when the normal force exceeds the
 // threshold, read lag_s late (the force's state at the newest sample at least lag_s old), and with
 // probability miss_prob at each closing a missed touchdown: it stays open until the force opens.
+// A missed touchdown is an impact's bounce: a foot on the ground at power-on (the first reading)
+// has had no impact, and its switch reads the load once the force passes the threshold, until the
+// foot first leaves the ground. (Before, a miss drawn there left the robot
+// with both switches open from power-on, a robot the firmware rightly refuses to arm, while the
+// SIL's start, a step already in motion, fell under the safe damping: harsh seeds 9948, 11330,
+// 13110, 13408.) The draw is made all the same, so every later closing draws what it drew before.
 class ThresholdContact {
  public:
   ThresholdContact(double threshold_N, double lag_s, double miss_prob, std::uint64_t seed)
@@ -51,7 +57,10 @@ class ThresholdContact {
     // With no threshold the exact contact (on the ground or loaded) is the raw state.
     bool raw = threshold_ > 0.0 ? force_N > threshold_ : exact_contact;
     if (raw && !last_raw_ && miss_ > 0.0) missed_ = std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < miss_;
-    if (!raw) missed_ = false;
+    if (!powered_) on_ground_since_power_on_ = exact_contact;
+    powered_ = true;
+    if (!exact_contact) on_ground_since_power_on_ = false;
+    if (!raw || on_ground_since_power_on_) missed_ = false;
     last_raw_ = raw;
     raw = raw && !missed_;
     if (!(lag_ > 0.0)) return raw;
@@ -65,7 +74,7 @@ class ThresholdContact {
 
  private:
   double threshold_, lag_, miss_;
-  bool last_raw_ = false, missed_ = false;
+  bool last_raw_ = false, missed_ = false, powered_ = false, on_ground_since_power_on_ = false;
   std::deque<std::pair<double, bool>> history_;
   std::mt19937_64 rng_;
 };

@@ -224,9 +224,10 @@ TEST(HarshSensors, ThresholdLagAndMissedTouchdowns) {
   EXPECT_TRUE(tick(200));
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(tick(0)) << i;
   EXPECT_FALSE(tick(0));
-  // Always missed: never closes, for any force; never missed with p = 0 (above).
+  // Always missed: never closes at a touchdown, for any force; never missed with p = 0 (above).
   ThresholdContact missing(30.0, 0.0, 1.0, 2);
-  for (int i = 0; i < 10; ++i) EXPECT_FALSE(missing.read(true, 300.0, 1e-3 * i));
+  EXPECT_FALSE(missing.read(false, 0.0, 0.0));
+  for (int i = 1; i < 10; ++i) EXPECT_FALSE(missing.read(true, 300.0, 1e-3 * i));
   // Off (all zero): the exact contact.
   ThresholdContact off(0.0, 0.0, 0.0, 3);
   EXPECT_TRUE(off.read(true, 0.0, 0.0));
@@ -239,6 +240,17 @@ TEST(HarshSensors, ThresholdLagAndMissedTouchdowns) {
     rare.read(false, 0.0, 2.0 * k + 1.0);
   }
   EXPECT_NEAR(missed / 5000.0, 0.02, 0.006);
+}
+
+// A foot loaded at power-on has had no touchdown to miss: its switch reads closed even when every
+// touchdown is missed (before: open from power-on, both switches open, and the SIL's start fell
+// under the safe damping waiting for an arming). Its next closing is a touchdown again.
+TEST(HarshSensors, AFootLoadedAtPowerOnReadsClosed) {
+  ThresholdContact missing(30.0, 0.0, 1.0, 5);
+  EXPECT_FALSE(missing.read(true, 10.0, 0.0));  // on the ground, the load still below the threshold
+  for (int i = 1; i < 10; ++i) EXPECT_TRUE(missing.read(true, 300.0, 1e-3 * i)) << i;
+  EXPECT_FALSE(missing.read(false, 0.0, 0.011));
+  EXPECT_FALSE(missing.read(true, 300.0, 0.012));  // a touchdown: missed
 }
 
 TEST(HarshSensors, TouchdownVibrationDecays) {
