@@ -74,11 +74,12 @@ TEST(CommissionHarsh, FlatHarshRobotIsCommissionedWithAGain) {
   const RobotIdentity& id = r.fit.contents.identity;
   EXPECT_TRUE(checkPhysicalBounds(r.fit.contents, error)) << error;
   ASSERT_EQ(r.calibrations.size(), 2u);
-  std::printf("calibrations: %+.1f g at 100 g, %+.1f g at 300 g (spread %.1f, %.1f g); bias %+.1f g, gain %.3f "
-              "(sigma %.3f), mean of %d windows\n",
-              1e3 * r.calibrations[0].mean_error_kg, 1e3 * r.calibrations[1].mean_error_kg,
-              1e3 * r.calibrations[0].spread_kg, 1e3 * r.calibrations[1].spread_kg, 1e3 * id.payload_bias_kg,
-              id.payload_gain, id.payload_gain_sigma, id.estimate_average_windows);
+  std::printf(
+      "calibrations: %+.1f g at 100 g, %+.1f g at 300 g (spread %.1f, %.1f g); bias %+.1f g, gain %.3f "
+      "(sigma %.3f), mean of %d windows\n",
+      1e3 * r.calibrations[0].mean_error_kg, 1e3 * r.calibrations[1].mean_error_kg, 1e3 * r.calibrations[0].spread_kg,
+      1e3 * r.calibrations[1].spread_kg, 1e3 * id.payload_bias_kg, id.payload_gain, id.payload_gain_sigma,
+      id.estimate_average_windows);
   EXPECT_GT(std::abs(id.payload_gain - 1.0), 2.0 * id.payload_gain_sigma) << "this robot's bias changes with the load";
   EXPECT_GT(id.estimate_average_windows, 1);
   const double before_low = walkBias(s.walk, nullptr, 0.07, 40), before_high = walkBias(s.walk, nullptr, 0.27, 40);
