@@ -204,6 +204,7 @@ void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
   const std::int64_t start = monotonicNs();
   const std::int64_t end = config_.duration_s > 0 ? start + static_cast<std::int64_t>(config_.duration_s * 1e9) : 0;
   std::int64_t deadline = start + period;
+  const std::int64_t wake_early_ns = static_cast<std::int64_t>(config_.wake_early_us * 1e3);
   while (keep_running.load(std::memory_order_relaxed) && (end == 0 || monotonicNs() < end)) {
     std::int64_t wake;
     if (config_.clock == ClockMode::kLockstep) {
@@ -211,8 +212,11 @@ void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
       wake = monotonicNs();
       deadline = wake;  // lockstep: the state's arrival is the tick's deadline
     } else {
-      if (!sleepUntil(deadline, keep_running)) break;  // stopped: no tick, no latency sample
+      if (!sleepUntil(deadline - wake_early_ns, keep_running)) break;  // stopped: no tick, no latency sample
       wake = monotonicNs();
+      // The spin holds the CPU at the loop's priority: the receive thread waits behind it as it
+      // waits behind a tick (a state arriving in the margin is read by the next tick).
+      while (wake < deadline) wake = monotonicNs();
       timing_.addWakeup(static_cast<double>(wake - deadline) * 1e-3);
     }
     tickOnce(deadline, wake);

@@ -32,6 +32,11 @@ struct LoopConfig {
   ClockMode clock = ClockMode::kTimed;
   double duration_s = 0.0;  // 0: until stopped
   CommandSend command_send = CommandSend::kLoop;
+  // Timed clock: sleep until this long before each deadline, then spin to it (0: sleep to the
+  // deadline). The machine's wake-up lateness then stays out of the tick up to this margin, at the
+  // cost of the spin's CPU time (docs/timing.md, "Waking early"). At most kMaxWakeEarlyUs.
+  double wake_early_us = 0.0;
+  static constexpr double kMaxWakeEarlyUs = 200.0;
   OperatorKeyRing operator_keys;  // ARM/DISARM, and states, must be signed with one of these (none:
                                   // every command rejected, states taken unsigned)
   AuthWindow auth_window;         // how far a signed message's timestamp may be from the firmware's clock

@@ -26,6 +26,10 @@ std::vector<cli::OptionSpec> firmwareOptionSpecs() {
        "who sends the motor command: loop (the loop thread, default) or thread (a sender thread at the loop's "
        "priority, fed through a lock-free slot; docs/timing.md)",
        "WHO"},
+      {"wake-early-us", true,
+       "timed clock: wake this long before each deadline and spin to it, so the machine's wake-up lateness "
+       "stays out of the tick (0-200, default 0: sleep to the deadline; docs/timing.md)",
+       "US"},
       {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
       {"cpu", true, "pin the loop to this CPU", "N"},
       {"stale-ms", true,
@@ -141,6 +145,11 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
     cfg.command_send = CommandSend::kThread;
   else if (command_send != "loop")
     return fail(error, "--command-send must be loop or thread");
+  if (!args.number("wake-early-us", 0.0, cfg.wake_early_us)) return fail(error, args.error());
+  if (!(cfg.wake_early_us >= 0 && cfg.wake_early_us <= LoopConfig::kMaxWakeEarlyUs))
+    return fail(error, "--wake-early-us must be in [0, 200]");
+  if (cfg.wake_early_us > 0 && cfg.clock != ClockMode::kTimed)
+    return fail(error, "--wake-early-us needs the timed clock");
   const std::string safe = args.string("safe-mode", "damping");
   if (safe == "zero")
     cfg.firmware.safe_action = SafeAction::kZeroTorque;
@@ -167,7 +176,7 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
   cfg.firmware.estimation.sensor_latency_ticks = static_cast<int>(latency);
   if (args.has("speed")) {
     const SpeedLibrary& lib = gains::kSpeedLibrary;
-    const double lo = lib.speeds[0], hi = lib.speeds[lib.speed_count - 1];
+    const double lo = lib.minSpeed(), hi = lib.maxSpeed();
     if (!args.number("speed", 0, cfg.firmware.initial_speed_mps)) return fail(error, args.error());
     if (!(cfg.firmware.initial_speed_mps >= lo && cfg.firmware.initial_speed_mps <= hi))
       return fail(error, "--speed must be within the speed library's range [" + std::to_string(lo) + ", " +

@@ -84,7 +84,7 @@ void writeFirmwareStats(std::ostream& out, const FirmwareLoop& loop, const LoopC
     const TickPhase ph = static_cast<TickPhase>(p);
     histogramStat(w, tickPhaseName(ph), loop.profile().stat(ph), loop.profile().histogram(ph), false, false);
   }
-  w.endObject().field("command_send", commandSendName(cfg.command_send));
+  w.endObject().field("command_send", commandSendName(cfg.command_send)).field("wake_early_us", cfg.wake_early_us);
   // Wake-up to the end of the command's send, and the send (encode + lcm_publish), either thread.
   const CommandTiming& command = loop.commandTiming();
   histogramStat(w, "command_latency_us", command.latency, command.latency_hist, false, true);

@@ -94,10 +94,8 @@ class FirmwareCore {
   }
   bool takesSpeedCommands() const { return config_.speed_library != nullptr; }
   // The speed range a command must lie in (0, 0 without a speed library).
-  double minSpeed() const { return takesSpeedCommands() ? config_.speed_library->speeds[0] : 0.0; }
-  double maxSpeed() const {
-    return takesSpeedCommands() ? config_.speed_library->speeds[config_.speed_library->speed_count - 1] : 0.0;
-  }
+  double minSpeed() const { return takesSpeedCommands() ? config_.speed_library->minSpeed() : 0.0; }
+  double maxSpeed() const { return takesSpeedCommands() ? config_.speed_library->maxSpeed() : 0.0; }
   void reportFault(Trip t) { pending_fault_ = t; }      // overruns, clock and receive errors
   Trip pendingFault() const { return pending_fault_; }  // what the next tick will take (recorded for replay)
 

@@ -15,6 +15,8 @@ struct SpeedLibrary {
   const double* speeds;               // ascending, m/s
   int speed_count;
   int gait_count;
+  double minSpeed() const { return speeds[0]; }  // the range a speed command must lie in
+  double maxSpeed() const { return speeds[speed_count - 1]; }
 };
 
 // Where a speed falls: rows lower and lower + 1 (equal at the ends), weight of the upper one.

@@ -125,7 +125,7 @@ WalkingController::Tick WalkingController::tick(const SensedState& sensed, doubl
     active_ = supervisor_.onStepStart();
     if (speed_library_) {
       const SpeedLibrary& lib = *speed_library_;
-      gait_speed_ = regulator_.startStep(speed_command_, lib.speeds[0], lib.speeds[lib.speed_count - 1]);
+      gait_speed_ = regulator_.startStep(speed_command_, lib.minSpeed(), lib.maxSpeed());
       step_command_ = regulator_.command();
       interpolateGait(*speed_library_, gait_speed_, active_, gait_);
       supervisor_.setStepDuration(gait_.step_duration_s);  // the window follows the step's length

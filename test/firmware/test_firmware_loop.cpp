@@ -109,7 +109,8 @@ struct Sleeper {
   }
 };
 
-void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend send = CommandSend::kLoop) {
+void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend send = CommandSend::kLoop,
+              double wake_early_us = 0.0) {
   const std::vector<SensedState>& walk = recordedWalk(seconds + 1.0);
   ASSERT_GE(walk.size(), static_cast<std::size_t>(seconds * 1000));
   LoopConfig cfg;
@@ -121,6 +122,7 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend s
   cfg.firmware.stale_ms = 200;  // the replay is a best-effort thread
   cfg.firmware.arm_at_start = true;
   cfg.command_send = send;
+  cfg.wake_early_us = wake_early_us;
   FirmwareLoop loop(gains::kGaits, gains::kGaitCount, gains::kLibraryHash, cfg);
   std::string error;
   ASSERT_TRUE(loop.start(error)) << error;
@@ -210,6 +212,10 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend s
   }
   EXPECT_LE(static_cast<double>(loop.commandsSuperseded()),
             0.01 * expected + static_cast<double>(sleeper.lost_periods));
+  // Waking early, the spin ends at the deadline: no tick ever starts before it.
+  if (wake_early_us > 0) {
+    EXPECT_GE(t.latency().min, 0.0);
+  }
 }
 
 TEST(FirmwareLoop, WalksAtOneKilohertzWithoutAllocating) { runTimed(1000, 4, SupervisorMode::kBracket); }
@@ -217,6 +223,9 @@ TEST(FirmwareLoop, WalksWithTheDenseBank) { runTimed(1000, 3, SupervisorMode::kB
 TEST(FirmwareLoop, WalksAtTwoKilohertz) { runTimed(2000, 3, SupervisorMode::kBracket); }
 TEST(FirmwareLoop, WalksWithTheCommandSenderThread) {
   runTimed(1000, 3, SupervisorMode::kBracket, CommandSend::kThread);
+}
+TEST(FirmwareLoop, WalksWakingEarlyAndSpinningToTheDeadline) {
+  runTimed(1000, 3, SupervisorMode::kBracket, CommandSend::kThread, 50.0);
 }
 
 }  // namespace

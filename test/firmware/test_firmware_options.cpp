@@ -67,6 +67,13 @@ TEST(FirmwareOptions, BadValuesAreUsageErrors) {
   EXPECT_FALSE(configFrom({"--controller", "99"}, cfg, error));
   EXPECT_FALSE(configFrom({"--rate-hz", "100"}, cfg, error));
   EXPECT_FALSE(configFrom({"--clock", "sundial"}, cfg, error));
+  EXPECT_FALSE(configFrom({"--wake-early-us", "500"}, cfg, error));
+  EXPECT_FALSE(configFrom({"--wake-early-us", "-1"}, cfg, error));
+  EXPECT_FALSE(configFrom({"--wake-early-us", "30", "--clock", "lockstep"}, cfg, error));
+  EXPECT_NE(error.find("timed clock"), std::string::npos) << error;
+  cfg = LoopConfig{};
+  ASSERT_TRUE(configFrom({"--wake-early-us", "30"}, cfg, error)) << error;
+  EXPECT_DOUBLE_EQ(cfg.wake_early_us, 30.0);
 }
 
 }  // namespace
