@@ -1,5 +1,6 @@
 #include "app/firmware_loop.h"
 
+#include <sched.h>
 #include <time.h>
 
 #include <algorithm>
@@ -222,6 +223,9 @@ void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
     tickOnce(deadline, wake);
     const std::int64_t done = monotonicNs();
     timing_.addExecution(static_cast<double>(done - wake) * 1e-3);
+    // The tick is over: the sender (equal priority, woken by the post) runs now rather than after
+    // this thread has armed its next sleep's timer, a VM exit on the command's path.
+    if (threadSend()) sched_yield();
     if (config_.clock == ClockMode::kTimed) {
       deadline += period;
       if (done > deadline) {

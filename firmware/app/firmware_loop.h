@@ -37,6 +37,11 @@ struct LoopConfig {
   // cost of the spin's CPU time (docs/timing.md, "Waking early"). At most kMaxWakeEarlyUs.
   double wake_early_us = 0.0;
   static constexpr double kMaxWakeEarlyUs = 200.0;
+  // The firmware binary's defaults on the timed clock (firmware_options.cpp): the pair that meets
+  // both timing comparisons of docs/timing.md; lockstep keeps the loop's own send and no spin
+  // (its tick starts when the state arrives: there is no deadline to wake early for).
+  static constexpr CommandSend kTimedDefaultCommandSend = CommandSend::kThread;
+  static constexpr double kTimedDefaultWakeEarlyUs = 30.0;
   OperatorKeyRing operator_keys;  // ARM/DISARM, and states, must be signed with one of these (none:
                                   // every command rejected, states taken unsigned)
   AuthWindow auth_window;         // how far a signed message's timestamp may be from the firmware's clock

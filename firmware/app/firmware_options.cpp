@@ -23,12 +23,12 @@ std::vector<cli::OptionSpec> firmwareOptionSpecs() {
       {"rate-hz", true, "control rate, 500-5000 (default 1000)", "HZ"},
       {"clock", true, "timed (hard timed loop, default) or lockstep (one tick per state)", "MODE"},
       {"command-send", true,
-       "who sends the motor command: loop (the loop thread, default) or thread (a sender thread at the loop's "
-       "priority, fed through a lock-free slot; docs/timing.md)",
+       "who sends the motor command: thread (a sender thread at the loop's priority, fed through a lock-free "
+       "slot; the timed clock's default) or loop (the loop thread; the lockstep default); docs/timing.md",
        "WHO"},
       {"wake-early-us", true,
        "timed clock: wake this long before each deadline and spin to it, so the machine's wake-up lateness "
-       "stays out of the tick (0-200, default 0: sleep to the deadline; docs/timing.md)",
+       "stays out of the tick (0-200; default 30 on the timed clock, 0 in lockstep; docs/timing.md)",
        "US"},
       {"rt", false, "ask for SCHED_FIFO and mlockall (reports what it got)", ""},
       {"cpu", true, "pin the loop to this CPU", "N"},
@@ -140,12 +140,15 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
     cfg.clock = ClockMode::kLockstep;
   else if (clock != "timed")
     return fail(error, "--clock must be timed or lockstep");
-  const std::string command_send = args.string("command-send", "loop");
+  const bool timed = cfg.clock == ClockMode::kTimed;
+  const std::string command_send =
+      args.string("command-send", commandSendName(timed ? LoopConfig::kTimedDefaultCommandSend : CommandSend::kLoop));
   if (command_send == "thread")
     cfg.command_send = CommandSend::kThread;
   else if (command_send != "loop")
     return fail(error, "--command-send must be loop or thread");
-  if (!args.number("wake-early-us", 0.0, cfg.wake_early_us)) return fail(error, args.error());
+  if (!args.number("wake-early-us", timed ? LoopConfig::kTimedDefaultWakeEarlyUs : 0.0, cfg.wake_early_us))
+    return fail(error, args.error());
   if (!(cfg.wake_early_us >= 0 && cfg.wake_early_us <= LoopConfig::kMaxWakeEarlyUs))
     return fail(error, "--wake-early-us must be in [0, 200]");
   if (cfg.wake_early_us > 0 && cfg.clock != ClockMode::kTimed)

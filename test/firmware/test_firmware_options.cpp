@@ -51,12 +51,21 @@ TEST(FirmwareOptions, ConfigurationAsTheFirmwareRunsIt) {
   EXPECT_EQ(cfg.firmware.supervisor.mode, SupervisorMode::kBank9);
   EXPECT_EQ(cfg.firmware.supervisor.dwell_steps, 2);
   EXPECT_EQ(coreConfig(cfg).stale_tick_cap_ms, 0.0);  // lockstep: uncapped
+  EXPECT_EQ(cfg.command_send, CommandSend::kLoop);    // lockstep: the loop sends, no spin
+  EXPECT_EQ(cfg.wake_early_us, 0.0);
   // A later option wins (what replay --with relies on); the timed loop caps silence at 2 periods.
   cfg = LoopConfig{};
   ASSERT_TRUE(configFrom({"--supervisor", "bank9", "--supervisor", "off", "--rate-hz", "2000"}, cfg, error)) << error;
   EXPECT_EQ(cfg.firmware.supervisor.mode, SupervisorMode::kOff);
   EXPECT_EQ(cfg.firmware.stale_ms, kTimedStaleMs);
   EXPECT_DOUBLE_EQ(coreConfig(cfg).stale_tick_cap_ms, 1.0);
+  // The timed clock's defaults: the sender thread and a 30 us early wake-up (docs/timing.md).
+  EXPECT_EQ(cfg.command_send, CommandSend::kThread);
+  EXPECT_DOUBLE_EQ(cfg.wake_early_us, 30.0);
+  cfg = LoopConfig{};
+  ASSERT_TRUE(configFrom({"--command-send", "loop", "--wake-early-us", "0"}, cfg, error)) << error;
+  EXPECT_EQ(cfg.command_send, CommandSend::kLoop);
+  EXPECT_EQ(cfg.wake_early_us, 0.0);
 }
 
 TEST(FirmwareOptions, BadValuesAreUsageErrors) {
