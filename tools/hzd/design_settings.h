@@ -23,6 +23,8 @@ struct DesignSettings {
   int max_outer_iterations = 12;       // augmented Lagrangian updates
   int max_inner_iterations = 200;      // Ceres iterations per update
   double constraint_tolerance = 1e-6;  // scaled violation accepted as feasible
+  // Converged: feasible and the cost per metre changed by at most this share over the last update.
+  double cost_tolerance = 1e-7;
 };
 
 }  // namespace biped::hzd

@@ -161,7 +161,8 @@ DesignResult designGait(const DesignSettings& settings, const std::vector<double
     }
     if (result.max_violation > 0.25 * previous_violation) mu = std::min(mu * 5.0, 1e6);
     const double cost = result.orbit.cost_u2 / result.orbit.shape.step_length;
-    const bool converged = result.feasible && outer >= 3 && std::abs(cost - previous_cost) <= 1e-7 * std::abs(cost);
+    const bool converged =
+        result.feasible && outer >= 3 && std::abs(cost - previous_cost) <= settings.cost_tolerance * std::abs(cost);
     previous_violation = result.max_violation;
     previous_cost = cost;
     if (converged) break;

@@ -136,7 +136,11 @@ void writeGaitTable(std::ostream& o, const GaitTable& t) {
     << ", \"torque_reference_Nm\": " << json::number(s.torque_reference_Nm)
     << ", \"rotor_scale\": " << json::number(s.rotor_scale) << ", \"max_outer_iterations\": " << s.max_outer_iterations
     << ", \"max_inner_iterations\": " << s.max_inner_iterations
-    << ", \"constraint_tolerance\": " << json::number(s.constraint_tolerance) << "}}\n";
+    << ", \"constraint_tolerance\": " << json::number(s.constraint_tolerance);
+  // Written only when not the default, so that the tables designed before it are unchanged.
+  if (s.cost_tolerance != DesignSettings{}.cost_tolerance)
+    o << ", \"cost_tolerance\": " << json::number(s.cost_tolerance);
+  o << "}}\n";
   o << "}\n";
 }
 
@@ -200,6 +204,7 @@ bool readTable(const std::string& path, const nlohmann::json& v, GaitTable& t, s
   t.settings.max_outer_iterations = opt.at("max_outer_iterations").get<int>();
   t.settings.max_inner_iterations = opt.at("max_inner_iterations").get<int>();
   t.settings.constraint_tolerance = opt.at("constraint_tolerance").get<double>();
+  t.settings.cost_tolerance = optional("cost_tolerance", defaults.cost_tolerance);
   if (t.settings.intervals < 2) {
     error = path + ": tool.options.intervals missing or too small";
     return false;

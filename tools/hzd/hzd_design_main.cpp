@@ -29,6 +29,10 @@ int main(int argc, char** argv) {
        {"min-speed", true, "average speed band, lower end (default 0.6)", "M/S"},
        {"max-speed", true, "average speed band, upper end (default 0.9)", "M/S"},
        {"min-normal-force", true, "stance normal force floor (default 100)", "N"},
+       {"max-outer-iterations", true, "augmented Lagrangian updates at most (default 12)", "N"},
+       {"max-inner-iterations", true, "Ceres iterations per update at most (default 200)", "N"},
+       {"cost-tolerance", true,
+        "converged when feasible and the cost changed by at most this share in an update (default 1e-7)", "F"},
        {"rotor-scale", true,
         "share of the reflected rotor inertia in the design model, in [0, 1] (default 1: the robot); "
         "below 1 only as a continuation step, written but not checked on the reference plant",
@@ -51,12 +55,16 @@ int main(int argc, char** argv) {
   hzd::DesignSettings cfg;
   hzd::FeedbackGains gains;
   double degree = 5, intervals = 20;
+  double max_outer = cfg.max_outer_iterations, max_inner = cfg.max_inner_iterations;
   if (!args.number("payload-kg", 0.0, cfg.payload_kg) || !args.number("degree", 5, degree) ||
       !args.number("intervals", 20, intervals) || !args.number("kp", gains.kp, gains.kp) ||
       !args.number("kd", gains.kd, gains.kd) || !args.number("min-speed", cfg.min_speed_mps, cfg.min_speed_mps) ||
       !args.number("max-speed", cfg.max_speed_mps, cfg.max_speed_mps) ||
       !args.number("min-normal-force", cfg.min_normal_force_N, cfg.min_normal_force_N) ||
-      !args.number("rotor-scale", cfg.rotor_scale, cfg.rotor_scale))
+      !args.number("rotor-scale", cfg.rotor_scale, cfg.rotor_scale) ||
+      !args.number("max-outer-iterations", max_outer, max_outer) ||
+      !args.number("max-inner-iterations", max_inner, max_inner) ||
+      !args.number("cost-tolerance", cfg.cost_tolerance, cfg.cost_tolerance))
     return usageError(args.error());
   if (!args.has("payload-kg") && !args.has("repeat")) return usageError("--payload-kg is required");
   if (!args.has("out")) return usageError("--out is required");
@@ -70,11 +78,18 @@ int main(int argc, char** argv) {
     return usageError("--degree must be an integer in [5, " + std::to_string(kMaxBezierDegree) + "]");
   if (intervals < 4 || intervals > 200 || intervals != static_cast<int>(intervals))
     return usageError("--intervals must be an integer in [4, 200]");
+  if (max_outer < 1 || max_outer > 100 || max_outer != static_cast<int>(max_outer) || max_inner < 1 ||
+      max_inner > 10000 || max_inner != static_cast<int>(max_inner))
+    return usageError("--max-outer-iterations must be an integer in [1, 100], --max-inner-iterations in [1, 10000]");
+  if (!(cfg.cost_tolerance > 0.0 && cfg.cost_tolerance < 0.01))
+    return usageError("--cost-tolerance must be in (0, 0.01)");
   if (gains.kp <= 0 || gains.kd <= 0) return usageError("--kp and --kd must be positive");
   if (cfg.min_speed_mps >= cfg.max_speed_mps) return usageError("--min-speed must be below --max-speed");
   if (!(cfg.rotor_scale >= 0.0 && cfg.rotor_scale <= 1.0)) return usageError("--rotor-scale must be within [0, 1]");
   cfg.degree = static_cast<int>(degree);
   cfg.intervals = static_cast<int>(intervals);
+  cfg.max_outer_iterations = static_cast<int>(max_outer);
+  cfg.max_inner_iterations = static_cast<int>(max_inner);
   std::ostream* progress = args.has("quiet") ? nullptr : &std::cerr;
 
   std::vector<double> x0 = hzd::defaultInitialGuess(cfg.degree);
