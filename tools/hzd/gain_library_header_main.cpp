@@ -80,7 +80,9 @@ bool writeSpeedLibrary(const std::vector<biped::hzd::GaitTable>& tables, double 
   std::vector<double> speeds;
   std::vector<std::vector<GaitParameters>> rows;
   for (const auto& t : tables) {
-    const double speed = std::round(t.speed_mps * 1000.0) / 1000.0;
+    // The speed a table was designed for, its band's lower end: an optimum at the band's upper end
+    // (0.2005 m/s for 0.2) must not round into a row of its own.
+    const double speed = std::round(t.settings.min_speed_mps * 1000.0) / 1000.0;
     const auto at = std::lower_bound(speeds.begin(), speeds.end(), speed);
     const auto r = at - speeds.begin();
     if (at == speeds.end() || *at != speed) {
