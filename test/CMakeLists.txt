@@ -53,6 +53,8 @@ project_gtest(test_gait_interpolation unit control/test_gait_interpolation.cpp L
 if(NOT CMAKE_CROSSCOMPILING) # hzd_design needs Ceres, which a cross build has not
   project_gtest(test_gain_library integration gains/test_gain_library.cpp LIBS hzd_design gain_library)
   target_compile_definitions(test_gain_library PRIVATE GAINS_DIR="${CMAKE_SOURCE_DIR}/gains")
+  project_gtest(test_speed_library integration gains/test_speed_library.cpp LIBS hzd_design gain_library)
+  target_compile_definitions(test_speed_library PRIVATE GAINS_DIR="${CMAKE_SOURCE_DIR}/gains")
 endif()
 
 project_gtest(test_walk integration tools/test_walk.cpp LIBS walk_session gain_library nlohmann_json::nlohmann_json)
