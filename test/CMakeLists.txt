@@ -131,6 +131,8 @@ add_test(NAME sil_realistic_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/realist
 set_tests_properties(sil_realistic_walk PROPERTIES LABELS sil TIMEOUT 300)
 add_test(NAME sil_harsh_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/harsh_walk.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(sil_harsh_walk PROPERTIES LABELS sil TIMEOUT 300)
+add_test(NAME sil_harsh_slope_walk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sil/harsh_slope_walk.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(sil_harsh_slope_walk PROPERTIES LABELS sil TIMEOUT 300)
 add_executable(foreign-state sil/foreign_state_main.cpp)
 target_link_libraries(foreign-state PRIVATE lcmtypes_cpp message_auth project_warnings)
 add_test(NAME sil_input_restarts COMMAND ${NETNS_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/sil/sil_input_restarts.sh ${CMAKE_BINARY_DIR}/bin)

@@ -65,7 +65,8 @@ std::vector<cli::OptionSpec> firmwareOptionSpecs() {
        "limit: no torque spike at touchdown on compliant gears, but harsh robots fall downhill; docs/estimation.md)",
        "HOW"},
       {"ground-slope", true,
-       "the toe line's ground when estimating: level (default) or estimate (a slope, once the IMU offset is known: "
+       "the toe line's ground when estimating: auto (default: the slope estimated once the IMU offset is known, taken "
+       "off the toe line beyond 0.5 degrees), estimate (always) or level (the toe line is the horizon; "
        "docs/estimation.md, Slopes)",
        "HOW"},
       {"estimation", true,
@@ -158,8 +159,9 @@ bool firmwareConfigFromArgs(cli::Args& args, int gait_count, LoopConfig& cfg, st
   if (damping != "linear" && damping != "bounded") return fail(error, "--motor-damping must be linear or bounded");
   cfg.firmware.estimation.motor_damping_bound_fraction =
       damping == "bounded" ? EstimationSettings::kBoundedMotorDampingFraction : 0.0;
-  if (!parseGroundSlope(args.string("ground-slope", "level").c_str(), cfg.firmware.estimation.slope.enabled))
-    return fail(error, "--ground-slope must be level or estimate");
+  if (!parseGroundSlope(args.string("ground-slope", groundSlopeName(GroundSlopeSettings{})).c_str(),
+                        cfg.firmware.estimation.slope))
+    return fail(error, "--ground-slope must be auto, estimate or level");
   double latency = cfg.firmware.estimation.sensor_latency_ticks;
   if (!args.number("sensor-latency-ticks", latency, latency) || latency < 0 || latency > 3 ||
       latency != static_cast<int>(latency))

@@ -1,10 +1,10 @@
 // The ground's slope along the walk, from the toe line at each touchdown (docs/estimation.md,
-// "Slopes"). The toe line gives the pitch that puts both toes at one height: on a slope that is
-// the pitch plus the slope (the line between the toes is the ground's, not the horizon's), while
-// the IMU gives the pitch plus its mounting offset. Only their difference is observable, so the
-// slope is estimated only where the offset is known (a robot file, or learned on level ground):
-// a scalar random walk, one step a touchdown, updated from the toe line's disagreement with the
-// pitch filter. Static memory, no allocation.
+// "Slopes"; the default, auto, takes it off the toe line only beyond the level band). The toe line gives the pitch that
+// puts both toes at one height: on a slope that is the pitch plus the slope (the line between the toes is the ground's,
+// not the horizon's), while the IMU gives the pitch plus its mounting offset. Only their difference is observable, so
+// the slope is estimated only where the offset is known (a robot file, or learned on level ground): a scalar random
+// walk, one step a touchdown, updated from the toe line's disagreement with the pitch filter. Static memory, no
+// allocation.
 #pragma once
 
 #include <cmath>
@@ -13,18 +13,39 @@
 namespace biped {
 
 struct GroundSlopeSettings {
-  bool enabled = false;          // --ground-slope estimate (default level: the toe line is the horizon)
+  // The slope is estimated (--ground-slope auto, the default, or estimate); level: the toe line is
+  // the horizon and the slope is not estimated.
+  bool enabled = true;
+  // The slope is taken off the toe line only while its estimate is beyond this (auto): below it the
+  // toe line is the horizon, as on level ground, so a walk on flat ground is the level walk bit for
+  // bit. 0.5 degrees: the level assumption walks uphill to 0.5 degrees and falls from 0.75
+  // (docs/robustness.md, the map's uphill axis). 0: always (estimate).
+  double apply_above_rad = kAutoApplyAbove_rad;
   double initial_sigma = 0.052;  // rad: the rated terrain, +-3 degrees (issue 20)
   // rad a step: the ground may change between touchdowns (a 1 cm height step over a 0.45 m step
   // tilts that step's toe line by 0.022 rad; a ramp's start, by its slope).
   double step_sigma = 0.01;
   double gate_sigmas = 5.0;  // a toe line this many sigmas off the predicted slope is an outlier
+
+  static constexpr double kAutoApplyAbove_rad = 0.5 * 3.14159265358979323846 / 180.0;
 };
-// "estimate" or "level" (GroundSlopeSettings::enabled).
-inline bool parseGroundSlope(const char* text, bool& estimate) {
-  if (std::strcmp(text, "estimate") != 0 && std::strcmp(text, "level") != 0) return false;
-  estimate = std::strcmp(text, "estimate") == 0;
+// "auto", "estimate" or "level" (GroundSlopeSettings::enabled and apply_above_rad).
+inline bool parseGroundSlope(const char* text, GroundSlopeSettings& s) {
+  if (std::strcmp(text, "level") == 0) {
+    s.enabled = false;
+  } else if (std::strcmp(text, "estimate") == 0) {
+    s.enabled = true;
+    s.apply_above_rad = 0.0;
+  } else if (std::strcmp(text, "auto") == 0) {
+    s.enabled = true;
+    s.apply_above_rad = GroundSlopeSettings::kAutoApplyAbove_rad;
+  } else {
+    return false;
+  }
   return true;
+}
+inline const char* groundSlopeName(const GroundSlopeSettings& s) {
+  return !s.enabled ? "level" : s.apply_above_rad > 0.0 ? "auto" : "estimate";
 }
 
 class GroundSlope {
@@ -52,6 +73,9 @@ class GroundSlope {
   }
 
   double slope() const { return slope_; }  // rad, the toe line's pitch minus the torso's
+  // The estimate is beyond the level band (GroundSlopeSettings::apply_above_rad): the toe line is
+  // then taken as the ground's, not the horizon.
+  bool applies() const { return s_.enabled && (s_.apply_above_rad <= 0.0 || std::abs(slope_) > s_.apply_above_rad); }
   double variance() const { return var_; }
   const GroundSlopeSettings& settings() const { return s_; }
 

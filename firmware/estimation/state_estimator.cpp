@@ -249,18 +249,23 @@ bool StateEstimator::touchdownFix(const Vec7<double>& q_before_swap) {
   }
   if (settings_.slope.enabled && pitch_.offsetSigma() <= kKnownOffsetSigma_rad) {
     // The offset is known, so the toe line's disagreement with the IMU is the ground's: the slope
-    // takes it, and the pitch gets the toe line less the slope, as uncertain as the slope is.
+    // takes it, and, once it is beyond the level band, the pitch gets the toe line less the slope,
+    // as uncertain as the slope is. Inside the band the fix is the level one, bit for bit.
     const double toe_var = pitch_.toeLineVariance();
     const double pitch_var = pitch_.pitchSigma() * pitch_.pitchSigma();
-    if (!slope_.update(toe_line - pitch_.pitch(), pitch_var, toe_var)) {
-      ++counters_.toe_line_refused;
-      return false;
+    const bool accepted = slope_.update(toe_line - pitch_.pitch(), pitch_var, toe_var);
+    if (slope_.applies()) {
+      if (!accepted) {
+        ++counters_.toe_line_refused;
+        return false;
+      }
+      ++counters_.slope_updates;
+      pitch_.toeLineFix(toe_line - slope_.slope(), toe_var + slope_.variance());
+      ++counters_.toe_line_fixes;
+      return true;
     }
-    ++counters_.slope_updates;
-    pitch_.toeLineFix(toe_line - slope_.slope(), toe_var + slope_.variance());
-  } else {
-    pitch_.toeLineFix(toe_line);
   }
+  pitch_.toeLineFix(toe_line);
   ++counters_.toe_line_fixes;
   return true;
 }

@@ -59,7 +59,7 @@ struct EstimatorCounters {
   std::int64_t toe_line_refused = 0;
   std::int64_t warm_starts = 0;          // armings that continued the running estimate
   std::int64_t source_flag_changes = 0;  // states whose velocity flag contradicts the latched source
-  std::int64_t slope_updates = 0;        // toe lines that moved the slope estimate (--ground-slope estimate)
+  std::int64_t slope_updates = 0;        // toe lines taken less the estimated slope (beyond the level band)
 };
 
 class StateEstimator {

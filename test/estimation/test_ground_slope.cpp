@@ -42,13 +42,14 @@ Vec7<double> levelToes() {
 
 // The IMU shows the torso at `pitch` plus the known offset; at every touchdown the toe line reads
 // `pitch + slope` (the toes stand on the slope). Returns the estimate's pitch error at the end.
-double pitchErrorOnSlope(bool estimate_slope, double slope, GroundSlope* out = nullptr) {
+double pitchErrorOnSlope(const char* ground, double slope, GroundSlope* out = nullptr,
+                         EstimatorCounters* counters = nullptr) {
   EstimationSettings es;
   es.mode = EstimationMode::kEstimated;
   es.pitch.offset_known = true;
   es.pitch.known_offset_rad = 0.01;
   es.pitch.known_offset_sigma = 0.002;
-  es.slope.enabled = estimate_slope;
+  EXPECT_TRUE(parseGroundSlope(ground, es.slope));
   StateEstimator e(es);
   const double toe_line = toeLinePitch(levelToes());
   const double pitch = toe_line - slope;
@@ -68,14 +69,15 @@ double pitchErrorOnSlope(bool estimate_slope, double slope, GroundSlope* out = n
     e.touchdownFix(q);
   }
   if (out) *out = e.groundSlope();
+  if (counters) *counters = e.counters();
   return e.pitchFilter().pitch() - pitch;
 }
 
 TEST(GroundSlope, KeepsThePitchRightOnASlopeWhereTheLevelToeLineTiltsIt) {
   for (double slope : {0.035, -0.05, 0.0}) {
-    const double level = pitchErrorOnSlope(false, slope);
+    const double level = pitchErrorOnSlope("level", slope);
     GroundSlope g;
-    const double estimated = pitchErrorOnSlope(true, slope, &g);
+    const double estimated = pitchErrorOnSlope("estimate", slope, &g);
     EXPECT_NEAR(estimated, 0.0, 1.5e-3) << slope;
     EXPECT_NEAR(g.slope(), slope, 2e-3) << slope;
     // The level assumption puts the slope into the pitch (most of it: the known offset's sigma
@@ -86,14 +88,42 @@ TEST(GroundSlope, KeepsThePitchRightOnASlopeWhereTheLevelToeLineTiltsIt) {
   }
 }
 
-TEST(GroundSlope, OffByDefaultAndParsesItsOption) {
-  EXPECT_FALSE(EstimationSettings{}.slope.enabled);
-  bool estimate = true;
-  EXPECT_TRUE(parseGroundSlope("level", estimate));
-  EXPECT_FALSE(estimate);
-  EXPECT_TRUE(parseGroundSlope("estimate", estimate));
-  EXPECT_TRUE(estimate);
-  EXPECT_FALSE(parseGroundSlope("tilted", estimate));
+// auto (the default) takes the slope off the toe line only beyond the level band (0.5 degrees):
+// on a slope it is the estimate's pitch; inside the band it is the level fix, bit for bit.
+TEST(GroundSlope, AutoIsTheEstimateOnASlopeAndTheLevelFixInsideTheBand) {
+  for (double slope : {0.035, -0.05}) {
+    GroundSlope g;
+    const double automatic = pitchErrorOnSlope("auto", slope, &g);
+    EXPECT_NEAR(automatic, 0.0, 1.5e-3) << slope;
+    EXPECT_NEAR(g.slope(), slope, 2e-3) << slope;
+    EXPECT_TRUE(g.applies()) << slope;
+  }
+  for (double slope : {0.0, 0.004, -0.006}) {
+    GroundSlope g;
+    EstimatorCounters c;
+    const double automatic = pitchErrorOnSlope("auto", slope, &g, &c);
+    EXPECT_EQ(automatic, pitchErrorOnSlope("level", slope)) << slope;
+    EXPECT_FALSE(g.applies()) << slope;
+    EXPECT_EQ(c.slope_updates, 0) << slope;
+  }
+}
+
+TEST(GroundSlope, AutoByDefaultAndParsesItsOption) {
+  const GroundSlopeSettings defaults = EstimationSettings{}.slope;
+  EXPECT_TRUE(defaults.enabled);
+  EXPECT_STREQ(groundSlopeName(defaults), "auto");
+  GroundSlopeSettings s;
+  EXPECT_TRUE(parseGroundSlope("level", s));
+  EXPECT_FALSE(s.enabled);
+  EXPECT_STREQ(groundSlopeName(s), "level");
+  EXPECT_TRUE(parseGroundSlope("estimate", s));
+  EXPECT_TRUE(s.enabled);
+  EXPECT_EQ(s.apply_above_rad, 0.0);
+  EXPECT_STREQ(groundSlopeName(s), "estimate");
+  EXPECT_TRUE(parseGroundSlope("auto", s));
+  EXPECT_STREQ(groundSlopeName(s), "auto");
+  EXPECT_FALSE(parseGroundSlope("tilted", s));
+  EXPECT_STREQ(groundSlopeName(s), "auto");  // a refused value changes nothing
 }
 
 }  // namespace

@@ -51,7 +51,9 @@ int main(int argc, char** argv) {
        "limit; docs/estimation.md)",
        "HOW"},
       {"ground-slope", true,
-       "the toe line's ground when estimating: level (default) or estimate (a slope, once the IMU offset is known)",
+       "the toe line's ground when estimating: auto (default: the slope estimated once the IMU offset is known, taken "
+       "off the toe line beyond 0.5 degrees), estimate (always) or level (the toe line is the horizon; "
+       "docs/estimation.md, Slopes)",
        "HOW"},
       {"estimation", true,
        "the firmware's state estimate: auto (default: estimated without joint velocities), measured or estimated",
@@ -136,8 +138,9 @@ int main(int argc, char** argv) {
   if (damping != "linear" && damping != "bounded") return usageError("--motor-damping must be linear or bounded");
   o.estimation.motor_damping_bound_fraction =
       damping == "bounded" ? EstimationSettings::kBoundedMotorDampingFraction : 0.0;
-  if (!parseGroundSlope(args.string("ground-slope", "level").c_str(), o.estimation.slope.enabled))
-    return usageError("--ground-slope must be level or estimate");
+  if (!parseGroundSlope(args.string("ground-slope", groundSlopeName(GroundSlopeSettings{})).c_str(),
+                        o.estimation.slope))
+    return usageError("--ground-slope must be auto, estimate or level");
   double firmware_latency = o.estimation.sensor_latency_ticks;
   if (!args.number("firmware-latency-ticks", firmware_latency, firmware_latency) || firmware_latency < 0 ||
       firmware_latency > 3 || firmware_latency != static_cast<int>(firmware_latency))
