@@ -253,12 +253,13 @@ bool StateEstimator::touchdownFix(const Vec7<double>& q_before_swap) {
     // as uncertain as the slope is. Inside the band the fix is the level one, bit for bit.
     const double toe_var = pitch_.toeLineVariance();
     const double pitch_var = pitch_.pitchSigma() * pitch_.pitchSigma();
-    const bool accepted = slope_.update(toe_line - pitch_.pitch(), pitch_var, toe_var);
+    // An outlier is refused whether the slope applies or not: a ramp's first toe line may be one
+    // (its prior has shrunk on level ground), and taken as level it would be a pitch offset.
+    if (!slope_.update(toe_line - pitch_.pitch(), pitch_var, toe_var)) {
+      ++counters_.toe_line_refused;
+      return false;
+    }
     if (slope_.applies()) {
-      if (!accepted) {
-        ++counters_.toe_line_refused;
-        return false;
-      }
       ++counters_.slope_updates;
       pitch_.toeLineFix(toe_line - slope_.slope(), toe_var + slope_.variance());
       ++counters_.toe_line_fixes;

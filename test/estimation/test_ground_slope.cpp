@@ -4,6 +4,7 @@
 // the slope (the cause of the uphill falls in issue 20).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "estimation/ground_slope.h"
@@ -106,6 +107,52 @@ TEST(GroundSlope, AutoIsTheEstimateOnASlopeAndTheLevelFixInsideTheBand) {
     EXPECT_FALSE(g.applies()) << slope;
     EXPECT_EQ(c.slope_updates, 0) << slope;
   }
+}
+
+// Level ground for some steps (the slope's prior shrinks there), then a ramp: the torso keeps its
+// pitch, the toe line reads it plus the ramp's slope, and the ramp's first toe line is beyond the
+// filter's 5-sigma gate. auto refuses it, as estimate does, instead of taking it as level, which
+// would put the whole slope into the pitch (it felled realistic robot 13811 at +3 degrees at
+// step 5 before). Returns the largest pitch error after a touchdown on the ramp, and its slope.
+double worstPitchErrorOntoARamp(const char* ground, int level_steps, double* ramp_slope) {
+  EstimationSettings es;
+  es.mode = EstimationMode::kEstimated;
+  es.pitch.offset_known = true;
+  es.pitch.known_offset_rad = 0.01;
+  es.pitch.known_offset_sigma = 0.002;
+  EXPECT_TRUE(parseGroundSlope(ground, es.slope));
+  StateEstimator e(es);
+  Vec7<double> level = levelToes(), ramp = levelToes();
+  level[kStanceHip] += 0.06;  // the legs turned against the torso: the toes' line turns with them
+  level[kSwingHip] += 0.06;
+  const double pitch = toeLinePitch(level);  // the torso's, throughout
+  *ramp_slope = toeLinePitch(ramp) - pitch;
+  SensedState s;
+  s.has_joint_velocity = false;
+  s.torso_pitch = pitch + 0.01;
+  s.foot_contact[kLeftLeg] = true;
+  e.reset(s, kLeftLeg);
+  int tick = 0;
+  double worst = 0.0;
+  for (int step = 0; step < level_steps + 6; ++step) {
+    for (int k = 0; k < 400; ++k) {
+      s.time_s = 1e-3 * ++tick;
+      e.update(s);
+    }
+    Vec7<double> q = step < level_steps ? level : ramp;
+    q[kTorsoPitch] = e.pitchFilter().pitch();
+    e.touchdownFix(q);
+    if (step >= level_steps) worst = std::max(worst, std::abs(e.pitchFilter().pitch() - pitch));
+  }
+  return worst;
+}
+
+TEST(GroundSlope, AutoRefusesARampsFirstToeLineInsteadOfTakingItAsLevel) {
+  double slope = 0.0;
+  EXPECT_LT(worstPitchErrorOntoARamp("auto", 6, &slope), 0.01);
+  EXPECT_GT(std::abs(slope), 0.055);
+  EXPECT_LT(worstPitchErrorOntoARamp("estimate", 6, &slope), 0.01);
+  EXPECT_GT(worstPitchErrorOntoARamp("level", 6, &slope), 0.5 * std::abs(slope));  // what a level fix does
 }
 
 TEST(GroundSlope, AutoByDefaultAndParsesItsOption) {

@@ -4,14 +4,15 @@
 # docs/robustness.md, "Slopes and steps"). Robot seeds 41 and 42 (chosen before they were run; not
 # among any document's seeds), 200 and 120 g, no robot file (the offset is learned at the level
 # start), bracket, the firmware's own state estimate:
-# - +3 degrees, 20 steps: no fall. With the level assumption (main before auto: every harsh robot
-#   of the 16-robot sweep fell at step 2) the firmware takes the slope for a pitch offset, leans
-#   back and scuffs; that walk must still fall here, or this test would not test the change.
+# - +3 degrees, 20 steps: no fall. With the level assumption (main's default before auto: all 32
+#   walks of issue 20's 16 harsh robots fell, at step 2 or before) the firmware takes the slope for
+#   a pitch offset, leans back and scuffs; that walk must still fall here, or this test would not
+#   tell the two apart.
 # - -3 degrees, 20 steps: no fall.
-# (+-1 cm height steps are not solved: docs/robustness.md says which fall and why.)
 # - flat ground, 12 steps: the harsh robot does not fall; the realistic robot's auto walk is its
 #   level walk bit for bit (its estimate stays inside the band; the harsh IMU's touchdown vibration
 #   and drift take single touchdowns beyond it, so the harsh walks may differ).
+# +-1 cm height steps are not solved, so not walked here: docs/robustness.md says which fall and why.
 set -euo pipefail
 bin=$1; out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
