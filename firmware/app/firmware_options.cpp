@@ -65,8 +65,8 @@ std::vector<cli::OptionSpec> firmwareOptionSpecs() {
        "limit: no torque spike at touchdown on compliant gears, but harsh robots fall downhill; docs/estimation.md)",
        "HOW"},
       {"ground-slope", true,
-       "the toe line's ground when estimating: auto (default: the slope estimated once the IMU offset is known, taken "
-       "off the toe line beyond 0.5 degrees), estimate (always) or level (the toe line is the horizon; "
+       "the toe line's ground when estimating: level (default: the toe line is the horizon), auto (the slope "
+       "estimated once the IMU offset is known, taken off the toe line beyond 0.5 degrees) or estimate (always; "
        "docs/estimation.md, Slopes)",
        "HOW"},
       {"estimation", true,

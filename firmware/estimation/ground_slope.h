@@ -1,5 +1,5 @@
 // The ground's slope along the walk, from the toe line at each touchdown (docs/estimation.md,
-// "Slopes"; the default, auto, takes it off the toe line only beyond the level band). The toe line gives the pitch that
+// "Slopes"; auto takes it off the toe line only beyond the level band). The toe line gives the pitch that
 // puts both toes at one height: on a slope that is the pitch plus the slope (the line between the toes is the ground's,
 // not the horizon's), while the IMU gives the pitch plus its mounting offset. Only their difference is observable, so
 // the slope is estimated only where the offset is known (a robot file, or learned on level ground): a scalar random
@@ -13,9 +13,11 @@
 namespace biped {
 
 struct GroundSlopeSettings {
-  // The slope is estimated (--ground-slope auto, the default, or estimate); level: the toe line is
-  // the horizon and the slope is not estimated.
-  bool enabled = true;
+  // The slope is estimated (--ground-slope auto or estimate); level (the default): the toe line is
+  // the horizon and the slope is not estimated. auto is not the default yet: the harsh robot's IMU
+  // takes the odd flat touchdown beyond the band, so its flat walks would change
+  // (docs/robustness.md, "Slopes and steps").
+  bool enabled = false;
   // The slope is taken off the toe line only while its estimate is beyond this (auto): below it the
   // toe line is the horizon, as on level ground, so a walk on flat ground is the level walk bit for
   // bit. 0.5 degrees: the level assumption walks uphill to 0.5 degrees and falls from 0.75

@@ -89,7 +89,7 @@ TEST(GroundSlope, KeepsThePitchRightOnASlopeWhereTheLevelToeLineTiltsIt) {
   }
 }
 
-// auto (the default) takes the slope off the toe line only beyond the level band (0.5 degrees):
+// auto takes the slope off the toe line only beyond the level band (0.5 degrees):
 // on a slope it is the estimate's pitch; inside the band it is the level fix, bit for bit.
 TEST(GroundSlope, AutoIsTheEstimateOnASlopeAndTheLevelFixInsideTheBand) {
   for (double slope : {0.035, -0.05}) {
@@ -155,10 +155,10 @@ TEST(GroundSlope, AutoRefusesARampsFirstToeLineInsteadOfTakingItAsLevel) {
   EXPECT_GT(worstPitchErrorOntoARamp("level", 6, &slope), 0.5 * std::abs(slope));  // what a level fix does
 }
 
-TEST(GroundSlope, AutoByDefaultAndParsesItsOption) {
+TEST(GroundSlope, LevelByDefaultAndParsesItsOption) {
   const GroundSlopeSettings defaults = EstimationSettings{}.slope;
-  EXPECT_TRUE(defaults.enabled);
-  EXPECT_STREQ(groundSlopeName(defaults), "auto");
+  EXPECT_FALSE(defaults.enabled);
+  EXPECT_STREQ(groundSlopeName(defaults), "level");
   GroundSlopeSettings s;
   EXPECT_TRUE(parseGroundSlope("level", s));
   EXPECT_FALSE(s.enabled);

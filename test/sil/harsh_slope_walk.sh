@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# The harsh robot uphill with the firmware's default ground (--ground-slope auto: the slope
-# estimated from the toe line once the IMU offset is known, taken off it beyond 0.5 degrees;
-# docs/robustness.md, "Slopes and steps"). Robot seeds 41 and 42 (chosen before they were run; not
+# The harsh robot on slopes with --ground-slope auto (the slope estimated from the toe line once
+# the IMU offset is known, taken off it beyond 0.5 degrees; docs/robustness.md, "Slopes and
+# steps"; the default stays level). Robot seeds 41 and 42 (chosen before they were run; not
 # among any document's seeds), 200 and 120 g, no robot file (the offset is learned at the level
 # start), bracket, the firmware's own state estimate:
-# - +3 degrees, 20 steps: no fall. With the level assumption (main's default before auto: all 32
+# - +3 degrees, 20 steps: no fall. With the level assumption (the default; on main all 32
 #   walks of issue 20's 16 harsh robots fell, at step 2 or before) the firmware takes the slope for
 #   a pitch offset, leans back and scuffs; that walk must still fall here, or this test would not
 #   tell the two apart.
@@ -22,12 +22,12 @@ walk() {
 for robot in "41 0.2" "42 0.12"; do
   set -- $robot
   common=(--robot-seed "$1" --payload-kg "$2" --ground-step-m 0)
-  walk "${common[@]}" --ground-slope-deg 3 --steps 20 --json "$out/up-$1.json"
+  walk "${common[@]}" --ground-slope-deg 3 --steps 20 --ground-slope auto --json "$out/up-$1.json"
   walk "${common[@]}" --ground-slope-deg 3 --steps 20 --ground-slope level --json "$out/up-level-$1.json"
-  walk "${common[@]}" --ground-slope-deg -3 --steps 20 --json "$out/down-$1.json"
-  walk "${common[@]}" --ground-slope-deg 0 --steps 12 --json "$out/flat-$1.json"
+  walk "${common[@]}" --ground-slope-deg -3 --steps 20 --ground-slope auto --json "$out/down-$1.json"
+  walk "${common[@]}" --ground-slope-deg 0 --steps 12 --ground-slope auto --json "$out/flat-$1.json"
   realistic=(--robot realistic --robot-seed "$1" --payload-kg "$2" --steps 12)
-  walk "${realistic[@]}" --json "$out/flat-realistic-$1.json"
+  walk "${realistic[@]}" --ground-slope auto --json "$out/flat-realistic-$1.json"
   walk "${realistic[@]}" --ground-slope level --json "$out/flat-realistic-level-$1.json"
 done
 python3 - "$out" <<'PY'

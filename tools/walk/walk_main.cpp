@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
        "limit; docs/estimation.md)",
        "HOW"},
       {"ground-slope", true,
-       "the toe line's ground when estimating: auto (default: the slope estimated once the IMU offset is known, taken "
-       "off the toe line beyond 0.5 degrees), estimate (always) or level (the toe line is the horizon; "
+       "the toe line's ground when estimating: level (default: the toe line is the horizon), auto (the slope "
+       "estimated once the IMU offset is known, taken off the toe line beyond 0.5 degrees) or estimate (always; "
        "docs/estimation.md, Slopes)",
        "HOW"},
       {"estimation", true,
