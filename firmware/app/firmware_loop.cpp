@@ -224,8 +224,10 @@ void FirmwareLoop::run(const std::atomic<bool>& keep_running) {
     const std::int64_t done = monotonicNs();
     timing_.addExecution(static_cast<double>(done - wake) * 1e-3);
     // The tick is over: the sender (equal priority, woken by the post) runs now rather than after
-    // this thread has armed its next sleep's timer, a VM exit on the command's path.
-    if (threadSend()) sched_yield();
+    // this thread has armed its next sleep's timer, a VM exit on the command's path. Not after the
+    // last tick: a loop that is stopping has no next sleep, and under ordinary scheduling a yield
+    // can give the CPU away for a whole time slice.
+    if (threadSend() && keep_running.load(std::memory_order_relaxed) && (end == 0 || done < end)) sched_yield();
     if (config_.clock == ClockMode::kTimed) {
       deadline += period;
       if (done > deadline) {
