@@ -50,15 +50,15 @@ const std::vector<SensedState>& recordedWalk(double seconds) {
   return states;
 }
 
-// Replays the recording on the state channel at 1 kHz, on absolute deadlines.
+// Replays the recording on the state channel at 1 kHz, on absolute deadlines, until stop_at_ns.
 void replay(const std::atomic<bool>& run, const std::string& channel, const std::vector<SensedState>& states,
-            std::atomic<std::int64_t>& published) {
+            std::atomic<std::int64_t>& published, std::int64_t stop_at_ns) {
   lcm_t* lcm = lcm_create(kUrl);
   ASSERT_NE(lcm, nullptr);
   std::vector<std::uint8_t> buf(1024);
   timespec next;
   clock_gettime(CLOCK_MONOTONIC, &next);
-  for (std::size_t i = 0; i < states.size() && run.load(); ++i) {
+  for (std::size_t i = 0; i < states.size() && run.load() && monotonicNs() < stop_at_ns; ++i) {
     const SensedState& s = states[i];
     biped_lcm::robot_state_t m{};
     m.seq = static_cast<std::int64_t>(i) + 1;
@@ -128,8 +128,12 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend s
   ASSERT_TRUE(loop.start(error)) << error;
   std::atomic<bool> feeding{true}, keep{true};
   std::atomic<std::int64_t> published{0};
+  // The feeder stops 100 ms before the loop (half the stale limit): by the last tick every state
+  // it sent has been received and read or superseded, whatever the machine's scheduling did to the
+  // few milliseconds around the loop's end.
+  const std::int64_t feed_until = monotonicNs() + static_cast<std::int64_t>((seconds - 0.1) * 1e9);
   std::thread feeder(replay, std::cref(feeding), std::string("TEST_") + channels::kState, std::cref(walk),
-                     std::ref(published));
+                     std::ref(published), feed_until);
   Sleeper sleeper;
   std::uint64_t allocations = 0;
   StackWatermark stack;
@@ -142,7 +146,6 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend s
     getrusage(RUSAGE_THREAD, &usage_after);
     allocations = scope.allocations();
   }
-  const std::int64_t published_at_last_tick = published.load();
   sleeper.stop();
   feeding = false;
   feeder.join();
@@ -165,16 +168,18 @@ void runTimed(double rate_hz, double seconds, SupervisorMode mode, CommandSend s
       static_cast<long long>(loop.statesSuperseded()), static_cast<unsigned long long>(allocations),
       stack.highWaterBytes());
   EXPECT_EQ(allocations, 0u);
-  // Counters add up. The receive thread runs until loop.stop(): the states it accepts after the
-  // last tick are unread, at most one in flight at that tick plus what the feeder published since
-  // (a loaded machine can delay the stop by a few periods).
+  // Counters add up. The feeder stopped 100 ms before the last tick: every state accepted was read
+  // by a tick or superseded (at most one still in flight on a machine that stalled the receive).
   EXPECT_EQ(loop.statesReceived(), loop.validator().accepted() + loop.validator().totalDrops());
   const std::int64_t unread = loop.validator().accepted() - loop.ticksWithNewState() - loop.statesSuperseded();
   EXPECT_GE(unread, 0);
-  EXPECT_LE(unread, 1 + (published.load() - published_at_last_tick));
+  EXPECT_LE(unread, 1);
   // Every period is either a tick or a missed deadline: missed deadlines are counted per period.
-  EXPECT_GE(static_cast<double>(t.ticks() + t.missed()), expected - 2);
-  EXPECT_LE(static_cast<double>(t.ticks() + t.missed()), expected + 2);
+  // Within 2, and the periods a stall of the machine took at the run's ends (the sleeper's lost
+  // milliseconds, in this rate's periods): the end is checked between ticks.
+  const double end_slack = 2 + static_cast<double>(sleeper.lost_periods) * rate_hz / 1000.0;
+  EXPECT_GE(static_cast<double>(t.ticks() + t.missed()), expected - end_slack);
+  EXPECT_LE(static_cast<double>(t.ticks() + t.missed()), expected + end_slack);
   // Our own execution past the deadline: rare, and not more than the machine explains. (A sleeper
   // that lost periods saw a machine that can also stretch our execution.)
   // The kernel also says how often it took the CPU away from the loop thread (involuntary context
