@@ -41,17 +41,23 @@ Vec7<double> levelToes() {
   return q;
 }
 
-// The IMU shows the torso at `pitch` plus the known offset; at every touchdown the toe line reads
-// `pitch + slope` (the toes stand on the slope). Returns the estimate's pitch error at the end.
-double pitchErrorOnSlope(const char* ground, double slope, GroundSlope* out = nullptr,
-                         EstimatorCounters* counters = nullptr) {
+// Estimated pitch with the IMU offset known (0.01 rad, as commissioned) and `ground` as the toe
+// line's ground model.
+EstimationSettings knownOffsetSettings(const char* ground) {
   EstimationSettings es;
   es.mode = EstimationMode::kEstimated;
   es.pitch.offset_known = true;
   es.pitch.known_offset_rad = 0.01;
   es.pitch.known_offset_sigma = 0.002;
   EXPECT_TRUE(parseGroundSlope(ground, es.slope));
-  StateEstimator e(es);
+  return es;
+}
+
+// The IMU shows the torso at `pitch` plus the known offset; at every touchdown the toe line reads
+// `pitch + slope` (the toes stand on the slope). Returns the estimate's pitch error at the end.
+double pitchErrorOnSlope(const char* ground, double slope, GroundSlope* out = nullptr,
+                         EstimatorCounters* counters = nullptr) {
+  StateEstimator e(knownOffsetSettings(ground));
   const double toe_line = toeLinePitch(levelToes());
   const double pitch = toe_line - slope;
   SensedState s;
@@ -115,13 +121,7 @@ TEST(GroundSlope, AutoIsTheEstimateOnASlopeAndTheLevelFixInsideTheBand) {
 // would put the whole slope into the pitch (it felled realistic robot 13811 at +3 degrees at
 // step 5 before). Returns the largest pitch error after a touchdown on the ramp, and its slope.
 double worstPitchErrorOntoARamp(const char* ground, int level_steps, double* ramp_slope) {
-  EstimationSettings es;
-  es.mode = EstimationMode::kEstimated;
-  es.pitch.offset_known = true;
-  es.pitch.known_offset_rad = 0.01;
-  es.pitch.known_offset_sigma = 0.002;
-  EXPECT_TRUE(parseGroundSlope(ground, es.slope));
-  StateEstimator e(es);
+  StateEstimator e(knownOffsetSettings(ground));
   Vec7<double> level = levelToes(), ramp = levelToes();
   level[kStanceHip] += 0.06;  // the legs turned against the torso: the toes' line turns with them
   level[kSwingHip] += 0.06;

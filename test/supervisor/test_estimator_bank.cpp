@@ -11,6 +11,23 @@ namespace {
 Vec7<double> fixedQ() { return Eigen::Map<const Vec7<double>>(gains::kGaits[0].fixed_point); }
 Vec7<double> fixedQd() { return Eigen::Map<const Vec7<double>>(gains::kGaits[0].fixed_point + 7); }
 
+// Integrates the model carrying p_true for 0.1 s with a held input and feeds the bank each 1 ms.
+void feedHeldInputWalk(EstimatorBank& bank, double p_true) {
+  Vec7<double> q = fixedQ(), qd = fixedQd();
+  const double dt = 1e-3;
+  Vec6<double> u;
+  u << 5, -3, 2, 1, 0.5, -0.2;
+  for (int k = 0; k < 100; ++k) {
+    const DynamicsTerms<double> d = computeDynamicsTerms<double>(q, qd);
+    bank.update(d, qd, u, dt, 10.0, true);
+    for (int s = 0; s < 10; ++s) {  // fine explicit steps with the held input
+      const StanceSolution<double> st = solveStance<double>(q, qd, u, p_true);
+      q += qd * 1e-4 + 0.5 * st.qdd * 1e-8;
+      qd += st.qdd * 1e-4;
+    }
+  }
+}
+
 TEST(EstimatorBank, TiesGoToTheLighterCandidate) {
   EstimatorBank bank;
   const double c[4] = {0.3, 0.1, 0.2, 0.1};
@@ -25,19 +42,7 @@ TEST(EstimatorBank, TheTrueModelPredictsAHeldInputExactly) {
   EstimatorBank bank;
   const double c[3] = {0.0, 0.2, 0.4};
   bank.reset(c, 3);
-  Vec7<double> q = fixedQ(), qd = fixedQd();
-  const double dt = 1e-3, p_true = 0.2;
-  Vec6<double> u;
-  u << 5, -3, 2, 1, 0.5, -0.2;
-  for (int k = 0; k < 100; ++k) {
-    const DynamicsTerms<double> d = computeDynamicsTerms<double>(q, qd);
-    bank.update(d, qd, u, dt, 10.0, true);
-    for (int s = 0; s < 10; ++s) {  // fine explicit steps with the held input
-      const StanceSolution<double> st = solveStance<double>(q, qd, u, p_true);
-      q += qd * 1e-4 + 0.5 * st.qdd * 1e-8;
-      qd += st.qdd * 1e-4;
-    }
-  }
+  feedHeldInputWalk(bank, 0.2);
   EXPECT_EQ(bank.argmin(), 1);
   EXPECT_LT(bank.monitoring(1), 1e-3 * bank.monitoring(0));
   EXPECT_LT(bank.monitoring(1), 1e-3 * bank.monitoring(2));
@@ -51,19 +56,7 @@ TEST(EstimatorBank, CandidatesArePredictedWithTheRobotsOffsetAndGain) {
   bank.reset(c, 3, 0.05, 1.5);
   EXPECT_EQ(bank.candidate(1), 0.1);
   EXPECT_NEAR(bank.modelPayload(1), 0.2, 1e-15);
-  Vec7<double> q = fixedQ(), qd = fixedQd();
-  const double dt = 1e-3, p_true = 0.2;
-  Vec6<double> u;
-  u << 5, -3, 2, 1, 0.5, -0.2;
-  for (int k = 0; k < 100; ++k) {
-    const DynamicsTerms<double> d = computeDynamicsTerms<double>(q, qd);
-    bank.update(d, qd, u, dt, 10.0, true);
-    for (int s = 0; s < 10; ++s) {
-      const StanceSolution<double> st = solveStance<double>(q, qd, u, p_true);
-      q += qd * 1e-4 + 0.5 * st.qdd * 1e-8;
-      qd += st.qdd * 1e-4;
-    }
-  }
+  feedHeldInputWalk(bank, 0.2);
   EXPECT_EQ(bank.argmin(), 1);
   EXPECT_LT(bank.monitoring(1), 1e-3 * bank.monitoring(0));
   EstimatorBank plain;

@@ -9,6 +9,7 @@
 #include "commissioning/commissioning.h"
 #include "gait_library.h"
 #include "ode/true_mass_distribution.h"
+#include "tools/walk_estimate_error.h"
 
 namespace biped {
 namespace {
@@ -47,14 +48,7 @@ double walkBias(const commission::CommissionSettings& s, const RobotIdentity* ro
   o.robot_identity = robot;
   const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
   EXPECT_FALSE(r.fell);
-  double sum = 0.0;
-  int n = 0;
-  for (const walk::StepReport& step : r.steps)
-    if (step.k >= 6 && step.p_hat_kg >= 0.0) {
-      sum += step.p_hat_kg - kg;
-      ++n;
-    }
-  return n > 0 ? sum / n : 1.0;
+  return test::meanEstimateError(r, kg);
 }
 
 // A realistic robot: commissioning within its budget, the IMU offset against the truth, and the

@@ -10,6 +10,7 @@
 
 #include "commissioning/commissioning.h"
 #include "gait_library.h"
+#include "tools/walk_estimate_error.h"
 
 namespace biped {
 namespace {
@@ -39,14 +40,7 @@ double walkBias(const walk::WalkOptions& base, const RobotIdentity* robot, doubl
   o.robot_identity = robot;
   const walk::WalkResult r = walk::runWalk(gains::kGaits, gains::kGaitCount, o);
   EXPECT_FALSE(r.fell) << r.fall_reason;
-  double sum = 0.0;
-  int n = 0;
-  for (const walk::StepReport& step : r.steps)
-    if (step.k >= 6 && step.p_hat_kg >= 0.0) {
-      sum += step.p_hat_kg - kg;
-      ++n;
-    }
-  return n > 0 ? sum / n : 1.0;
+  return test::meanEstimateError(r, kg);
 }
 
 // A harsh robot on flat ground: the commissioning walks walk, the file is within bounds, and with
